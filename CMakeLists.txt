@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(malt_rt VERSION 0.1.0 LANGUAGES C CXX)
+
+# MALT-RT: penetration resistive force from extended MALT (Iikawa & Katsuragi 2025).
+# MALT_FIRMWARE_ONLY builds just the estimator core (MCU cross builds).
+option(MALT_FIRMWARE_ONLY "Build only firmware_lib (cross builds for MCUs)" OFF)
+option(MALT_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(MALT_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(MALT_BUILD_TOOLS "Build the programs in estimator/" ON)
+option(MALT_WERROR "Treat warnings in project code as errors" OFF)
+option(MALT_GTEST_FROM_SOURCE "Build GoogleTest from /usr/src/googletest (cross builds)" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+include(cmake/warnings.cmake)
+
+add_subdirectory(firmware_lib)
+
+if(NOT MALT_FIRMWARE_ONLY)
+  if(MALT_BUILD_TOOLS)
+    add_subdirectory(estimator)
+  endif()
+  if(MALT_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+  if(MALT_BUILD_BENCH)
+    find_package(benchmark QUIET)
+    if(benchmark_FOUND)
+      add_subdirectory(bench)
+    else()
+      message(STATUS "Google Benchmark not found: bench/ skipped")
+    endif()
+  endif()
+endif()

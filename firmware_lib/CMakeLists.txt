@@ -1,0 +1,26 @@
+# The estimator core: no heap, no exceptions, no RTTI, no I/O.
+add_library(malt
+  src/coefficients.cpp
+  src/gauss_legendre.cpp
+  src/geometry.cpp
+  src/model.cpp
+  src/validate.cpp
+  src/status.cpp
+  src/c_api.cpp)
+add_library(malt::malt ALIAS malt)
+target_include_directories(malt PUBLIC include PRIVATE src)
+target_compile_options(malt PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
+malt_firmware_warnings(malt)
+set_target_properties(malt PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(NOT MALT_FIRMWARE_ONLY)
+  # Host-only long-double reference quadrature (tests, benchmarks, generators).
+  add_library(malt_reference reference/reference_coefficients.cpp)
+  target_include_directories(malt_reference PUBLIC reference)
+  target_link_libraries(malt_reference PUBLIC malt)
+  malt_warnings(malt_reference)
+
+  add_executable(gen_slip_line_chebyshev tools/gen_slip_line_chebyshev.cpp)
+  target_link_libraries(gen_slip_line_chebyshev PRIVATE malt_reference)
+  add_executable(gen_gauss_legendre tools/gen_gauss_legendre.cpp)
+endif()

@@ -1,0 +1,50 @@
+// Penetrated volume V_p(z) and horizontal section S_p(z) of an intruder
+// (Eq. 5-6), extended past the tip by a body of constant section.
+//
+// Tip, depth z in [0, h] with h = l / tan Θ (Table 2), S = a z^m:
+//   cone            m = 2, a = π tan²Θ      V = a z³/3   (Eq. 5-6)
+//   square pyramid  m = 2, a = 4 tan²Θ      V = a z³/3   (Eq. 5 erratum: the
+//                   paper prints (4/3)π z³ tan²Θ; the pyramid is (4/3) z³ tan²Θ)
+//   triangular prism m = 1, a = 2 l_c tan Θ  V = a z²/2
+// Body, z in (h, h + body_length]: S = S(h), V = V(h) + S(h) (z - h).
+// Past the whole intruder the values are held at full burial (flagged).
+// dV/dz = S holds everywhere, which force() uses for dF/dz.
+#pragma once
+#include <cstdint>
+
+#include "malt/params.hpp"
+
+namespace malt {
+
+template <typename T>
+struct Section {
+  T volume{};       ///< V_p [m³]
+  T area{};         ///< S_p [m²]
+  T area_slope{};   ///< dS_p/dz [m] (right derivative at the tip height)
+  std::uint8_t flags{0};  ///< ForceFlag bits
+};
+
+template <typename T>
+class Geometry {
+ public:
+  /// Expects a validated intruder (see Model::configure).
+  void configure(const IntruderT<T>& intruder) noexcept;
+  /// Expects a finite z.
+  Section<T> at(T z) const noexcept;
+
+  T tip_height() const noexcept { return tip_height_; }       ///< h [m]
+  T total_length() const noexcept { return total_length_; }   ///< h + body [m]
+  T base_area() const noexcept { return base_area_; }          ///< S_p(h) [m²]
+  T tip_volume() const noexcept { return tip_volume_; }        ///< V_p(h) [m³]
+  bool linear_section() const noexcept { return exponent_ == 1; }
+
+ private:
+  T coefficient_{};   // a in S = a z^m
+  int exponent_{2};   // m
+  T tip_height_{};
+  T total_length_{};
+  T base_area_{};
+  T tip_volume_{};
+};
+
+}  // namespace malt

@@ -1,0 +1,176 @@
+// malt.h over malt::Model<T>. The opaque C storage holds a trivially copyable
+// Model, copied in with memcpy (no placement construction, no heap).
+#include "malt.h"
+
+#include <cstring>
+#include <limits>
+#include <new>
+#include <type_traits>
+
+#include "malt/model.hpp"
+
+namespace {
+
+static_assert(std::is_trivially_copyable_v<malt::Model<double>>, "C storage needs a trivially copyable model");
+static_assert(sizeof(malt::Model<double>) <= sizeof(malt_model), "malt_model storage too small");
+static_assert(sizeof(malt::Model<float>) <= sizeof(malt_modelf), "malt_modelf storage too small");
+static_assert(alignof(malt::Model<double>) <= alignof(malt_model), "malt_model alignment");
+
+template <typename T>
+malt::SoilT<T> to_soil(const malt_soil& s) {
+  malt::SoilT<T> o;
+  o.friction_angle = static_cast<T>(s.friction_angle);
+  o.grain_density = static_cast<T>(s.grain_density);
+  o.packing_fraction = static_cast<T>(s.packing_fraction);
+  o.gravity = static_cast<T>(s.gravity);
+  o.cohesion = static_cast<T>(s.cohesion);
+  o.grain_friction = static_cast<T>(s.grain_friction);
+  return o;
+}
+
+template <typename T>
+malt::IntruderT<T> to_intruder(const malt_intruder& t) {
+  malt::IntruderT<T> o;
+  o.shape = static_cast<malt::Shape>(t.shape < 0 ? 255 : (t.shape > 255 ? 255 : t.shape));
+  o.tip_half_angle = static_cast<T>(t.tip_half_angle);
+  o.base_half_width = static_cast<T>(t.base_half_width);
+  o.prism_length = static_cast<T>(t.prism_length);
+  o.body_length = static_cast<T>(t.body_length);
+  o.interface_friction = static_cast<T>(t.interface_friction);
+  o.tooth_count = t.tooth_count;
+  return o;
+}
+
+std::uint8_t clamp_enum(int v) { return static_cast<std::uint8_t>(v < 0 || v > 255 ? 255 : v); }
+
+malt::Options to_options(const malt_options& p) {
+  malt::Options o;
+  o.failure_mode = static_cast<malt::FailureMode>(clamp_enum(p.failure_mode));
+  o.cohesion_rule = static_cast<malt::CohesionRule>(clamp_enum(p.cohesion_rule));
+  o.interface_friction = p.interface_friction != 0;
+  o.accuracy = static_cast<malt::Accuracy>(clamp_enum(p.accuracy));
+  return o;
+}
+
+template <typename T, typename Storage>
+malt_status configure(const malt_soil* soil, const malt_intruder* tool, const malt_options* opt,
+                      Storage* model, malt_field* bad_field) {
+  if (bad_field != nullptr) *bad_field = MALT_FIELD_NONE;
+  if (soil == nullptr || tool == nullptr || opt == nullptr || model == nullptr) return MALT_INCONSISTENT;
+  malt::Model<T> m;
+  const malt::ConfigResult r = malt::Model<T>::configure(to_soil<T>(*soil), to_intruder<T>(*tool), to_options(*opt), m);
+  if (!r.ok()) {
+    if (bad_field != nullptr) *bad_field = static_cast<malt_field>(r.field);
+    return static_cast<malt_status>(r.status);
+  }
+  std::memcpy(model->opaque_, &m, sizeof m);
+  return MALT_OK;
+}
+
+template <typename T, typename Storage>
+const malt::Model<T>* view(const Storage* s) {
+  return std::launder(reinterpret_cast<const malt::Model<T>*>(s->opaque_));
+}
+
+template <typename T, typename Storage>
+void init(Storage* s) {
+  if (s == nullptr) return;
+  const malt::Model<T> blank;
+  std::memcpy(s->opaque_, &blank, sizeof blank);
+}
+
+template <typename R, typename T, typename Storage>
+R force(const Storage* model, T depth) {
+  R out{};
+  if (model == nullptr) {
+    out.status = MALT_INCONSISTENT;
+    return out;
+  }
+  const malt::ForceResult<T> f = view<T>(model)->force(depth);
+  out.force = f.force;
+  out.friction = f.friction;
+  out.cohesion = f.cohesion;
+  out.slope = f.slope;
+  out.status = static_cast<malt_status>(f.status);
+  out.flags = f.flags;
+  return out;
+}
+
+template <typename R, typename T, typename Storage>
+malt_status force_batch(const Storage* model, const T* depths, R* out, size_t count) {
+  if (count > 0 && (model == nullptr || depths == nullptr || out == nullptr)) return MALT_INCONSISTENT;
+  malt_status worst = MALT_OK;
+  for (size_t i = 0; i < count; ++i) {
+    out[i] = force<R>(model, depths[i]);
+    if (out[i].status > worst) worst = out[i].status;
+  }
+  return worst;
+}
+
+}  // namespace
+
+extern "C" {
+
+void malt_soil_default(malt_soil* soil) {
+  if (soil == nullptr) return;
+  const malt::Soil d;
+  *soil = malt_soil{d.friction_angle, d.grain_density, d.packing_fraction, d.gravity, d.cohesion, d.grain_friction};
+}
+
+void malt_intruder_default(malt_intruder* tool) {
+  if (tool == nullptr) return;
+  const malt::Intruder d;
+  *tool = malt_intruder{static_cast<int>(d.shape), d.tip_half_angle, d.base_half_width, d.prism_length,
+                        d.body_length, d.interface_friction, d.tooth_count};
+}
+
+void malt_options_default(malt_options* opt) {
+  if (opt == nullptr) return;
+  const malt::Options d;
+  *opt = malt_options{static_cast<int>(d.failure_mode), static_cast<int>(d.cohesion_rule), d.interface_friction ? 1 : 0,
+                      static_cast<int>(d.accuracy)};
+}
+
+malt_status malt_configure(const malt_soil* soil, const malt_intruder* tool, const malt_options* opt,
+                           malt_model* model, malt_field* bad_field) {
+  return configure<double>(soil, tool, opt, model, bad_field);
+}
+
+malt_status malt_configuref(const malt_soil* soil, const malt_intruder* tool, const malt_options* opt,
+                            malt_modelf* model, malt_field* bad_field) {
+  return configure<float>(soil, tool, opt, model, bad_field);
+}
+
+void malt_model_init(malt_model* model) { init<double>(model); }
+void malt_modelf_init(malt_modelf* model) { init<float>(model); }
+
+malt_force_result malt_force(const malt_model* model, double depth) {
+  return force<malt_force_result>(model, depth);
+}
+
+malt_force_resultf malt_forcef(const malt_modelf* model, float depth) {
+  return force<malt_force_resultf>(model, depth);
+}
+
+malt_status malt_force_batch(const malt_model* model, const double* depths, malt_force_result* out, size_t count) {
+  return force_batch(model, depths, out, count);
+}
+
+malt_status malt_force_batchf(const malt_modelf* model, const float* depths, malt_force_resultf* out, size_t count) {
+  return force_batch(model, depths, out, count);
+}
+
+malt_status malt_coefficients_get(const malt_model* model, malt_coefficients* out) {
+  if (model == nullptr || out == nullptr) return MALT_INCONSISTENT;
+  const malt::Model<double>* m = view<double>(model);
+  if (!m->configured()) return MALT_NOT_CONFIGURED;
+  const malt::Coefficients<double>& c = m->coefficients();
+  *out = malt_coefficients{c.K_phi, c.K_c, c.failure.K_phi, c.failure.K_c, c.friction_factor,
+                           c.n, c.tip_correction, c.bulk_cohesion, c.characteristic_depth};
+  return MALT_OK;
+}
+
+const char* malt_status_name(malt_status status) { return malt::status_name(static_cast<malt::Status>(status)); }
+const char* malt_field_name(malt_field field) { return malt::field_name(static_cast<malt::Field>(field)); }
+
+}  // extern "C"

@@ -1,0 +1,47 @@
+# GoogleTest suites. Labels: unit (fast, everywhere), reference (uses the
+# long-double reference quadrature: host only), c_api.
+if(MALT_GTEST_FROM_SOURCE)
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  add_subdirectory(/usr/src/googletest ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+  set(MALT_GTEST_LIBS GTest::gtest GTest::gtest_main)
+  if(NOT TARGET GTest::gtest)
+    add_library(GTest::gtest ALIAS gtest)
+    add_library(GTest::gtest_main ALIAS gtest_main)
+  endif()
+else()
+  find_package(GTest REQUIRED)
+  set(MALT_GTEST_LIBS GTest::gtest GTest::gtest_main)
+endif()
+include(GoogleTest)
+
+function(malt_test name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} ${MALT_GTEST_LIBS})
+  malt_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABEL}" DISCOVERY_TIMEOUT 120)
+endfunction()
+
+malt_test(test_firmware_unit LABEL unit
+  SOURCES firmware/test_punching.cpp firmware/test_geometry.cpp firmware/test_tip_correction.cpp
+          firmware/test_interface_friction.cpp firmware/test_model.cpp firmware/test_validation.cpp
+          firmware/test_stability.cpp firmware/test_quadrature_rules.cpp
+  LIBS malt)
+target_include_directories(test_firmware_unit PRIVATE ${PROJECT_SOURCE_DIR}/firmware_lib/src)
+
+malt_test(test_firmware_reference LABEL reference
+  SOURCES firmware/test_general_failure.cpp firmware/test_reference.cpp
+  LIBS malt_reference)
+
+# Allocation counting replaces global operator new/malloc: its own binary.
+malt_test(test_no_allocation LABEL unit SOURCES firmware/test_no_allocation.cpp LIBS malt)
+# The replaced operators pair malloc with free on purpose.
+target_compile_options(test_no_allocation PRIVATE -Wno-mismatched-new-delete)
+
+# The C API from a C program (no GoogleTest).
+add_executable(test_c_api firmware/test_c_api.c)
+target_link_libraries(test_c_api PRIVATE malt m)
+malt_warnings(test_c_api)
+add_test(NAME c_api COMMAND test_c_api)
+set_tests_properties(c_api PROPERTIES LABELS "unit;c_api")
+
