@@ -1,0 +1,12 @@
+// `malt`: the MALT-RT command-line tool. Subcommands live in their own files.
+#include <CLI/CLI.hpp>
+
+#include "cli/predict.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"MALT-RT: penetration resistive force from extended MALT (Iikawa & Katsuragi 2025)"};
+  app.require_subcommand(1);
+  malt::cli::add_predict_command(app);
+  CLI11_PARSE(app, argc, argv);
+  return 0;
+}

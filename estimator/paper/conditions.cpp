@@ -1,0 +1,69 @@
+#include "paper/conditions.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace malt::paper {
+
+std::optional<Soil> soil_for(char type, bool cohesive) {
+  struct Row { char type; double phi_deg, mu_gg, cohesion; };
+  // Table 1 / Sec. 2.1: angle of repose, grain friction, cohesive C.
+  static constexpr Row kRows[] = {{'A', 17.3, 0.1, 100}, {'B', 25.0, 0.2, 200}, {'C', 35.6, 0.8, 800}, {'D', 38.6, 1.0, 1000}};
+  for (const Row& r : kRows) {
+    if (r.type != type) continue;
+    Soil s;
+    s.friction_angle = r.phi_deg * limits::deg;
+    s.grain_density = 2500;
+    s.packing_fraction = 0.6;
+    s.gravity = 9.8;
+    s.grain_friction = r.mu_gg;
+    s.cohesion = cohesive ? r.cohesion : 0.0;
+    return s;
+  }
+  return std::nullopt;
+}
+
+Intruder intruder_for(Shape shape, double tip_half_angle_deg, double interface_friction) {
+  // Table 2: the two slender tips are the small size, the blunt three the large.
+  const bool small = tip_half_angle_deg < 37.5;
+  Intruder t;
+  t.shape = shape;
+  t.tip_half_angle = tip_half_angle_deg * limits::deg;
+  t.base_half_width = shape == Shape::cone ? (small ? 0.0286 : 0.0429) : (small ? 0.025 : 0.0375);
+  t.prism_length = small ? 0.05 : 0.075;
+  t.interface_friction = interface_friction;
+  return t;
+}
+
+FailureMode failure_mode_for(char type) {
+  return (type == 'A' || type == 'B') ? FailureMode::punching : FailureMode::general;
+}
+
+Options options_for(char type, bool modified) {
+  return modified ? Options::modified(failure_mode_for(type)) : Options::unmodified();
+}
+
+std::optional<Shape> parse_shape(const std::string& text) {
+  if (text == "cone") return Shape::cone;
+  if (text == "sp" || text == "square_pyramid") return Shape::square_pyramid;
+  if (text == "tp" || text == "triangular_prism") return Shape::triangular_prism;
+  return std::nullopt;
+}
+
+const char* shape_name(Shape shape) {
+  switch (shape) {
+    case Shape::cone: return "cone";
+    case Shape::square_pyramid: return "sp";
+    case Shape::triangular_prism: return "tp";
+  }
+  return "unknown";
+}
+
+std::string label(const Condition& c) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%c-%s-%s-%gdeg-mu%g", c.type, c.cohesive ? "cohesive" : "dry", shape_name(c.shape),
+                c.tip_half_angle_deg, c.interface_friction);
+  return buf;
+}
+
+}  // namespace malt::paper
