@@ -22,6 +22,7 @@ add_subdirectory(firmware_lib)
 
 if(NOT MALT_FIRMWARE_ONLY)
   if(MALT_BUILD_TOOLS)
+    add_subdirectory(msgs)
     add_subdirectory(estimator)
   endif()
   if(MALT_BUILD_TESTS)

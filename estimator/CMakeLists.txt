@@ -1,18 +1,33 @@
 # Programs around the estimator core: the `malt` command-line tool and the
 # libraries it is built from.
 find_package(CLI11 REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
 
 add_library(malt_paper paper/conditions.cpp)
 target_include_directories(malt_paper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_paper PUBLIC malt)
 malt_warnings(malt_paper)
 
-add_library(malt_predict cli/predict.cpp)
-target_include_directories(malt_predict PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(malt_predict PUBLIC malt_paper CLI11::CLI11)
-malt_warnings(malt_predict)
+# Own reader/writer of LCM event logs (diagnoses damage precisely).
+add_library(malt_lcmlog lcmlog/event_log.cpp)
+target_include_directories(malt_lcmlog PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+malt_warnings(malt_lcmlog)
+
+# The validation pipeline: runs from LCM in, k and R² out.
+add_library(malt_validate
+  validate/run_collector.cpp validate/regression.cpp validate/validator.cpp
+  validate/report.cpp validate/synthetic.cpp validate/sources.cpp)
+target_include_directories(malt_validate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(malt_validate PUBLIC malt_paper malt_msgs malt_lcmlog Eigen3::Eigen)
+malt_warnings(malt_validate)
+
+add_library(malt_commands cli/predict.cpp cli/validate_command.cpp)
+target_include_directories(malt_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(malt_commands PUBLIC malt_validate CLI11::CLI11)
+target_compile_definitions(malt_commands PRIVATE MALT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+malt_warnings(malt_commands)
 
 add_executable(malt_cli cli/main.cpp)
 set_target_properties(malt_cli PROPERTIES OUTPUT_NAME malt)
-target_link_libraries(malt_cli PRIVATE malt_predict)
+target_link_libraries(malt_cli PRIVATE malt_commands)
 malt_warnings(malt_cli)

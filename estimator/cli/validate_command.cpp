@@ -1,0 +1,207 @@
+#include "cli/validate_command.hpp"
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <sys/stat.h>
+#include <thread>
+
+#include "channels.hpp"
+#include "cli/atomic_file.hpp"
+#include "lcmlog/event_log.hpp"
+#include "malt_rt/validation_result_t.hpp"
+#include "validate/report.hpp"
+#include "validate/sources.hpp"
+#include "validate/synthetic.hpp"
+#include "validate/validator.hpp"
+
+namespace malt::cli {
+namespace {
+
+struct ValidateArgs {
+  std::string log;
+  std::string url;
+  int runs{0};
+  double idle_timeout{5.0};
+  std::string out_dir{"out/validation"};
+  std::string publish;
+  bool plot{false};
+};
+
+std::int64_t now_us() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+bool publish_results(const std::string& url, const std::vector<validate::RunResult>& results) {
+  lcm::LCM bus(url);
+  if (!bus.good()) return false;
+  for (const validate::RunResult& r : results) {
+    malt_rt::validation_result_t msg{};
+    msg.utime = now_us();
+    msg.run_id = r.run_id;
+    msg.model_variant = validate::variant_name(r.variant);
+    msg.k = r.fit.k;
+    msg.r_squared = r.fit.r_squared;
+    msg.abs_k_minus_1 = std::fabs(r.fit.k - 1.0);
+    msg.samples_used = static_cast<std::int32_t>(r.fit.samples);
+    msg.status = r.ok ? 0 : 1;
+    msg.message = r.message;
+    if (bus.publish(channels::validation, &msg) != 0) return false;
+  }
+  return true;
+}
+
+int run_validate(const ValidateArgs& a) {
+  if (a.log.empty() == a.url.empty()) {
+    std::fprintf(stderr, "malt validate: give exactly one of --log FILE or --url URL\n");
+    return 2;
+  }
+  validate::RunCollector collector;
+  std::string error;
+  const bool ok = a.log.empty()
+                      ? validate::listen_live(validate::LiveOptions{a.url, a.runs, a.idle_timeout, 600.0}, collector, &error)
+                      : validate::read_log(a.log, collector, &error);
+  if (!ok) {
+    std::fprintf(stderr, "malt validate: %s\n", error.c_str());
+    return 1;
+  }
+  collector.finish();
+  std::vector<validate::RunResult> results;
+  for (const validate::Run* run : collector.runs()) {
+    const auto r = validate::validate_run(*run, collector.diagnostics());
+    results.insert(results.end(), r.begin(), r.end());
+  }
+  std::printf("%-48s %-10s %8s %6s %5s\n", "run", "variant", "k", "R2", "n");
+  for (const auto& r : results) {
+    if (r.ok)
+      std::printf("%-48.48s %-10s %8.4f %6.3f %5zu\n", r.run_id.c_str(), validate::variant_name(r.variant), r.fit.k,
+                  r.fit.r_squared, r.fit.samples);
+    else
+      std::printf("%-48.48s %-10s rejected: %s\n", r.run_id.c_str(), validate::variant_name(r.variant), r.message.c_str());
+  }
+  for (auto v : {validate::Variant::unmodified, validate::Variant::modified}) {
+    const auto s = validate::summarize(results, v);
+    std::printf("|k-1| %-10s = %.3f +- %.3f over %zu runs\n", validate::variant_name(v), s.mean_abs_k_minus_1,
+                s.std_abs_k_minus_1, s.runs);
+  }
+  const auto& diag = collector.diagnostics();
+  if (diag.total() > 0) {
+    std::fprintf(stderr, "malt validate: %lld input problems:\n", static_cast<long long>(diag.total()));
+    for (const auto& kv : diag.counts()) std::fprintf(stderr, "  %-28s %lld\n", kv.first.c_str(), static_cast<long long>(kv.second));
+    std::size_t shown = 0;
+    for (const auto& m : diag.messages())
+      if (++shown <= 20) std::fprintf(stderr, "  - %s\n", m.c_str());
+  }
+  ::mkdir(a.out_dir.c_str(), 0755);
+  const std::string base = a.out_dir + "/";
+  if (!write_file_atomically(base + "validation.md", validate::results_markdown(results, diag), &error) ||
+      !write_file_atomically(base + "validation.csv", validate::results_csv(results), &error) ||
+      !write_file_atomically(base + "curves.csv", validate::curves_csv(collector.runs()), &error)) {
+    std::fprintf(stderr, "malt validate: %s\n", error.c_str());
+    return 1;
+  }
+  std::printf("wrote %svalidation.md, validation.csv, curves.csv\n", base.c_str());
+  if (a.plot) {
+    const std::string cmd = std::string("/usr/bin/python3 '") + MALT_SCRIPTS_DIR + "/plot_validation.py' '" + base +
+                            "curves.csv' '" + base + "validation.png'";
+    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "malt validate: plotting failed (%s)\n", cmd.c_str());
+  }
+  if (!a.publish.empty() && !publish_results(a.publish, results)) {
+    std::fprintf(stderr, "malt validate: could not publish results to %s\n", a.publish.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+struct SynthArgs {
+  std::string out;
+  std::string url;
+  double k{1.3};
+  double noise{0.02};
+  unsigned seed{1};
+  int samples{50};
+  bool faults{false};
+  double rate_hz{0};
+};
+
+int run_synth(const SynthArgs& a) {
+  if (a.out.empty() == a.url.empty()) {
+    std::fprintf(stderr, "malt synth: give exactly one of --out FILE or --url URL\n");
+    return 2;
+  }
+  validate::SyntheticOptions opt;
+  opt.k_true = a.k;
+  opt.noise = a.noise;
+  opt.seed = a.seed;
+  opt.samples_per_run = a.samples;
+  opt.faults = a.faults;
+  const auto stream = validate::synthetic_stream(validate::small_condition_set(), opt);
+  if (!a.out.empty()) {
+    lcmlog::EventLogWriter writer;
+    if (!writer.open(a.out)) {
+      std::fprintf(stderr, "malt synth: %s\n", writer.error().c_str());
+      return 1;
+    }
+    for (const auto& m : stream) writer.write(m.utime, m.channel, m.bytes.data(), m.bytes.size());
+    if (!writer.commit()) {
+      std::fprintf(stderr, "malt synth: %s\n", writer.error().c_str());
+      return 1;
+    }
+    std::printf("wrote %zu events to %s\n", stream.size(), a.out.c_str());
+    return 0;
+  }
+  lcm::LCM bus(a.url);
+  if (!bus.good()) {
+    std::fprintf(stderr, "malt synth: cannot open LCM URL '%s'\n", a.url.c_str());
+    return 1;
+  }
+  for (const auto& m : stream) {
+    bus.publish(m.channel, m.bytes.data(), static_cast<unsigned>(m.bytes.size()));
+    if (a.rate_hz > 0) std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / a.rate_hz));
+  }
+  std::printf("published %zu messages to %s\n", stream.size(), a.url.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void add_validate_command(CLI::App& app) {
+  auto a = std::make_shared<ValidateArgs>();
+  CLI::App* cmd = app.add_subcommand("validate", "k and R^2 (Eq. 10) of DEM runs against the model");
+  cmd->add_option("--log", a->log, "Read runs from this LCM log file");
+  cmd->add_option("--url", a->url, "Listen live on this LCM URL (udpm://..., memq://)");
+  cmd->add_option("--runs", a->runs, "Live: stop after this many runs ended");
+  cmd->add_option("--idle-timeout", a->idle_timeout, "Live: stop after this many seconds without a message [s]")
+      ->capture_default_str();
+  cmd->add_option("--out", a->out_dir, "Output folder (validation.md, validation.csv, curves.csv)")->capture_default_str();
+  cmd->add_option("--publish", a->publish, "Publish validation_result_t on MALT_VALIDATION at this LCM URL");
+  cmd->add_flag("--plot", a->plot, "Also write validation.png (log-log F_p against depth, DEM and model)");
+  cmd->callback([a]() {
+    const int rc = run_validate(*a);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+void add_synth_command(CLI::App& app) {
+  auto a = std::make_shared<SynthArgs>();
+  CLI::App* cmd = app.add_subcommand("synth", "Synthetic DEM runs from the model with a known k (F_DEM = F_model/k)");
+  cmd->add_option("--out", a->out, "Write an LCM log file");
+  cmd->add_option("--url", a->url, "Publish live on this LCM URL");
+  cmd->add_option("--k", a->k, "True k = F_model / F_DEM")->capture_default_str();
+  cmd->add_option("--noise", a->noise, "Relative Gaussian noise on F_DEM")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--samples", a->samples, "Samples per run")->capture_default_str();
+  cmd->add_flag("--faults", a->faults, "Add corrupt, duplicate, orphan, unknown and rejected input");
+  cmd->add_option("--rate", a->rate_hz, "Live: messages per second (0: as fast as possible)");
+  cmd->callback([a]() {
+    const int rc = run_synth(*a);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace malt::cli

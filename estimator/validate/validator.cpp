@@ -1,0 +1,104 @@
+#include "validate/validator.hpp"
+
+#include <cmath>
+
+namespace malt::validate {
+
+const char* variant_name(Variant v) { return v == Variant::unmodified ? "unmodified" : "modified"; }
+
+FailureMode failure_mode_of(const malt_rt::dem_run_header_t& h) {
+  if (h.failure_mode == 1) return FailureMode::punching;
+  if (h.failure_mode == 0) return FailureMode::general;
+  return h.friction_angle < 30.0 * limits::deg ? FailureMode::punching : FailureMode::general;
+}
+
+void model_inputs(const malt_rt::dem_run_header_t& h, Soil& soil, Intruder& tool) {
+  soil.friction_angle = h.friction_angle;
+  soil.grain_density = h.grain_density;
+  soil.packing_fraction = h.packing_fraction;
+  soil.gravity = h.gravity;
+  soil.cohesion = h.cohesion;
+  soil.grain_friction = h.grain_friction;
+  tool.shape = static_cast<Shape>(h.shape < 0 ? 255 : h.shape);
+  tool.tip_half_angle = h.tip_half_angle;
+  tool.base_half_width = h.base_half_width;
+  tool.prism_length = h.prism_length;
+  tool.interface_friction = h.interface_friction;
+  tool.body_length = INFINITY;
+  tool.tooth_count = 1;
+}
+
+std::vector<RunResult> validate_run(const Run& run, Diagnostics& diagnostics) {
+  const auto& h = run.header;
+  Soil soil;
+  Intruder tool;
+  model_inputs(h, soil, tool);
+  std::vector<RunResult> out;
+  // A run that never ended (truncated log, crashed engine) or ended badly
+  // covers an unknown part of the penetration: its k would be misleading.
+  std::string incomplete;
+  if (!run.ended) incomplete = "incomplete run: no end message";
+  else if (run.end_status != 0) incomplete = "run ended with status " + std::to_string(run.end_status);
+  for (Variant variant : {Variant::unmodified, Variant::modified}) {
+    RunResult r;
+    r.run_id = h.run_id;
+    r.bed_type = h.bed_type;
+    r.cohesive = h.cohesion > 0;
+    r.shape = tool.shape;
+    r.tip_half_angle_deg = h.tip_half_angle / limits::deg;
+    r.interface_friction = h.interface_friction;
+    r.variant = variant;
+    const Options options = variant == Variant::unmodified ? Options::unmodified() : Options::modified(failure_mode_of(h));
+    Modeld model;
+    const ConfigResult cfg = Modeld::configure(soil, tool, options, model);
+    if (!cfg.ok()) {
+      r.message = std::string("header rejected by the model: ") + field_name(cfg.field) + " is " + status_name(cfg.status);
+      diagnostics.note("header_rejected", "run '" + h.run_id + "': " + r.message);
+      out.push_back(r);
+      break;  // same inputs: the other variant would fail the same way
+    }
+    std::vector<double> dem, predicted;
+    for (const Sample& s : run.samples) {
+      if (s.depth <= 0) continue;
+      const ForceResult<double> f = model.force(s.depth);
+      if (is_error(f.status)) {
+        diagnostics.note("sample_rejected", "run '" + h.run_id + "' sample " + std::to_string(s.index) + ": depth " +
+                                                status_name(f.status));
+        continue;
+      }
+      dem.push_back(s.force_z);
+      predicted.push_back(f.force);
+    }
+    r.fit = fit_through_origin(dem, predicted);
+    r.ok = r.fit.ok && incomplete.empty();
+    if (!incomplete.empty()) {
+      r.message = incomplete + " (k over the received samples: " + std::to_string(r.fit.k) + ")";
+    } else if (!r.ok) {
+      r.message = "fewer than 2 usable samples, or zero DEM force";
+      diagnostics.note("run_not_fitted", "run '" + h.run_id + "' (" + variant_name(variant) + "): " + r.message);
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+Summary summarize(const std::vector<RunResult>& results, Variant variant) {
+  Summary s;
+  s.variant = variant;
+  double sum = 0, sum2 = 0;
+  for (const RunResult& r : results) {
+    if (!r.ok || r.variant != variant) continue;
+    const double d = std::fabs(r.fit.k - 1.0);
+    sum += d;
+    sum2 += d * d;
+    ++s.runs;
+  }
+  if (s.runs > 0) s.mean_abs_k_minus_1 = sum / static_cast<double>(s.runs);
+  if (s.runs > 1) {
+    const double n = static_cast<double>(s.runs);
+    s.std_abs_k_minus_1 = std::sqrt(std::fmax(0.0, (sum2 - n * s.mean_abs_k_minus_1 * s.mean_abs_k_minus_1) / (n - 1)));
+  }
+  return s;
+}
+
+}  // namespace malt::validate

@@ -1,0 +1,51 @@
+// Turns collected runs into Eq. 10 verdicts for the paper's two model
+// variants: "unmodified" (C' = C, general failure, no Eq. 15: Table 4) and
+// "modified" (Table 7: Table 5).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "malt/malt.hpp"
+#include "validate/diagnostics.hpp"
+#include "validate/regression.hpp"
+#include "validate/run_collector.hpp"
+
+namespace malt::validate {
+
+enum class Variant { unmodified, modified };
+const char* variant_name(Variant v);
+
+struct RunResult {
+  std::string run_id;
+  std::string bed_type;
+  bool cohesive{false};
+  Shape shape{Shape::cone};
+  double tip_half_angle_deg{0};
+  double interface_friction{0};
+  Variant variant{Variant::modified};
+  Fit fit;
+  bool ok{false};
+  std::string message;  ///< why it was rejected, when !ok
+};
+
+/// The failure mode for the modified model: the header's, or, when it says
+/// -1 (unknown), punching below φ = 30° and general failure above (an
+/// automatic choice between the paper's 25.0° punching and 35.6° general beds).
+FailureMode failure_mode_of(const malt_rt::dem_run_header_t& h);
+
+/// Soil and intruder of a run header, as firmware_lib types.
+void model_inputs(const malt_rt::dem_run_header_t& h, Soil& soil, Intruder& tool);
+
+/// Both variants for one run. Samples at depth <= 0 are not used (no force
+/// is predicted above the surface). Rejections are noted in `diagnostics`.
+std::vector<RunResult> validate_run(const Run& run, Diagnostics& diagnostics);
+
+struct Summary {
+  Variant variant{Variant::modified};
+  std::size_t runs{0};
+  double mean_abs_k_minus_1{0};
+  double std_abs_k_minus_1{0};  ///< sample standard deviation (n - 1)
+};
+Summary summarize(const std::vector<RunResult>& results, Variant variant);
+
+}  // namespace malt::validate
