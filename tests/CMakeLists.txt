@@ -45,3 +45,10 @@ malt_warnings(test_c_api)
 add_test(NAME c_api COMMAND test_c_api)
 set_tests_properties(c_api PROPERTIES LABELS "unit;c_api")
 
+
+# Validation pipeline (needs the estimator programs' libraries).
+if(TARGET malt_validate)
+  malt_test(test_validation LABEL unit
+    SOURCES estimator/test_regression.cpp estimator/test_event_log.cpp estimator/test_validator.cpp
+    LIBS malt_validate)
+endif()
