@@ -21,6 +21,13 @@ target_include_directories(malt_validate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_validate PUBLIC malt_paper malt_msgs malt_lcmlog Eigen3::Eigen)
 malt_warnings(malt_validate)
 
+# The CAN node: codec (scaling from the signal table that mirrors
+# msgs/can/malt_node.dbc) and the pure node core.
+add_library(malt_can can/signals.cpp can/codec.cpp can/ids.cpp node/node_core.cpp)
+target_include_directories(malt_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(malt_can PUBLIC malt)
+malt_warnings(malt_can)
+
 add_library(malt_commands cli/predict.cpp cli/validate_command.cpp)
 target_include_directories(malt_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_commands PUBLIC malt_validate CLI11::CLI11)

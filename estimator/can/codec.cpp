@@ -1,0 +1,154 @@
+#include "can/codec.hpp"
+
+#include <cstring>
+
+#include "can/crc8.hpp"
+
+namespace malt::can {
+namespace {
+
+double get(const Frame& f, Message m, const char* name) noexcept { return decode_signal(f.data, *find_signal(m, name)); }
+std::uint64_t raw(const Frame& f, Message m, const char* name) noexcept { return get_raw(f.data, *find_signal(m, name)); }
+bool put(Frame& f, Message m, const char* name, double v) noexcept { return encode_signal(f.data, *find_signal(m, name), v); }
+void put_raw(Frame& f, Message m, const char* name, std::uint64_t v) noexcept { set_raw(f.data, *find_signal(m, name), v); }
+
+void start(Frame& f) noexcept {
+  f.dlc = 8;
+  f.rtr = false;
+  std::memset(f.data, 0, sizeof f.data);
+}
+
+void seal(Frame& f) noexcept { f.data[7] = crc8_j1850(f.data, 7); }
+
+DecodeError check(const Frame& f) noexcept {
+  if (f.rtr) return DecodeError::rtr;
+  if (f.dlc != 8) return DecodeError::dlc;
+  if (crc8_j1850(f.data, 7) != f.data[7]) return DecodeError::crc;
+  return DecodeError::none;
+}
+
+}  // namespace
+
+const char* decode_error_name(DecodeError e) noexcept {
+  switch (e) {
+    case DecodeError::none: return "none";
+    case DecodeError::rtr: return "remote frame";
+    case DecodeError::dlc: return "wrong DLC";
+    case DecodeError::crc: return "bad CRC";
+    case DecodeError::not_available: return "value not available";
+  }
+  return "?";
+}
+
+void encode_depth(const DepthMsg& m, Frame& f) noexcept {
+  start(f);
+  put(f, Message::depth, "Depth", m.depth);
+  put(f, Message::depth, "Velocity", m.velocity);
+  put_raw(f, Message::depth, "VelocityValid", m.velocity_valid ? 1 : 0);
+  put_raw(f, Message::depth, "Counter", m.counter & 0x0FU);
+  seal(f);
+}
+
+DecodeError decode_depth(const Frame& f, DepthMsg& out) noexcept {
+  const DecodeError e = check(f);
+  if (e != DecodeError::none) return e;
+  if (raw(f, Message::depth, "Depth") == 0x800000U) return DecodeError::not_available;
+  out.depth = get(f, Message::depth, "Depth");
+  out.velocity = get(f, Message::depth, "Velocity");
+  out.velocity_valid = raw(f, Message::depth, "VelocityValid") != 0;
+  out.counter = static_cast<std::uint8_t>(raw(f, Message::depth, "Counter"));
+  return DecodeError::none;
+}
+
+void encode_force(const ForceMsg& m, Frame& f, bool* saturated) noexcept {
+  start(f);
+  bool exact = put(f, Message::force, "Force", m.force);
+  exact = put(f, Message::force, "Friction", m.friction) && exact;
+  exact = put(f, Message::force, "Cohesion", m.cohesion) && exact;
+  std::uint8_t status = m.status;
+  if (!exact) status = static_cast<std::uint8_t>(status | force_saturated);
+  put_raw(f, Message::force, "ForceStatus", status & 0x0FU);
+  put_raw(f, Message::force, "Counter", m.counter & 0x0FU);
+  seal(f);
+  if (saturated != nullptr) *saturated = !exact;
+}
+
+DecodeError decode_force(const Frame& f, ForceMsg& out) noexcept {
+  const DecodeError e = check(f);
+  if (e != DecodeError::none) return e;
+  out.force = get(f, Message::force, "Force");
+  out.friction = get(f, Message::force, "Friction");
+  out.cohesion = get(f, Message::force, "Cohesion");
+  out.status = static_cast<std::uint8_t>(raw(f, Message::force, "ForceStatus"));
+  out.counter = static_cast<std::uint8_t>(raw(f, Message::force, "Counter"));
+  return DecodeError::none;
+}
+
+void encode_status(const StatusMsg& m, Frame& f) noexcept {
+  start(f);
+  put_raw(f, Message::status, "State", static_cast<std::uint8_t>(m.state));
+  put_raw(f, Message::status, "ParamResult", m.param_result);
+  put_raw(f, Message::status, "Counter", m.counter & 0x0FU);
+  put_raw(f, Message::status, "ParamSetId", m.param_set_id);
+  put_raw(f, Message::status, "CrcErrors", m.crc_errors);
+  put_raw(f, Message::status, "SequenceErrors", m.sequence_errors);
+  put_raw(f, Message::status, "DlcErrors", m.dlc_errors);
+  put_raw(f, Message::status, "RangeErrors", m.range_errors);
+  seal(f);
+}
+
+DecodeError decode_status(const Frame& f, StatusMsg& out) noexcept {
+  const DecodeError e = check(f);
+  if (e != DecodeError::none) return e;
+  out.state = static_cast<NodeState>(raw(f, Message::status, "State"));
+  out.param_result = static_cast<std::uint8_t>(raw(f, Message::status, "ParamResult"));
+  out.counter = static_cast<std::uint8_t>(raw(f, Message::status, "Counter"));
+  out.param_set_id = static_cast<std::uint16_t>(raw(f, Message::status, "ParamSetId"));
+  out.crc_errors = static_cast<std::uint8_t>(raw(f, Message::status, "CrcErrors"));
+  out.sequence_errors = static_cast<std::uint8_t>(raw(f, Message::status, "SequenceErrors"));
+  out.dlc_errors = static_cast<std::uint8_t>(raw(f, Message::status, "DlcErrors"));
+  out.range_errors = static_cast<std::uint8_t>(raw(f, Message::status, "RangeErrors"));
+  return DecodeError::none;
+}
+
+void encode_param(const ParamMsg& m, Frame& f) noexcept {
+  start(f);
+  put_raw(f, Message::param, "ParamIndex", m.index);
+  put_raw(f, Message::param, "SetIdLow", m.set_id_low);
+  if (m.index == kParamBegin) {
+    put_raw(f, Message::param, "SetId", m.set_id);
+    put_raw(f, Message::param, "FormatVersion", m.version);
+    put_raw(f, Message::param, "FieldCount", m.field_count);
+  } else if (m.index == kParamCommit) {
+    put_raw(f, Message::param, "SetIdCommit", m.set_id);
+    put_raw(f, Message::param, "SetCrc16", m.crc16);
+  } else {
+    std::uint32_t bits;
+    std::memcpy(&bits, &m.value, sizeof bits);
+    // float32 at bit 16, little-endian (DBC SIG_VALTYPE_ 1)
+    for (int i = 0; i < 4; ++i) f.data[2 + i] = static_cast<std::uint8_t>(bits >> (8 * i));
+  }
+  seal(f);
+}
+
+DecodeError decode_param(const Frame& f, ParamMsg& out) noexcept {
+  const DecodeError e = check(f);
+  if (e != DecodeError::none) return e;
+  out.index = static_cast<std::uint8_t>(raw(f, Message::param, "ParamIndex"));
+  out.set_id_low = static_cast<std::uint8_t>(raw(f, Message::param, "SetIdLow"));
+  if (out.index == kParamBegin) {
+    out.set_id = static_cast<std::uint16_t>(raw(f, Message::param, "SetId"));
+    out.version = static_cast<std::uint8_t>(raw(f, Message::param, "FormatVersion"));
+    out.field_count = static_cast<std::uint8_t>(raw(f, Message::param, "FieldCount"));
+  } else if (out.index == kParamCommit) {
+    out.set_id = static_cast<std::uint16_t>(raw(f, Message::param, "SetIdCommit"));
+    out.crc16 = static_cast<std::uint16_t>(raw(f, Message::param, "SetCrc16"));
+  } else {
+    std::uint32_t bits = 0;
+    for (int i = 3; i >= 0; --i) bits = (bits << 8) | f.data[2 + i];
+    std::memcpy(&out.value, &bits, sizeof bits);
+  }
+  return DecodeError::none;
+}
+
+}  // namespace malt::can

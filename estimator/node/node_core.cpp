@@ -1,0 +1,248 @@
+#include "node/node_core.hpp"
+
+#include <cmath>
+#include <cstring>
+
+#include "can/crc8.hpp"
+
+namespace malt::node {
+namespace {
+
+std::uint8_t saturate8(std::uint32_t v) noexcept { return static_cast<std::uint8_t>(v > 255U ? 255U : v); }
+
+/// PARAM field values (indices 1..17, DBC order) to model inputs. Angles
+/// travel in degrees on the bus and are converted here, at the edge.
+ParamRequest to_request(std::uint16_t set_id, const float* v) noexcept {
+  ParamRequest r;
+  r.set_id = set_id;
+  auto d = [v](int i) { return static_cast<double>(v[i]); };
+  r.soil.friction_angle = d(1) * limits::deg;
+  r.soil.grain_density = d(2);
+  r.soil.packing_fraction = d(3);
+  r.soil.gravity = d(4);
+  r.soil.cohesion = d(5);
+  r.soil.grain_friction = d(6);
+  auto small_enum = [](double x) -> std::uint8_t {  // non-integers become 255, which validate() rejects
+    return (x >= 0 && x <= 254 && x == std::floor(x)) ? static_cast<std::uint8_t>(x) : std::uint8_t{255};
+  };
+  r.intruder.shape = static_cast<Shape>(small_enum(d(7)));
+  r.intruder.tip_half_angle = d(8) * limits::deg;
+  r.intruder.base_half_width = d(9);
+  r.intruder.prism_length = d(10);
+  r.intruder.body_length = d(11);
+  r.intruder.interface_friction = d(12);
+  const double teeth = d(13);
+  r.intruder.tooth_count = (teeth >= 0 && teeth <= 65535 && teeth == std::floor(teeth)) ? static_cast<std::uint16_t>(teeth) : 0;
+  r.options.failure_mode = static_cast<FailureMode>(small_enum(d(14)));
+  r.options.cohesion_rule = static_cast<CohesionRule>(small_enum(d(15)));
+  r.options.interface_friction = d(16) != 0.0;
+  r.options.accuracy = static_cast<Accuracy>(small_enum(d(17)));
+  return r;
+}
+
+}  // namespace
+
+void NodeCore::install_model(const Modeld& model, std::uint16_t set_id) noexcept {
+  model_ = model;
+  set_id_ = set_id;
+}
+
+bool NodeCore::stale(Micros now) const noexcept {
+  return have_depth_ && now - last_depth_time_ > config_.depth_timeout;
+}
+
+can::NodeState NodeCore::state(Micros now) const noexcept {
+  if (bus_fault_) return can::NodeState::bus_fault;
+  if (!model_.configured()) return can::NodeState::no_model;
+  if (!have_depth_) return can::NodeState::init;
+  return stale(now) ? can::NodeState::stale : can::NodeState::running;
+}
+
+void NodeCore::count_decode_error(can::DecodeError e) noexcept {
+  switch (e) {
+    case can::DecodeError::crc: ++counters_.crc_errors; break;
+    case can::DecodeError::rtr:
+    case can::DecodeError::dlc: ++counters_.dlc_errors; break;
+    case can::DecodeError::not_available: ++counters_.range_errors; break;
+    case can::DecodeError::none: break;
+  }
+}
+
+Outputs NodeCore::on_frame(const Frame& frame, Micros now) noexcept {
+  Outputs out;
+  ++counters_.frames_in;
+  const auto kind = can::classify_rx(config_.ids, frame);
+  if (!kind) {
+    ++counters_.ignored;
+    return out;
+  }
+  if (*kind == can::Message::depth) on_depth(frame, now, out);
+  if (*kind == can::Message::param) on_param(frame);
+  return out;
+}
+
+void NodeCore::on_depth(const Frame& frame, Micros now, Outputs& out) noexcept {
+  can::DepthMsg m;
+  const can::DecodeError e = can::decode_depth(frame, m);
+  if (e != can::DecodeError::none) {
+    count_decode_error(e);
+    return;
+  }
+  // Rolling counter: a repeat or a jump rejects the frame. After a jump the
+  // expectation follows the new counter, so one lost frame costs one more.
+  // After a stale period any counter starts a fresh sequence.
+  if (have_counter_ && !stale(now)) {
+    const auto expected = static_cast<std::uint8_t>((last_counter_ + 1U) & 0x0FU);
+    if (m.counter != expected) {
+      ++counters_.sequence_errors;
+      if (m.counter != last_counter_) last_counter_ = m.counter;
+      return;
+    }
+  }
+  const ForceResult<double> f = model_.force(m.depth);
+  if (is_error(f.status)) {  // NaN cannot arrive as an integer; |z| > limit can
+    ++counters_.range_errors;
+    return;
+  }
+  have_counter_ = true;
+  last_counter_ = m.counter;
+  have_depth_ = true;
+  was_stale_ = false;
+  last_depth_time_ = now;
+  last_depth_ = m.depth;
+  last_force_ = f;
+  ++counters_.depth_ok;
+  std::uint8_t extra = 0;
+  if (f.flags & (flag_above_surface | flag_past_body)) extra = static_cast<std::uint8_t>(extra | can::force_outside_model);
+  out.push(force_frame(extra));
+}
+
+Frame NodeCore::force_frame(std::uint8_t extra_status) noexcept {
+  can::ForceMsg fm;
+  fm.force = last_force_.force;
+  fm.friction = last_force_.friction;
+  fm.cohesion = last_force_.cohesion;
+  fm.status = extra_status;
+  if (!model_.configured()) fm.status = static_cast<std::uint8_t>(fm.status | can::force_no_model);
+  fm.counter = force_counter_;
+  force_counter_ = static_cast<std::uint8_t>((force_counter_ + 1U) & 0x0FU);
+  Frame f;
+  can::encode_force(fm, f, nullptr);
+  can::address_tx(config_.ids, can::Message::force, f);
+  ++counters_.forces_out;
+  return f;
+}
+
+Outputs NodeCore::tick(Micros now) noexcept {
+  Outputs out;
+  if (stale(now)) {
+    if (!was_stale_) {
+      was_stale_ = true;
+      ++counters_.timeouts;
+      last_stale_force_time_ = now - config_.stale_force_period;  // flag at once
+    }
+    if (config_.stale_policy == StalePolicy::flag && now - last_stale_force_time_ >= config_.stale_force_period) {
+      last_stale_force_time_ = now;
+      out.push(force_frame(can::force_stale));
+    }
+  }
+  if (!status_sent_ || now - last_status_time_ >= config_.status_period) {
+    status_sent_ = true;
+    last_status_time_ = now;
+    can::StatusMsg s;
+    s.state = state(now);
+    s.param_result = param_result_;
+    s.counter = status_counter_;
+    status_counter_ = static_cast<std::uint8_t>((status_counter_ + 1U) & 0x0FU);
+    s.param_set_id = static_cast<std::uint16_t>(set_id_ & 0x0FFFU);
+    s.crc_errors = saturate8(counters_.crc_errors);
+    s.sequence_errors = saturate8(counters_.sequence_errors);
+    s.dlc_errors = saturate8(counters_.dlc_errors);
+    s.range_errors = saturate8(counters_.range_errors);
+    Frame f;
+    can::encode_status(s, f);
+    can::address_tx(config_.ids, can::Message::status, f);
+    out.push(f);
+  }
+  return out;
+}
+
+void NodeCore::on_param(const Frame& frame) noexcept {
+  can::ParamMsg p;
+  const can::DecodeError e = can::decode_param(frame, p);
+  if (e != can::DecodeError::none) {
+    count_decode_error(e);
+    return;
+  }
+  if (p.index == can::kParamBegin) {
+    if (p.version != can::kParamFormatVersion || p.field_count != can::kParamFieldCount) {
+      staging_ = false;
+      param_result_ = param_version;
+      ++counters_.param_rejected;
+      return;
+    }
+    staging_ = true;
+    staging_set_id_ = p.set_id;
+    staging_mask_ = 0;
+    return;
+  }
+  if (!staging_ || p.set_id_low != (staging_set_id_ & 0xFFU)) {
+    if (p.index == can::kParamCommit || staging_) {
+      param_result_ = param_set_mismatch;
+      ++counters_.param_rejected;
+      staging_ = false;
+    }
+    return;
+  }
+  if (p.index >= 1 && p.index <= can::kParamFieldCount) {
+    staging_values_[p.index] = p.value;
+    staging_mask_ |= 1U << p.index;
+    return;
+  }
+  if (p.index != can::kParamCommit) return;  // unknown index: ignored (counted by nobody, harmless)
+  staging_ = false;
+  const std::uint32_t all = ((1U << (can::kParamFieldCount + 1)) - 1U) & ~1U;
+  if (p.set_id != staging_set_id_) {
+    param_result_ = param_set_mismatch;
+  } else if (staging_mask_ != all) {
+    param_result_ = param_incomplete;
+  } else {
+    std::uint8_t bytes[4 * can::kParamFieldCount];
+    for (int i = 1; i <= can::kParamFieldCount; ++i) {
+      std::uint32_t bits;
+      std::memcpy(&bits, &staging_values_[i], sizeof bits);
+      for (int b = 0; b < 4; ++b) bytes[4 * (i - 1) + b] = static_cast<std::uint8_t>(bits >> (8 * b));
+    }
+    if (can::crc16_ccitt(bytes, sizeof bytes) != p.crc16) {
+      param_result_ = param_crc;
+    } else {
+      request_ = to_request(staging_set_id_, staging_values_);
+      request_pending_ = true;
+      return;  // result after configuration
+    }
+  }
+  ++counters_.param_rejected;
+}
+
+bool NodeCore::take_param_request(ParamRequest& out) noexcept {
+  if (!request_pending_) return false;
+  request_pending_ = false;
+  out = request_;
+  return true;
+}
+
+void NodeCore::complete_param_request(const ParamRequest& request, const ConfigResult& result,
+                                      const Modeld& model) noexcept {
+  if (result.ok() && model.configured()) {
+    model_ = model;  // swapped in whole
+    set_id_ = request.set_id;
+    param_result_ = param_none;
+    ++counters_.param_accepted;
+    return;
+  }
+  // The field says what was wrong (NaN and out-of-range alike).
+  param_result_ = static_cast<std::uint8_t>(param_model_rejected_base + static_cast<std::uint8_t>(result.field));
+  ++counters_.param_rejected;
+}
+
+}  // namespace malt::node

@@ -1,0 +1,133 @@
+// The CAN node's decision logic as one pure core: frames and time in,
+// frames out, no I/O, no heap, no clock of its own. The SocketCAN driver and
+// the replay tool are thin loops around it, so replay reproduces live
+// behaviour exactly.
+//
+//   on_frame(frame, now)  -> FORCE for each valid DEPTH (same call)
+//   tick(now)             -> STATUS heartbeat, stale handling
+//   take_param_request()  -> a committed PARAM set to configure off the hot path
+//   complete_param_request(...) swaps the new model in whole, or keeps the old
+#pragma once
+#include <cstdint>
+
+#include "can/codec.hpp"
+#include "can/frame.hpp"
+#include "can/ids.hpp"
+#include "malt/malt.hpp"
+
+namespace malt::node {
+
+using can::Frame;
+using can::Micros;
+
+enum class StalePolicy : std::uint8_t {
+  flag,  ///< keep sending the last FORCE every stale_force_period with the stale bit
+  stop,  ///< send no FORCE until a fresh DEPTH arrives
+};
+
+struct NodeConfig {
+  can::IdConfig ids;
+  Micros depth_timeout{100000};       ///< DEPTH older than this is stale [us]
+  Micros status_period{100000};       ///< STATUS heartbeat period [us]
+  Micros stale_force_period{100000};  ///< FORCE period while stale, policy flag [us]
+  StalePolicy stale_policy{StalePolicy::flag};
+};
+
+/// At most this many frames leave one call.
+struct Outputs {
+  static constexpr int kCapacity = 4;
+  Frame frames[kCapacity];
+  int count{0};
+  void push(const Frame& f) noexcept {
+    if (count < kCapacity) frames[count++] = f;
+  }
+};
+
+/// PARAM result codes (STATUS ParamResult, see the DBC).
+enum ParamResult : std::uint8_t {
+  param_none = 0,
+  param_crc = 1,
+  param_incomplete = 2,
+  param_version = 3,
+  param_set_mismatch = 4,
+  param_model_rejected_base = 8,  ///< + malt::Field code
+};
+
+struct ParamRequest {
+  std::uint16_t set_id{0};
+  Soil soil;
+  Intruder intruder;
+  Options options;
+};
+
+struct Counters {
+  std::uint32_t frames_in{0}, depth_ok{0}, forces_out{0};
+  std::uint32_t crc_errors{0}, sequence_errors{0}, dlc_errors{0}, range_errors{0};
+  std::uint32_t timeouts{0}, param_accepted{0}, param_rejected{0}, ignored{0};
+};
+
+class NodeCore {
+ public:
+  explicit NodeCore(const NodeConfig& config) noexcept : config_(config) {}
+
+  /// The model to start with (from the configuration file) and its set id.
+  void install_model(const Modeld& model, std::uint16_t set_id) noexcept;
+
+  Outputs on_frame(const Frame& frame, Micros now) noexcept;
+  Outputs tick(Micros now) noexcept;
+
+  bool take_param_request(ParamRequest& out) noexcept;
+  void complete_param_request(const ParamRequest& request, const ConfigResult& result, const Modeld& model) noexcept;
+
+  /// The driver reports an interface down / bus-off condition.
+  void set_bus_fault(bool fault) noexcept { bus_fault_ = fault; }
+
+  can::NodeState state(Micros now) const noexcept;
+  const Counters& counters() const noexcept { return counters_; }
+  std::uint16_t param_set_id() const noexcept { return set_id_; }
+  std::uint8_t last_param_result() const noexcept { return param_result_; }
+  const Modeld& model() const noexcept { return model_; }
+  /// The last FORCE sent (for monitoring, e.g. LCM publication).
+  const ForceResult<double>& last_force() const noexcept { return last_force_; }
+  double last_depth() const noexcept { return last_depth_; }
+
+ private:
+  void on_depth(const Frame& frame, Micros now, Outputs& out) noexcept;
+  void on_param(const Frame& frame) noexcept;
+  void count_decode_error(can::DecodeError e) noexcept;
+  Frame force_frame(std::uint8_t extra_status) noexcept;
+  bool stale(Micros now) const noexcept;
+
+  NodeConfig config_;
+  Modeld model_;
+  std::uint16_t set_id_{0};
+  Counters counters_;
+  bool bus_fault_{false};
+
+  // DEPTH history
+  bool have_depth_{false};
+  bool have_counter_{false};
+  std::uint8_t last_counter_{0};
+  Micros last_depth_time_{0};
+  double last_depth_{0};
+  ForceResult<double> last_force_{};
+  bool was_stale_{false};
+
+  // outputs
+  std::uint8_t force_counter_{0};
+  std::uint8_t status_counter_{0};
+  bool status_sent_{false};
+  Micros last_status_time_{0};
+  Micros last_stale_force_time_{0};
+
+  // PARAM staging
+  bool staging_{false};
+  std::uint16_t staging_set_id_{0};
+  std::uint32_t staging_mask_{0};
+  float staging_values_[can::kParamFieldCount + 1]{};
+  bool request_pending_{false};
+  ParamRequest request_{};
+  std::uint8_t param_result_{param_none};
+};
+
+}  // namespace malt::node
