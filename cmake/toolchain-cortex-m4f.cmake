@@ -3,13 +3,10 @@
 set(CMAKE_SYSTEM_NAME Generic)  # no OS
 set(CMAKE_SYSTEM_PROCESSOR arm)
 
+# C++ needs libstdc++-arm-none-eabi-newlib (headers such as <cstdint>)
+# besides gcc-arm-none-eabi and libnewlib-arm-none-eabi.
 set(CMAKE_C_COMPILER arm-none-eabi-gcc)
 set(CMAKE_CXX_COMPILER arm-none-eabi-g++)
-set(CMAKE_ASM_COMPILER arm-none-eabi-gcc)
-set(CMAKE_AR arm-none-eabi-ar)
-set(CMAKE_RANLIB arm-none-eabi-ranlib)
-set(CMAKE_OBJCOPY arm-none-eabi-objcopy)
-set(CMAKE_SIZE arm-none-eabi-size)
 
 # Compiler checks cannot link without a startup file and linker script.
 set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
@@ -19,12 +16,12 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 set(_malt_m4 "-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -mthumb -ffunction-sections -fdata-sections")
 set(CMAKE_C_FLAGS_INIT "${_malt_m4}")
 set(CMAKE_CXX_FLAGS_INIT "${_malt_m4} -fno-exceptions -fno-rtti")
-set(CMAKE_ASM_FLAGS_INIT "${_malt_m4}")
 # newlib-nano for every link; the firmware brings its own startup code.
 set(CMAKE_EXE_LINKER_FLAGS_INIT "--specs=nano.specs -Wl,--gc-sections")
 unset(_malt_m4)
 
-# Search programs on the host, libraries and headers in the target sysroot only.
+# Search programs on the host, libraries and headers in the target tree only.
+set(CMAKE_FIND_ROOT_PATH /usr/lib/arm-none-eabi)
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)

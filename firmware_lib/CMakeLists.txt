@@ -11,7 +11,9 @@ add_library(malt::malt ALIAS malt)
 target_include_directories(malt PUBLIC include PRIVATE src)
 target_compile_options(malt PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
 malt_firmware_warnings(malt)
-set_target_properties(malt PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(NOT MALT_FIRMWARE_ONLY)  # hosts may link it into shared objects; MCUs need no PIC
+  set_target_properties(malt PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 
 if(NOT MALT_FIRMWARE_ONLY)
   # Host-only long-double reference quadrature (tests, benchmarks, generators).
@@ -23,4 +25,9 @@ if(NOT MALT_FIRMWARE_ONLY)
   add_executable(gen_slip_line_chebyshev tools/gen_slip_line_chebyshev.cpp)
   target_link_libraries(gen_slip_line_chebyshev PRIVATE malt_reference)
   add_executable(gen_gauss_legendre tools/gen_gauss_legendre.cpp)
+endif()
+
+# Bare-metal Cortex-M4F self-test under QEMU (set by the cortex-m4f preset).
+if(MALT_SELFTEST_M4)
+  add_subdirectory(selftest)
 endif()

@@ -9,7 +9,8 @@ packages=(
   libeigen3-dev liblcm-dev liblcm-bin
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   can-utils libsocketcan-dev
-  gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi
+  qemu-system-x86 linux-image-amd64 busybox-static cpio kmod
+  gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi libstdc++-arm-none-eabi-newlib
   crossbuild-essential-arm64 qemu-user qemu-system-arm
   python3 python3-matplotlib gnuplot-nox
   libomp-dev
