@@ -23,10 +23,19 @@ malt_warnings(malt_validate)
 
 # The CAN node: codec (scaling from the signal table that mirrors
 # msgs/can/malt_node.dbc) and the pure node core.
-add_library(malt_can can/signals.cpp can/codec.cpp can/ids.cpp node/node_core.cpp)
+add_library(malt_can can/signals.cpp can/codec.cpp can/ids.cpp can/dbc.cpp node/node_core.cpp)
 target_include_directories(malt_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_can PUBLIC malt)
 malt_warnings(malt_can)
+
+find_package(tomlplusplus QUIET)
+add_library(malt_node_config node/node_config.cpp)
+target_include_directories(malt_node_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(malt_node_config PUBLIC malt_can)
+if(TARGET tomlplusplus::tomlplusplus)
+  target_link_libraries(malt_node_config PUBLIC tomlplusplus::tomlplusplus)
+endif()
+malt_warnings(malt_node_config)
 
 add_library(malt_commands cli/predict.cpp cli/validate_command.cpp)
 target_include_directories(malt_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -38,3 +47,9 @@ add_executable(malt_cli cli/main.cpp)
 set_target_properties(malt_cli PROPERTIES OUTPUT_NAME malt)
 target_link_libraries(malt_cli PRIVATE malt_commands)
 malt_warnings(malt_cli)
+
+# The live node: SocketCAN driver around the core (Linux).
+add_executable(malt_can_node node/node_main.cpp can/socketcan.cpp)
+set_target_properties(malt_can_node PROPERTIES OUTPUT_NAME malt-can-node)
+target_link_libraries(malt_can_node PRIVATE malt_node_config malt_msgs pthread)
+malt_warnings(malt_can_node)

@@ -1,0 +1,200 @@
+#include "node/node_config.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace malt::node {
+namespace {
+
+struct Reader {
+  const toml::table& root;
+  std::string source;
+  std::string error;
+
+  std::string where(const toml::node* n) const {
+    const auto line = n != nullptr ? n->source().begin.line : 0;
+    return source + ":" + std::to_string(line) + ": ";
+  }
+  bool fail(const toml::node* n, const std::string& key, const std::string& what) {
+    if (error.empty()) error = where(n) + key + " " + what;
+    return false;
+  }
+  const toml::node* at(const std::string& key) const { return root.at_path(key).node(); }
+
+  bool number(const std::string& key, double& out, double lo, double hi) {
+    const toml::node* n = at(key);
+    if (n == nullptr) return true;  // optional: keep the default
+    std::optional<double> v = n->value<double>();
+    if (!v || !(n->is_floating_point() || n->is_integer())) return fail(n, key, "must be a number");
+    if (!std::isfinite(*v) || *v < lo || *v > hi)
+      return fail(n, key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    out = *v;
+    return true;
+  }
+  template <typename Int>
+  bool integer(const std::string& key, Int& out, long long lo, long long hi) {
+    const toml::node* n = at(key);
+    if (n == nullptr) return true;
+    if (!n->is_integer()) return fail(n, key, "must be an integer");
+    const long long v = *n->value<long long>();
+    if (v < lo || v > hi) return fail(n, key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    out = static_cast<Int>(v);
+    return true;
+  }
+  bool boolean(const std::string& key, bool& out) {
+    const toml::node* n = at(key);
+    if (n == nullptr) return true;
+    if (!n->is_boolean()) return fail(n, key, "must be true or false");
+    out = *n->value<bool>();
+    return true;
+  }
+  bool text(const std::string& key, std::string& out) {
+    const toml::node* n = at(key);
+    if (n == nullptr) return true;
+    if (!n->is_string()) return fail(n, key, "must be a string");
+    out = *n->value<std::string>();
+    return true;
+  }
+  template <typename E>
+  bool choice(const std::string& key, E& out, std::initializer_list<std::pair<const char*, E>> options) {
+    std::string s;
+    const toml::node* n = at(key);
+    if (n == nullptr) return true;
+    if (!text(key, s)) return false;
+    std::string names;
+    for (const auto& o : options) {
+      if (s == o.first) {
+        out = o.second;
+        return true;
+      }
+      names += std::string(names.empty() ? "" : ", ") + o.first;
+    }
+    return fail(n, key, "must be one of " + names + " (got \"" + s + "\")");
+  }
+  bool millis(const std::string& key, can::Micros& out) {
+    double ms = static_cast<double>(out) / 1000.0;
+    if (!number(key, ms, 0.001, 3.6e6)) return false;
+    out = static_cast<can::Micros>(std::llround(ms * 1000.0));
+    return true;
+  }
+  bool degrees(const std::string& key, double& rad, double lo, double hi) {
+    double deg = rad / limits::deg;
+    if (!number(key, deg, lo, hi)) return false;
+    rad = deg * limits::deg;
+    return true;
+  }
+};
+
+/// Keys the file may hold; anything else is a typo worth reporting.
+bool known_keys(Reader& r) {
+  static const char* kKnown[] = {
+      "can.interface", "can.id_format", "can.depth_id", "can.force_id", "can.status_id", "can.param_id",
+      "j1939.priority", "j1939.source_address", "j1939.peer_address", "j1939.depth_pgn", "j1939.force_pgn",
+      "j1939.status_pgn", "j1939.param_pgn", "timing.depth_timeout_ms", "timing.status_period_ms",
+      "timing.stale_force_period_ms", "timing.stale_policy", "process.lock_memory", "process.realtime_priority",
+      "process.lcm_url", "process.reconnect_min_s", "process.reconnect_max_s", "soil.friction_angle_deg",
+      "soil.grain_density", "soil.packing_fraction", "soil.gravity", "soil.cohesion", "soil.grain_friction",
+      "intruder.shape", "intruder.tip_half_angle_deg", "intruder.base_half_width", "intruder.prism_length",
+      "intruder.body_length", "intruder.interface_friction", "intruder.tooth_count", "model.failure_mode",
+      "model.cohesion_rule", "model.interface_friction", "model.accuracy", "model.param_set_id"};
+  for (const auto& [section, value] : r.root) {
+    const toml::table* t = value.as_table();
+    if (t == nullptr) return r.fail(&value, std::string(section.str()), "must be a [section]");
+    for (const auto& [key, v] : *t) {
+      const std::string full = std::string(section.str()) + "." + std::string(key.str());
+      bool ok = false;
+      for (const char* k : kKnown) ok = ok || full == k;
+      if (!ok) return r.fail(&v, full, "is not a known key");
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool parse_node_config(const std::string& text, const std::string& source_name, FileConfig& out, std::string& error) {
+  toml::table root;
+  try {  // Debian's toml++ reports syntax errors by exception
+    root = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    error = source_name + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description());
+    return false;
+  }
+  Reader r{root, source_name, {}};
+  FileConfig c;
+  can::IdConfig& ids = c.node.ids;
+  bool ok = known_keys(r) && r.text("can.interface", c.process.interface) &&
+            r.choice<bool>("can.id_format", ids.j1939, {{"standard", false}, {"j1939", true}}) &&
+            r.integer("can.depth_id", ids.depth_id, 0, 0x7FF) && r.integer("can.force_id", ids.force_id, 0, 0x7FF) &&
+            r.integer("can.status_id", ids.status_id, 0, 0x7FF) && r.integer("can.param_id", ids.param_id, 0, 0x7FF) &&
+            r.integer("j1939.priority", ids.priority, 0, 7) &&
+            r.integer("j1939.source_address", ids.source_address, 0, 253) &&
+            r.integer("j1939.peer_address", ids.peer_address, -1, 253) &&
+            r.integer("j1939.depth_pgn", ids.depth_pgn, 0xFF00, 0xFFFF) &&
+            r.integer("j1939.force_pgn", ids.force_pgn, 0xFF00, 0xFFFF) &&
+            r.integer("j1939.status_pgn", ids.status_pgn, 0xFF00, 0xFFFF) &&
+            r.integer("j1939.param_pgn", ids.param_pgn, 0xFF00, 0xFFFF) &&
+            r.millis("timing.depth_timeout_ms", c.node.depth_timeout) &&
+            r.millis("timing.status_period_ms", c.node.status_period) &&
+            r.millis("timing.stale_force_period_ms", c.node.stale_force_period) &&
+            r.choice<StalePolicy>("timing.stale_policy", c.node.stale_policy,
+                                  {{"flag", StalePolicy::flag}, {"stop", StalePolicy::stop}}) &&
+            r.boolean("process.lock_memory", c.process.lock_memory) &&
+            r.integer("process.realtime_priority", c.process.realtime_priority, 0, 99) &&
+            r.text("process.lcm_url", c.process.lcm_url) &&
+            r.number("process.reconnect_min_s", c.process.reconnect_min_s, 0.001, 60) &&
+            r.number("process.reconnect_max_s", c.process.reconnect_max_s, 0.001, 600) &&
+            r.degrees("soil.friction_angle_deg", c.soil.friction_angle, 0, 60) &&
+            r.number("soil.grain_density", c.soil.grain_density, 0, 3e4) &&
+            r.number("soil.packing_fraction", c.soil.packing_fraction, 0, limits::packing_fraction_max) &&
+            r.number("soil.gravity", c.soil.gravity, 0, 2000) && r.number("soil.cohesion", c.soil.cohesion, 0, 1e9) &&
+            r.number("soil.grain_friction", c.soil.grain_friction, 0, 10) &&
+            r.choice<Shape>("intruder.shape", c.intruder.shape,
+                            {{"cone", Shape::cone}, {"square_pyramid", Shape::square_pyramid},
+                             {"triangular_prism", Shape::triangular_prism}}) &&
+            r.degrees("intruder.tip_half_angle_deg", c.intruder.tip_half_angle, 0.5, 89) &&
+            r.number("intruder.base_half_width", c.intruder.base_half_width, 0, 100) &&
+            r.number("intruder.prism_length", c.intruder.prism_length, 0, 1000) &&
+            r.number("intruder.body_length", c.intruder.body_length, 0, 1e9) &&
+            r.number("intruder.interface_friction", c.intruder.interface_friction, 0, 10) &&
+            r.integer("intruder.tooth_count", c.intruder.tooth_count, 1, 1024) &&
+            r.choice<FailureMode>("model.failure_mode", c.options.failure_mode,
+                                  {{"general", FailureMode::general}, {"punching", FailureMode::punching}}) &&
+            r.choice<CohesionRule>("model.cohesion_rule", c.options.cohesion_rule,
+                                   {{"as_given", CohesionRule::as_given}, {"table7", CohesionRule::table7}}) &&
+            r.boolean("model.interface_friction", c.options.interface_friction) &&
+            r.choice<Accuracy>("model.accuracy", c.options.accuracy,
+                               {{"fast", Accuracy::fast}, {"low", Accuracy::low}, {"standard", Accuracy::standard},
+                                {"high", Accuracy::high}}) &&
+            r.integer("model.param_set_id", c.param_set_id, 0, 4095);
+  if (ok && c.process.reconnect_max_s < c.process.reconnect_min_s)
+    ok = r.fail(r.at("process.reconnect_max_s"), "process.reconnect_max_s", "must be >= process.reconnect_min_s");
+  if (ok) {  // the model has the final word on combinations
+    const ConfigResult v = Modeld::validate(c.soil, c.intruder, c.options);
+    if (!v.ok()) {
+      error = source_name + ": the model rejects " + field_name(v.field) + " (" + status_name(v.status) + ")";
+      return false;
+    }
+  }
+  if (!ok) {
+    error = r.error;
+    return false;
+  }
+  out = c;
+  return true;
+}
+
+bool load_node_config(const std::string& path, FileConfig& out, std::string& error) {
+  std::ifstream in(path);
+  if (!in) {
+    error = path + ": cannot open";
+    return false;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_node_config(ss.str(), path, out, error);
+}
+
+}  // namespace malt::node

@@ -1,0 +1,306 @@
+// malt-can-node: the live SocketCAN driver around NodeCore.
+//
+// One epoll loop: the CAN socket, a 5 ms tick timer, a signalfd (SIGINT,
+// SIGTERM: clean shutdown) and an eventfd from the configuration worker.
+// Parameter sets are configured on the worker thread (off the hot path) and
+// swapped in whole by the loop. Interface down or bus-off: the socket is
+// closed and reopened with exponential backoff; the loop never spins.
+#include <sys/epoll.h>
+#include <sys/eventfd.h>
+#include <sys/mman.h>
+#include <sys/signalfd.h>
+#include <sys/timerfd.h>
+#include <lcm/lcm-cpp.hpp>
+#include <sched.h>
+#include <signal.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <condition_variable>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "can/socketcan.hpp"
+#include "channels.hpp"
+#include "malt_rt/force_estimate_t.hpp"
+#include "node/node_config.hpp"
+#include "node/node_core.hpp"
+
+namespace {
+
+using malt::can::Micros;
+
+Micros monotonic_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<Micros>(ts.tv_sec) * 1000000 + ts.tv_nsec / 1000;
+}
+
+/// Configures parameter sets on its own thread; hands results back via eventfd.
+class ConfigWorker {
+ public:
+  explicit ConfigWorker(int notify_fd) : notify_fd_(notify_fd), thread_([this] { run(); }) {}
+  ~ConfigWorker() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      quit_ = true;
+    }
+    cv_.notify_one();
+    thread_.join();
+  }
+  void submit(const malt::node::ParamRequest& r) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      request_ = r;
+      has_request_ = true;
+    }
+    cv_.notify_one();
+  }
+  bool take(malt::node::ParamRequest& r, malt::ConfigResult& result, malt::Modeld& model) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!has_result_) return false;
+    has_result_ = false;
+    r = done_request_;
+    result = result_;
+    model = model_;
+    return true;
+  }
+
+ private:
+  void run() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      cv_.wait(lock, [this] { return quit_ || has_request_; });
+      if (quit_) return;
+      const malt::node::ParamRequest r = request_;
+      has_request_ = false;
+      lock.unlock();
+      malt::Modeld m;
+      const malt::ConfigResult res = malt::Modeld::configure(r.soil, r.intruder, r.options, m);
+      lock.lock();
+      done_request_ = r;
+      result_ = res;
+      model_ = m;
+      has_result_ = true;
+      const std::uint64_t one = 1;
+      if (::write(notify_fd_, &one, sizeof one) < 0) { /* the loop polls take() on every tick too */ }
+    }
+  }
+  int notify_fd_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool quit_{false}, has_request_{false}, has_result_{false};
+  malt::node::ParamRequest request_{}, done_request_{};
+  malt::ConfigResult result_{};
+  malt::Modeld model_{};
+  std::thread thread_;
+};
+
+std::vector<malt::can::RxFilter> filters_for(const malt::can::IdConfig& ids) {
+  using malt::can::Message;
+  if (!ids.j1939)
+    return {{malt::can::id_of(ids, Message::depth), 0x7FF, false}, {malt::can::id_of(ids, Message::param), 0x7FF, false}};
+  // Match the PGN (bits 8..25); any priority and, unless pinned, any source.
+  const std::uint32_t mask = ids.peer_address >= 0 ? 0x03FFFFFFU : 0x03FFFF00U;
+  return {{malt::can::id_of(ids, Message::depth), mask, true}, {malt::can::id_of(ids, Message::param), mask, true}};
+}
+
+struct Publisher {
+  std::unique_ptr<lcm::LCM> bus;
+  std::uint8_t buffer[256];
+  void publish(const malt::node::NodeCore& core) {
+    if (!bus) return;
+    malt_rt::force_estimate_t m{};
+    m.utime = monotonic_us();
+    m.depth = core.last_depth();
+    m.force = core.last_force().force;
+    m.friction = core.last_force().friction;
+    m.cohesion = core.last_force().cohesion;
+    m.slope = core.last_force().slope;
+    m.status = static_cast<std::int8_t>(core.last_force().status);
+    m.flags = static_cast<std::int8_t>(core.last_force().flags);
+    m.param_set_id = core.param_set_id();
+    const int n = m.encode(buffer, 0, sizeof buffer);  // fixed buffer: no allocation per message on our side
+    if (n > 0) bus->publish(malt::channels::force_estimate, buffer, static_cast<unsigned>(n));
+  }
+};
+
+void usage() {
+  std::fprintf(stderr,
+               "usage: malt-can-node --config FILE [--duration SECONDS] [--stats]\n"
+               "  Receives DEPTH frames, sends FORCE and STATUS (msgs/can/malt_node.dbc).\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string config_path;
+  double duration_s = 0;
+  bool stats = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--config" && i + 1 < argc) config_path = argv[++i];
+    else if (a == "--duration" && i + 1 < argc) duration_s = std::atof(argv[++i]);
+    else if (a == "--stats") stats = true;
+    else {
+      usage();
+      return 2;
+    }
+  }
+  if (config_path.empty()) {
+    usage();
+    return 2;
+  }
+  malt::node::FileConfig cfg;
+  std::string error;
+  if (!malt::node::load_node_config(config_path, cfg, error)) {
+    std::fprintf(stderr, "malt-can-node: %s\n", error.c_str());
+    return 2;
+  }
+  malt::Modeld model;
+  const malt::ConfigResult r = malt::Modeld::configure(cfg.soil, cfg.intruder, cfg.options, model);
+  if (!r.ok()) {
+    std::fprintf(stderr, "malt-can-node: %s: model rejects %s (%s)\n", config_path.c_str(), malt::field_name(r.field),
+                 malt::status_name(r.status));
+    return 2;
+  }
+  if (cfg.process.lock_memory && ::mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
+    std::fprintf(stderr, "malt-can-node: warning: mlockall failed: %s\n", std::strerror(errno));
+  if (cfg.process.realtime_priority > 0) {
+    sched_param sp{};
+    sp.sched_priority = cfg.process.realtime_priority;
+    if (::sched_setscheduler(0, SCHED_FIFO, &sp) != 0)
+      std::fprintf(stderr, "malt-can-node: warning: SCHED_FIFO %d failed: %s\n", sp.sched_priority, std::strerror(errno));
+  }
+
+  malt::node::NodeCore core(cfg.node);
+  core.install_model(model, cfg.param_set_id);
+  Publisher publisher;
+  if (!cfg.process.lcm_url.empty()) {
+    publisher.bus = std::make_unique<lcm::LCM>(cfg.process.lcm_url);
+    if (!publisher.bus->good()) {
+      std::fprintf(stderr, "malt-can-node: cannot open LCM URL %s\n", cfg.process.lcm_url.c_str());
+      return 2;
+    }
+  }
+
+  sigset_t mask;
+  sigemptyset(&mask);
+  sigaddset(&mask, SIGINT);
+  sigaddset(&mask, SIGTERM);
+  sigprocmask(SIG_BLOCK, &mask, nullptr);
+  const int sig_fd = ::signalfd(-1, &mask, SFD_CLOEXEC);
+  const int timer_fd = ::timerfd_create(CLOCK_MONOTONIC, TFD_CLOEXEC | TFD_NONBLOCK);
+  const int notify_fd = ::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
+  const int ep = ::epoll_create1(EPOLL_CLOEXEC);
+  itimerspec tick{};
+  tick.it_interval.tv_nsec = 5000000;
+  tick.it_value.tv_nsec = 5000000;
+  ::timerfd_settime(timer_fd, 0, &tick, nullptr);
+  auto watch = [ep](int fd) {
+    epoll_event ev{};
+    ev.events = EPOLLIN;
+    ev.data.fd = fd;
+    return ::epoll_ctl(ep, EPOLL_CTL_ADD, fd, &ev) == 0;
+  };
+  if (sig_fd < 0 || timer_fd < 0 || notify_fd < 0 || ep < 0 || !watch(sig_fd) || !watch(timer_fd) || !watch(notify_fd)) {
+    std::fprintf(stderr, "malt-can-node: cannot set up the event loop: %s\n", std::strerror(errno));
+    return 1;
+  }
+  ConfigWorker worker(notify_fd);
+  malt::can::SocketCanBus bus;
+  const auto filters = filters_for(cfg.node.ids);
+  double backoff = cfg.process.reconnect_min_s;
+  Micros next_attempt = 0;
+  const Micros start = monotonic_us();
+  bool running = true;
+  std::fprintf(stderr, "malt-can-node: %s on %s (%s ids), param set %u\n", config_path.c_str(),
+               cfg.process.interface.c_str(), cfg.node.ids.j1939 ? "J1939" : "11-bit", cfg.param_set_id);
+
+  auto send_all = [&](const malt::node::Outputs& out) {
+    for (int i = 0; i < out.count && bus.is_open(); ++i) {
+      if (!bus.write(out.frames[i], error) && errno != EAGAIN && errno != ENOBUFS) {
+        std::fprintf(stderr, "malt-can-node: %s; reconnecting\n", error.c_str());
+        core.set_bus_fault(true);
+        ::epoll_ctl(ep, EPOLL_CTL_DEL, bus.fd(), nullptr);
+        bus.close();
+      }
+    }
+  };
+
+  while (running) {
+    const Micros now = monotonic_us();
+    if (!bus.is_open() && now >= next_attempt) {
+      if (bus.open(cfg.process.interface, filters, error) && watch(bus.fd())) {
+        core.set_bus_fault(false);
+        backoff = cfg.process.reconnect_min_s;
+        std::fprintf(stderr, "malt-can-node: %s up\n", cfg.process.interface.c_str());
+      } else {
+        core.set_bus_fault(true);
+        std::fprintf(stderr, "malt-can-node: %s; retry in %.2f s\n", error.c_str(), backoff);
+        next_attempt = now + static_cast<Micros>(backoff * 1e6);
+        backoff = std::min(backoff * 2, cfg.process.reconnect_max_s);
+      }
+    }
+    epoll_event events[4];
+    const int n = ::epoll_wait(ep, events, 4, 50);
+    for (int i = 0; i < n; ++i) {
+      const int fd = events[i].data.fd;
+      if (fd == sig_fd) {
+        running = false;
+      } else if (fd == timer_fd) {
+        std::uint64_t expirations;
+        if (::read(timer_fd, &expirations, sizeof expirations) < 0) { /* spurious wakeup */ }
+        send_all(core.tick(monotonic_us()));
+        if (duration_s > 0 && monotonic_us() - start > static_cast<Micros>(duration_s * 1e6)) running = false;
+      } else if (fd == notify_fd) {
+        std::uint64_t count;
+        if (::read(notify_fd, &count, sizeof count) < 0) { /* nothing pending */ }
+        malt::node::ParamRequest req;
+        malt::ConfigResult res;
+        malt::Modeld m;
+        if (worker.take(req, res, m)) {
+          core.complete_param_request(req, res, m);
+          std::fprintf(stderr, "malt-can-node: parameter set %u %s%s\n", req.set_id, res.ok() ? "accepted" : "rejected: ",
+                       res.ok() ? "" : malt::field_name(res.field));
+        }
+      } else if (bus.is_open() && fd == bus.fd()) {
+        for (;;) {  // drain the socket
+          malt::can::Frame f;
+          const malt::can::ReadResult rr = bus.read(f, error);
+          if (rr == malt::can::ReadResult::none) break;
+          if (rr == malt::can::ReadResult::frame) {
+            const malt::node::Outputs out = core.on_frame(f, monotonic_us());
+            send_all(out);
+            if (out.count > 0) publisher.publish(core);
+            malt::node::ParamRequest req;
+            if (core.take_param_request(req)) worker.submit(req);
+            continue;
+          }
+          std::fprintf(stderr, "malt-can-node: %s; reconnecting\n",
+                       rr == malt::can::ReadResult::bus_off ? "bus-off" : error.c_str());
+          core.set_bus_fault(true);
+          ::epoll_ctl(ep, EPOLL_CTL_DEL, bus.fd(), nullptr);
+          bus.close();
+          next_attempt = monotonic_us() + static_cast<Micros>(backoff * 1e6);
+          break;
+        }
+      }
+    }
+  }
+  const malt::node::Counters& c = core.counters();
+  if (stats)
+    std::printf("frames_in=%u depth_ok=%u forces_out=%u crc_errors=%u sequence_errors=%u dlc_errors=%u range_errors=%u "
+                "timeouts=%u param_accepted=%u param_rejected=%u param_set=%u\n",
+                c.frames_in, c.depth_ok, c.forces_out, c.crc_errors, c.sequence_errors, c.dlc_errors, c.range_errors,
+                c.timeouts, c.param_accepted, c.param_rejected, core.param_set_id());
+  std::fprintf(stderr, "malt-can-node: stopped\n");
+  return 0;
+}
