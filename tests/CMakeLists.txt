@@ -51,7 +51,8 @@ if(TARGET malt_node_config)
   malt_test(test_can_node LABEL unit
     SOURCES can/test_can_codec.cpp can/test_dbc_agreement.cpp can/test_node_core.cpp can/test_node_config.cpp
     LIBS malt_node_config)
-  target_compile_definitions(test_can_node PRIVATE MALT_DBC_PATH="${PROJECT_SOURCE_DIR}/msgs/can/malt_node.dbc")
+  target_compile_definitions(test_can_node PRIVATE MALT_DBC_PATH="${PROJECT_SOURCE_DIR}/msgs/can/malt_node.dbc"
+                                                   MALT_EXAMPLE_CONFIG="${PROJECT_SOURCE_DIR}/config/node.example.toml")
   malt_test(test_node_no_allocation LABEL unit SOURCES can/test_node_no_allocation.cpp LIBS malt_can)
   target_compile_options(test_node_no_allocation PRIVATE -Wno-mismatched-new-delete)
 endif()

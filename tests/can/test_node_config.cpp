@@ -88,6 +88,7 @@ TEST(NodeConfig, ErrorsNameTheKeyAndTheLine) {
   EXPECT_NE(parse_error("[intruder]\ntooth_cnt = 3\n").find("node.toml:2: intruder.tooth_cnt is not a known key"),
             std::string::npos);
   EXPECT_NE(parse_error("[can\ninterface = 1\n").find("node.toml:1:"), std::string::npos);  // syntax error
+  EXPECT_NE(parse_error("[# not a table\n").find("node.toml:1:"), std::string::npos);  // found by the fuzzer
   EXPECT_NE(parse_error("[process]\nreconnect_min_s = 2\nreconnect_max_s = 1\n").find("process.reconnect_max_s"),
             std::string::npos);
 }
@@ -97,4 +98,12 @@ TEST(NodeConfig, TheModelHasTheFinalWord) {
   const std::string e =
       parse_error("[soil]\ncohesion = 100\ngrain_friction = 0\n[model]\nfailure_mode = \"punching\"\n");
   EXPECT_NE(e.find("soil.grain_friction"), std::string::npos);
+}
+
+TEST(NodeConfig, TheShippedExampleParses) {
+  malt::node::FileConfig c;
+  std::string error;
+  ASSERT_TRUE(malt::node::load_node_config(MALT_EXAMPLE_CONFIG, c, error)) << error;
+  EXPECT_EQ(c.process.interface, "can0");
+  EXPECT_EQ(c.soil.cohesion, 800.0);
 }
