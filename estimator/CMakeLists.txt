@@ -23,7 +23,7 @@ malt_warnings(malt_validate)
 
 # The CAN node: codec (scaling from the signal table that mirrors
 # msgs/can/malt_node.dbc) and the pure node core.
-add_library(malt_can can/signals.cpp can/codec.cpp can/ids.cpp can/dbc.cpp node/node_core.cpp)
+add_library(malt_can can/signals.cpp can/codec.cpp can/ids.cpp can/dbc.cpp can/candump.cpp node/node_core.cpp)
 target_include_directories(malt_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_can PUBLIC malt)
 malt_warnings(malt_can)
@@ -53,3 +53,9 @@ add_executable(malt_can_node node/node_main.cpp can/socketcan.cpp)
 set_target_properties(malt_can_node PROPERTIES OUTPUT_NAME malt-can-node)
 target_link_libraries(malt_can_node PRIVATE malt_node_config malt_msgs pthread)
 malt_warnings(malt_can_node)
+
+# A test peer measuring DEPTH-in to FORCE-out latency over SocketCAN.
+add_executable(malt_can_latency node/latency_probe.cpp)
+set_target_properties(malt_can_latency PROPERTIES OUTPUT_NAME malt-can-latency)
+target_link_libraries(malt_can_latency PRIVATE malt_can)
+malt_warnings(malt_can_latency)

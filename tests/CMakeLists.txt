@@ -57,6 +57,15 @@ if(TARGET malt_node_config)
   target_compile_options(test_node_no_allocation PRIVATE -Wno-mismatched-new-delete)
 endif()
 
+# The real-SocketCAN test (qemu guest): input maker and judge run on the host.
+if(TARGET malt_can_node)
+  add_executable(node_scenario canvm/node_scenario.cpp)
+  target_link_libraries(node_scenario PRIVATE malt_can)
+  malt_warnings(node_scenario)
+  add_test(NAME can_scenario_simulated COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/canvm/simulated_scenario.sh $<TARGET_FILE:node_scenario>)
+  set_tests_properties(can_scenario_simulated PROPERTIES LABELS unit)
+endif()
+
 # Validation pipeline (needs the estimator programs' libraries).
 if(TARGET malt_validate)
   malt_test(test_validation LABEL unit
