@@ -64,6 +64,11 @@ if(TARGET malt_can_node)
   malt_warnings(node_scenario)
   add_test(NAME can_scenario_simulated COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/canvm/simulated_scenario.sh $<TARGET_FILE:node_scenario>)
   set_tests_properties(can_scenario_simulated PROPERTIES LABELS unit)
+  # Real SocketCAN in a qemu guest (software emulation, ~15 s); 2,000 latency
+  # round trips here, 10,000 in scripts/run_can_benchmarks.sh.
+  add_test(NAME can_node_in_qemu_guest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/canvm/run_node_in_guest.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(can_node_in_qemu_guest PROPERTIES LABELS canvm TIMEOUT 600 ENVIRONMENT "LATENCY_FRAMES=2000"
+                       RUN_SERIAL TRUE)
 endif()
 
 # Validation pipeline (needs the estimator programs' libraries).
@@ -71,4 +76,17 @@ if(TARGET malt_validate)
   malt_test(test_validation LABEL unit
     SOURCES estimator/test_regression.cpp estimator/test_event_log.cpp estimator/test_validator.cpp
     LIBS malt_validate)
+endif()
+
+# Interop with LCM's stock tools (lcm-logplayer, lcm-logger), over UDP multicast
+# with ttl=0 inside a private network namespace (unshare -n). Exit 77 = skipped
+# (LCM tools missing or no network namespace available). RUN_SERIAL: the live
+# path is timing-sensitive (LCM drops messages when a subscriber falls behind).
+if(TARGET malt_cli)
+  foreach(interop_test logplayer_to_live_validator live_stream_recorded_by_lcm_logger)
+    add_test(NAME interop_${interop_test}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/${interop_test}.sh $<TARGET_FILE:malt_cli>)
+    set_tests_properties(interop_${interop_test} PROPERTIES
+      LABELS interop TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+  endforeach()
 endif()

@@ -7,10 +7,14 @@
 namespace malt::can {
 namespace {
 
-double get(const Frame& f, Message m, const char* name) noexcept { return decode_signal(f.data, *find_signal(m, name)); }
-std::uint64_t raw(const Frame& f, Message m, const char* name) noexcept { return get_raw(f.data, *find_signal(m, name)); }
-bool put(Frame& f, Message m, const char* name, double v) noexcept { return encode_signal(f.data, *find_signal(m, name), v); }
-void put_raw(Frame& f, Message m, const char* name, std::uint64_t v) noexcept { set_raw(f.data, *find_signal(m, name), v); }
+// Signals by name, looked up once per call site (a function-local static:
+// initialised on first use, no heap) instead of searching the table per frame.
+#define MALT_SIGNAL(m, name) ([]() noexcept -> const Signal& { static const Signal* s = find_signal(m, name); return *s; }())
+
+double get(const Frame& f, const Signal& s) noexcept { return decode_signal(f.data, s); }
+std::uint64_t raw(const Frame& f, const Signal& s) noexcept { return get_raw(f.data, s); }
+bool put(Frame& f, const Signal& s, double v) noexcept { return encode_signal(f.data, s, v); }
+void put_raw(Frame& f, const Signal& s, std::uint64_t v) noexcept { set_raw(f.data, s, v); }
 
 void start(Frame& f) noexcept {
   f.dlc = 8;
@@ -42,33 +46,33 @@ const char* decode_error_name(DecodeError e) noexcept {
 
 void encode_depth(const DepthMsg& m, Frame& f) noexcept {
   start(f);
-  put(f, Message::depth, "Depth", m.depth);
-  put(f, Message::depth, "Velocity", m.velocity);
-  put_raw(f, Message::depth, "VelocityValid", m.velocity_valid ? 1 : 0);
-  put_raw(f, Message::depth, "Counter", m.counter & 0x0FU);
+  put(f, MALT_SIGNAL(Message::depth, "Depth"), m.depth);
+  put(f, MALT_SIGNAL(Message::depth, "Velocity"), m.velocity);
+  put_raw(f, MALT_SIGNAL(Message::depth, "VelocityValid"), m.velocity_valid ? 1 : 0);
+  put_raw(f, MALT_SIGNAL(Message::depth, "Counter"), m.counter & 0x0FU);
   seal(f);
 }
 
 DecodeError decode_depth(const Frame& f, DepthMsg& out) noexcept {
   const DecodeError e = check(f);
   if (e != DecodeError::none) return e;
-  if (raw(f, Message::depth, "Depth") == 0x800000U) return DecodeError::not_available;
-  out.depth = get(f, Message::depth, "Depth");
-  out.velocity = get(f, Message::depth, "Velocity");
-  out.velocity_valid = raw(f, Message::depth, "VelocityValid") != 0;
-  out.counter = static_cast<std::uint8_t>(raw(f, Message::depth, "Counter"));
+  if (raw(f, MALT_SIGNAL(Message::depth, "Depth")) == 0x800000U) return DecodeError::not_available;
+  out.depth = get(f, MALT_SIGNAL(Message::depth, "Depth"));
+  out.velocity = get(f, MALT_SIGNAL(Message::depth, "Velocity"));
+  out.velocity_valid = raw(f, MALT_SIGNAL(Message::depth, "VelocityValid")) != 0;
+  out.counter = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::depth, "Counter")));
   return DecodeError::none;
 }
 
 void encode_force(const ForceMsg& m, Frame& f, bool* saturated) noexcept {
   start(f);
-  bool exact = put(f, Message::force, "Force", m.force);
-  exact = put(f, Message::force, "Friction", m.friction) && exact;
-  exact = put(f, Message::force, "Cohesion", m.cohesion) && exact;
+  bool exact = put(f, MALT_SIGNAL(Message::force, "Force"), m.force);
+  exact = put(f, MALT_SIGNAL(Message::force, "Friction"), m.friction) && exact;
+  exact = put(f, MALT_SIGNAL(Message::force, "Cohesion"), m.cohesion) && exact;
   std::uint8_t status = m.status;
   if (!exact) status = static_cast<std::uint8_t>(status | force_saturated);
-  put_raw(f, Message::force, "ForceStatus", status & 0x0FU);
-  put_raw(f, Message::force, "Counter", m.counter & 0x0FU);
+  put_raw(f, MALT_SIGNAL(Message::force, "ForceStatus"), status & 0x0FU);
+  put_raw(f, MALT_SIGNAL(Message::force, "Counter"), m.counter & 0x0FU);
   seal(f);
   if (saturated != nullptr) *saturated = !exact;
 }
@@ -76,52 +80,52 @@ void encode_force(const ForceMsg& m, Frame& f, bool* saturated) noexcept {
 DecodeError decode_force(const Frame& f, ForceMsg& out) noexcept {
   const DecodeError e = check(f);
   if (e != DecodeError::none) return e;
-  out.force = get(f, Message::force, "Force");
-  out.friction = get(f, Message::force, "Friction");
-  out.cohesion = get(f, Message::force, "Cohesion");
-  out.status = static_cast<std::uint8_t>(raw(f, Message::force, "ForceStatus"));
-  out.counter = static_cast<std::uint8_t>(raw(f, Message::force, "Counter"));
+  out.force = get(f, MALT_SIGNAL(Message::force, "Force"));
+  out.friction = get(f, MALT_SIGNAL(Message::force, "Friction"));
+  out.cohesion = get(f, MALT_SIGNAL(Message::force, "Cohesion"));
+  out.status = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::force, "ForceStatus")));
+  out.counter = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::force, "Counter")));
   return DecodeError::none;
 }
 
 void encode_status(const StatusMsg& m, Frame& f) noexcept {
   start(f);
-  put_raw(f, Message::status, "State", static_cast<std::uint8_t>(m.state));
-  put_raw(f, Message::status, "ParamResult", m.param_result);
-  put_raw(f, Message::status, "Counter", m.counter & 0x0FU);
-  put_raw(f, Message::status, "ParamSetId", m.param_set_id);
-  put_raw(f, Message::status, "CrcErrors", m.crc_errors);
-  put_raw(f, Message::status, "SequenceErrors", m.sequence_errors);
-  put_raw(f, Message::status, "DlcErrors", m.dlc_errors);
-  put_raw(f, Message::status, "RangeErrors", m.range_errors);
+  put_raw(f, MALT_SIGNAL(Message::status, "State"), static_cast<std::uint8_t>(m.state));
+  put_raw(f, MALT_SIGNAL(Message::status, "ParamResult"), m.param_result);
+  put_raw(f, MALT_SIGNAL(Message::status, "Counter"), m.counter & 0x0FU);
+  put_raw(f, MALT_SIGNAL(Message::status, "ParamSetId"), m.param_set_id);
+  put_raw(f, MALT_SIGNAL(Message::status, "CrcErrors"), m.crc_errors);
+  put_raw(f, MALT_SIGNAL(Message::status, "SequenceErrors"), m.sequence_errors);
+  put_raw(f, MALT_SIGNAL(Message::status, "DlcErrors"), m.dlc_errors);
+  put_raw(f, MALT_SIGNAL(Message::status, "RangeErrors"), m.range_errors);
   seal(f);
 }
 
 DecodeError decode_status(const Frame& f, StatusMsg& out) noexcept {
   const DecodeError e = check(f);
   if (e != DecodeError::none) return e;
-  out.state = static_cast<NodeState>(raw(f, Message::status, "State"));
-  out.param_result = static_cast<std::uint8_t>(raw(f, Message::status, "ParamResult"));
-  out.counter = static_cast<std::uint8_t>(raw(f, Message::status, "Counter"));
-  out.param_set_id = static_cast<std::uint16_t>(raw(f, Message::status, "ParamSetId"));
-  out.crc_errors = static_cast<std::uint8_t>(raw(f, Message::status, "CrcErrors"));
-  out.sequence_errors = static_cast<std::uint8_t>(raw(f, Message::status, "SequenceErrors"));
-  out.dlc_errors = static_cast<std::uint8_t>(raw(f, Message::status, "DlcErrors"));
-  out.range_errors = static_cast<std::uint8_t>(raw(f, Message::status, "RangeErrors"));
+  out.state = static_cast<NodeState>(raw(f, MALT_SIGNAL(Message::status, "State")));
+  out.param_result = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::status, "ParamResult")));
+  out.counter = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::status, "Counter")));
+  out.param_set_id = static_cast<std::uint16_t>(raw(f, MALT_SIGNAL(Message::status, "ParamSetId")));
+  out.crc_errors = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::status, "CrcErrors")));
+  out.sequence_errors = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::status, "SequenceErrors")));
+  out.dlc_errors = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::status, "DlcErrors")));
+  out.range_errors = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::status, "RangeErrors")));
   return DecodeError::none;
 }
 
 void encode_param(const ParamMsg& m, Frame& f) noexcept {
   start(f);
-  put_raw(f, Message::param, "ParamIndex", m.index);
-  put_raw(f, Message::param, "SetIdLow", m.set_id_low);
+  put_raw(f, MALT_SIGNAL(Message::param, "ParamIndex"), m.index);
+  put_raw(f, MALT_SIGNAL(Message::param, "SetIdLow"), m.set_id_low);
   if (m.index == kParamBegin) {
-    put_raw(f, Message::param, "SetId", m.set_id);
-    put_raw(f, Message::param, "FormatVersion", m.version);
-    put_raw(f, Message::param, "FieldCount", m.field_count);
+    put_raw(f, MALT_SIGNAL(Message::param, "SetId"), m.set_id);
+    put_raw(f, MALT_SIGNAL(Message::param, "FormatVersion"), m.version);
+    put_raw(f, MALT_SIGNAL(Message::param, "FieldCount"), m.field_count);
   } else if (m.index == kParamCommit) {
-    put_raw(f, Message::param, "SetIdCommit", m.set_id);
-    put_raw(f, Message::param, "SetCrc16", m.crc16);
+    put_raw(f, MALT_SIGNAL(Message::param, "SetIdCommit"), m.set_id);
+    put_raw(f, MALT_SIGNAL(Message::param, "SetCrc16"), m.crc16);
   } else {
     std::uint32_t bits;
     std::memcpy(&bits, &m.value, sizeof bits);
@@ -134,15 +138,15 @@ void encode_param(const ParamMsg& m, Frame& f) noexcept {
 DecodeError decode_param(const Frame& f, ParamMsg& out) noexcept {
   const DecodeError e = check(f);
   if (e != DecodeError::none) return e;
-  out.index = static_cast<std::uint8_t>(raw(f, Message::param, "ParamIndex"));
-  out.set_id_low = static_cast<std::uint8_t>(raw(f, Message::param, "SetIdLow"));
+  out.index = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::param, "ParamIndex")));
+  out.set_id_low = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::param, "SetIdLow")));
   if (out.index == kParamBegin) {
-    out.set_id = static_cast<std::uint16_t>(raw(f, Message::param, "SetId"));
-    out.version = static_cast<std::uint8_t>(raw(f, Message::param, "FormatVersion"));
-    out.field_count = static_cast<std::uint8_t>(raw(f, Message::param, "FieldCount"));
+    out.set_id = static_cast<std::uint16_t>(raw(f, MALT_SIGNAL(Message::param, "SetId")));
+    out.version = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::param, "FormatVersion")));
+    out.field_count = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::param, "FieldCount")));
   } else if (out.index == kParamCommit) {
-    out.set_id = static_cast<std::uint16_t>(raw(f, Message::param, "SetIdCommit"));
-    out.crc16 = static_cast<std::uint16_t>(raw(f, Message::param, "SetCrc16"));
+    out.set_id = static_cast<std::uint16_t>(raw(f, MALT_SIGNAL(Message::param, "SetIdCommit")));
+    out.crc16 = static_cast<std::uint16_t>(raw(f, MALT_SIGNAL(Message::param, "SetCrc16")));
   } else {
     std::uint32_t bits = 0;
     for (int i = 3; i >= 0; --i) bits = (bits << 8) | f.data[2 + i];

@@ -6,13 +6,23 @@
 
 namespace malt::can {
 
+/// Byte-wise lookup table, built at compile time (one lookup per byte on
+/// the per-frame path instead of eight shifts).
+struct Crc8Table {
+  std::uint8_t value[256]{};
+  constexpr Crc8Table() {
+    for (int i = 0; i < 256; ++i) {
+      auto crc = static_cast<std::uint8_t>(i);
+      for (int b = 0; b < 8; ++b) crc = static_cast<std::uint8_t>((crc & 0x80U) ? ((crc << 1) ^ 0x1DU) : (crc << 1));
+      value[i] = crc;
+    }
+  }
+};
+inline constexpr Crc8Table kCrc8Table{};
+
 constexpr std::uint8_t crc8_j1850(const std::uint8_t* data, std::size_t n) noexcept {
   std::uint8_t crc = 0xFF;
-  for (std::size_t i = 0; i < n; ++i) {
-    crc = static_cast<std::uint8_t>(crc ^ data[i]);
-    for (int b = 0; b < 8; ++b)
-      crc = static_cast<std::uint8_t>((crc & 0x80U) ? ((crc << 1) ^ 0x1DU) : (crc << 1));
-  }
+  for (std::size_t i = 0; i < n; ++i) crc = kCrc8Table.value[crc ^ data[i]];
   return static_cast<std::uint8_t>(crc ^ 0xFF);
 }
 

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The real SocketCAN test: boots a qemu guest (software emulation) with
+# vcan0, runs malt-can-node there against can-utils, and judges the bus
+# recording on the host. Args: BUILD_DIR (with estimator/ and tests/ built).
+#   LATENCY_FRAMES=N overrides the 10,000 round trips of the latency probe.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+build=$(cd "${1:-$root/build/ci}" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$build/tests/node_scenario" make-input "$work/scenario.log" >/dev/null
+sed "s/\${LATENCY_FRAMES:-10000}/${LATENCY_FRAMES:-10000}/" "$here/guest_node_test.sh" > "$work/guest.sh"
+"$root/scripts/canvm/run_in_guest.sh" --guest-script "$work/guest.sh" \
+  --binary "$build/estimator/malt-can-node" --binary "$build/estimator/malt-can-latency" \
+  --file "$work/scenario.log:/input/scenario.log" --results-dir "$work/results" --timeout "${GUEST_TIMEOUT:-300}"
+echo "--- node stats (guest)"
+cat "$work/results/node_stats.txt"
+grep -q "node_exit=0" "$work/results/node_stats.txt" || { echo "node did not shut down cleanly on SIGTERM" >&2; exit 1; }
+grep -q "stopped" "$work/results/node_stderr.txt" || { echo "node did not report a clean stop" >&2; exit 1; }
+"$build/tests/node_scenario" check "$work/results/dump.log"
+echo "--- latency (guest, TCG emulation: upper bounds)"
+cat "$work/results/latency.txt"
+if [ -n "${LATENCY_OUT:-}" ]; then cp "$work/results/latency.txt" "$LATENCY_OUT"; fi
