@@ -64,6 +64,21 @@ DecodeError decode_depth(const Frame& f, DepthMsg& out) noexcept {
   return DecodeError::none;
 }
 
+void encode_measured_force(const MeasuredForceMsg& m, Frame& f) noexcept {
+  start(f);
+  put(f, MALT_SIGNAL(Message::measured_force, "MeasuredForce"), m.force);
+  put_raw(f, MALT_SIGNAL(Message::measured_force, "Counter"), m.counter & 0x0FU);
+  seal(f);
+}
+
+DecodeError decode_measured_force(const Frame& f, MeasuredForceMsg& out) noexcept {
+  const DecodeError e = check(f);
+  if (e != DecodeError::none) return e;
+  out.force = get(f, MALT_SIGNAL(Message::measured_force, "MeasuredForce"));
+  out.counter = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::measured_force, "Counter")));
+  return DecodeError::none;
+}
+
 void encode_force(const ForceMsg& m, Frame& f, bool* saturated) noexcept {
   start(f);
   bool exact = put(f, MALT_SIGNAL(Message::force, "Force"), m.force);

@@ -57,13 +57,22 @@ struct ParamMsg {
   std::uint16_t crc16{0};         ///< commit
 };
 
+/// A load-cell reading recorded on the machine's bus (for replay comparison).
+struct MeasuredForceMsg {
+  double force{0};  ///< [N]
+  std::uint8_t counter{0};
+};
+
 /// Payload (8 bytes, CRC in byte 7) of each frame; id/extended are set by ids.hpp.
 void encode_depth(const DepthMsg& m, Frame& f) noexcept;
 void encode_force(const ForceMsg& m, Frame& f, bool* saturated) noexcept;
 void encode_status(const StatusMsg& m, Frame& f) noexcept;
 void encode_param(const ParamMsg& m, Frame& f) noexcept;
 
+void encode_measured_force(const MeasuredForceMsg& m, Frame& f) noexcept;
+
 DecodeError decode_depth(const Frame& f, DepthMsg& out) noexcept;
+DecodeError decode_measured_force(const Frame& f, MeasuredForceMsg& out) noexcept;
 DecodeError decode_force(const Frame& f, ForceMsg& out) noexcept;
 DecodeError decode_status(const Frame& f, StatusMsg& out) noexcept;
 DecodeError decode_param(const Frame& f, ParamMsg& out) noexcept;

@@ -8,6 +8,7 @@ std::uint16_t pgn(const IdConfig& c, Message m) noexcept {
     case Message::force: return c.force_pgn;
     case Message::status: return c.status_pgn;
     case Message::param: return c.param_pgn;
+    case Message::measured_force: return c.measured_force_pgn;
   }
   return 0;
 }
@@ -17,6 +18,7 @@ std::uint32_t standard_id(const IdConfig& c, Message m) noexcept {
     case Message::force: return c.force_id;
     case Message::status: return c.status_id;
     case Message::param: return c.param_id;
+    case Message::measured_force: return c.measured_force_id;
   }
   return 0;
 }
@@ -24,7 +26,7 @@ std::uint32_t standard_id(const IdConfig& c, Message m) noexcept {
 
 std::uint32_t id_of(const IdConfig& c, Message m) noexcept {
   if (!c.j1939) return standard_id(c, m);
-  const std::uint32_t sa = (m == Message::force || m == Message::status)
+  const std::uint32_t sa = (m == Message::force || m == Message::status || m == Message::measured_force)
                                ? c.source_address
                                : (c.peer_address >= 0 ? static_cast<std::uint32_t>(c.peer_address) : 0U);
   return (static_cast<std::uint32_t>(c.priority & 7U) << 26) | (static_cast<std::uint32_t>(pgn(c, m)) << 8) | sa;

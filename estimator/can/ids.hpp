@@ -13,11 +13,11 @@ namespace malt::can {
 struct IdConfig {
   bool j1939{false};
   // 11-bit ids
-  std::uint32_t depth_id{0x300}, force_id{0x301}, status_id{0x302}, param_id{0x303};
+  std::uint32_t depth_id{0x300}, force_id{0x301}, status_id{0x302}, param_id{0x303}, measured_force_id{0x304};
   // J1939
   std::uint8_t priority{6};          ///< 0 (highest) .. 7
   std::uint8_t source_address{0x80}; ///< this node's address
-  std::uint16_t depth_pgn{0xFF10}, force_pgn{0xFF11}, status_pgn{0xFF12}, param_pgn{0xFF13};
+  std::uint16_t depth_pgn{0xFF10}, force_pgn{0xFF11}, status_pgn{0xFF12}, param_pgn{0xFF13}, measured_force_pgn{0xFF14};
   int peer_address{-1};              ///< accept DEPTH/PARAM only from this SA (-1: any)
 };
 

@@ -6,7 +6,8 @@
 namespace malt::can {
 namespace {
 
-constexpr Message D = Message::depth, F = Message::force, S = Message::status, P = Message::param;
+constexpr Message D = Message::depth, F = Message::force, S = Message::status, P = Message::param,
+                  M = Message::measured_force;
 
 // clang-format off
 // The single source of the node's scaling. Keep in step with msgs/can/malt_node.dbc
@@ -61,6 +62,10 @@ constexpr Signal kSignals[] = {
   {P, "Accuracy",          16, 32, false, true, 1, 0, 0, 3,       "",     17},
   {P, "SetIdCommit",  16, 12, false, false, 1,     0, 0, 4095,             "",   255},
   {P, "SetCrc16",     32, 16, false, false, 1,     0, 0, 65535,            "",   255},
+  // MEASURED_FORCE (load cell on the machine; not used by the node, read by replay)
+  {M, "MeasuredForce",  0, 24, false, false, 0.1,   0, 0, 1677721.5,        "N",   -1},
+  {M, "Counter",       48,  4, false, false, 1,     0, 0, 15,               "",    -1},
+  {M, "CRC",           56,  8, false, false, 1,     0, 0, 255,              "",    -1},
 };
 // clang-format on
 
@@ -83,6 +88,7 @@ const char* message_name(Message m) noexcept {
     case Message::force: return "FORCE";
     case Message::status: return "STATUS";
     case Message::param: return "PARAM";
+    case Message::measured_force: return "MEASURED_FORCE";
   }
   return "?";
 }
