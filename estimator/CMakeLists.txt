@@ -23,7 +23,8 @@ malt_warnings(malt_validate)
 
 # The CAN node: codec (scaling from the signal table that mirrors
 # msgs/can/malt_node.dbc) and the pure node core.
-add_library(malt_can can/signals.cpp can/codec.cpp can/ids.cpp can/dbc.cpp can/candump.cpp node/node_core.cpp)
+add_library(malt_can can/signals.cpp can/codec.cpp can/ids.cpp can/dbc.cpp can/candump.cpp can/param_sequence.cpp
+  node/node_core.cpp)
 target_include_directories(malt_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_can PUBLIC malt)
 malt_warnings(malt_can)
@@ -37,9 +38,17 @@ if(TARGET tomlplusplus::tomlplusplus)
 endif()
 malt_warnings(malt_node_config)
 
-add_library(malt_commands cli/predict.cpp cli/validate_command.cpp)
+find_package(nlohmann_json REQUIRED)
+# Replay: recorded logs through the same node core, with a report.
+add_library(malt_replay replay/replay_input.cpp replay/replay_engine.cpp replay/replay_report.cpp replay/hil.cpp replay/latency.cpp
+  can/socketcan.cpp)
+target_include_directories(malt_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(malt_replay PUBLIC malt_can malt_validate nlohmann_json::nlohmann_json)
+malt_warnings(malt_replay)
+
+add_library(malt_commands cli/predict.cpp cli/validate_command.cpp cli/replay_command.cpp)
 target_include_directories(malt_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(malt_commands PUBLIC malt_validate CLI11::CLI11)
+target_link_libraries(malt_commands PUBLIC malt_validate malt_replay malt_node_config CLI11::CLI11)
 target_compile_definitions(malt_commands PRIVATE MALT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 malt_warnings(malt_commands)
 
@@ -49,9 +58,9 @@ target_link_libraries(malt_cli PRIVATE malt_commands)
 malt_warnings(malt_cli)
 
 # The live node: SocketCAN driver around the core (Linux).
-add_executable(malt_can_node node/node_main.cpp can/socketcan.cpp)
+add_executable(malt_can_node node/node_main.cpp)
 set_target_properties(malt_can_node PROPERTIES OUTPUT_NAME malt-can-node)
-target_link_libraries(malt_can_node PRIVATE malt_node_config malt_msgs pthread)
+target_link_libraries(malt_can_node PRIVATE malt_node_config malt_replay malt_msgs pthread)
 malt_warnings(malt_can_node)
 
 # A test peer measuring DEPTH-in to FORCE-out latency over SocketCAN.

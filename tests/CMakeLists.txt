@@ -90,3 +90,12 @@ if(TARGET malt_cli)
       LABELS interop TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
   endforeach()
 endif()
+
+# Replay of recorded bus and LCM logs through the node core.
+if(TARGET malt_replay)
+  malt_test(test_replay LABEL unit SOURCES replay/test_replay.cpp LIBS malt_replay)
+  # Committed inputs replay to committed outputs, byte for byte.
+  add_test(NAME replay_golden_outputs
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/replay/golden_replay.sh $<TARGET_FILE:malt_cli>)
+  set_tests_properties(replay_golden_outputs PROPERTIES LABELS unit TIMEOUT 120)
+endif()

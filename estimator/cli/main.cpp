@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/predict.hpp"
+#include "cli/replay_command.hpp"
 #include "cli/validate_command.hpp"
 
 int main(int argc, char** argv) {
@@ -10,6 +11,8 @@ int main(int argc, char** argv) {
   malt::cli::add_predict_command(app);
   malt::cli::add_validate_command(app);
   malt::cli::add_synth_command(app);
+  malt::cli::add_replay_command(app);
+  malt::cli::add_replay_examples_command(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

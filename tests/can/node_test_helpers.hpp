@@ -5,6 +5,7 @@
 #include "can/codec.hpp"
 #include "can/crc8.hpp"
 #include "can/ids.hpp"
+#include "can/param_sequence.hpp"
 #include "node/node_core.hpp"
 
 namespace node_test {
@@ -19,58 +20,19 @@ inline malt::can::Frame depth_frame(double z, std::uint8_t counter, const malt::
 
 /// The 17 PARAM field values of a soil/intruder (bus units: degrees).
 inline void param_values(const malt::Soil& s, const malt::Intruder& t, const malt::Options& o, float* v) {
-  v[1] = static_cast<float>(s.friction_angle / malt::limits::deg);
-  v[2] = static_cast<float>(s.grain_density);
-  v[3] = static_cast<float>(s.packing_fraction);
-  v[4] = static_cast<float>(s.gravity);
-  v[5] = static_cast<float>(s.cohesion);
-  v[6] = static_cast<float>(s.grain_friction);
-  v[7] = static_cast<float>(t.shape);
-  v[8] = static_cast<float>(t.tip_half_angle / malt::limits::deg);
-  v[9] = static_cast<float>(t.base_half_width);
-  v[10] = static_cast<float>(t.prism_length);
-  v[11] = static_cast<float>(t.body_length);
-  v[12] = static_cast<float>(t.interface_friction);
-  v[13] = static_cast<float>(t.tooth_count);
-  v[14] = static_cast<float>(o.failure_mode);
-  v[15] = static_cast<float>(o.cohesion_rule);
-  v[16] = o.interface_friction ? 1.0f : 0.0f;
-  v[17] = static_cast<float>(o.accuracy);
+  malt::can::param_values(s, t, o, v);
 }
 
-/// The whole PARAM sequence: begin, 17 fields, commit (19 frames).
+/// The whole PARAM sequence: begin, 17 fields, commit (19 frames), 11-bit ids.
 inline int param_frames(std::uint16_t set_id, const float* v, malt::can::Frame* out, bool corrupt_crc = false) {
   using namespace malt::can;
-  int n = 0;
-  auto push = [&](const ParamMsg& p) {
-    encode_param(p, out[n]);
-    out[n].id = 0x303;
-    ++n;
-  };
-  ParamMsg begin;
-  begin.index = kParamBegin;
-  begin.set_id_low = static_cast<std::uint8_t>(set_id & 0xFF);
-  begin.set_id = set_id;
-  begin.version = kParamFormatVersion;
-  begin.field_count = kParamFieldCount;
-  push(begin);
-  std::uint8_t bytes[4 * kParamFieldCount];
-  for (int i = 1; i <= kParamFieldCount; ++i) {
-    ParamMsg p;
-    p.index = static_cast<std::uint8_t>(i);
-    p.set_id_low = begin.set_id_low;
-    p.value = v[i];
-    push(p);
-    std::uint32_t bits;
-    std::memcpy(&bits, &v[i], 4);
-    for (int b = 0; b < 4; ++b) bytes[4 * (i - 1) + b] = static_cast<std::uint8_t>(bits >> (8 * b));
+  const int n = encode_param_sequence(IdConfig{}, set_id, v, out);
+  if (corrupt_crc) {  // a commit whose CRC-16 does not match the fields
+    ParamMsg commit;
+    decode_param(out[n - 1], commit);
+    commit.crc16 = static_cast<std::uint16_t>(commit.crc16 ^ 1);
+    encode_param(commit, out[n - 1]);
   }
-  ParamMsg commit;
-  commit.index = kParamCommit;
-  commit.set_id_low = begin.set_id_low;
-  commit.set_id = set_id;
-  commit.crc16 = static_cast<std::uint16_t>(crc16_ccitt(bytes, sizeof bytes) ^ (corrupt_crc ? 1 : 0));
-  push(commit);
   return n;
 }
 

@@ -1,0 +1,159 @@
+#include "replay/replay_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "can/codec.hpp"
+#include "channels.hpp"
+#include "lcmlog/event_log.hpp"
+#include "malt_rt/force_estimate_t.hpp"
+#include "validate/regression.hpp"
+
+namespace malt::replay {
+
+Comparison compare(const Result& r) {
+  Comparison c;
+  std::vector<double> recorded, predicted;
+  double sum = 0, sum2 = 0;
+  for (const Pair& p : r.pairs) {
+    if (p.recorded < 0) continue;
+    const double e = p.predicted - p.recorded;
+    sum += e;
+    sum2 += e * e;
+    c.max_abs_error = std::fmax(c.max_abs_error, std::fabs(e));
+    recorded.push_back(p.recorded);
+    predicted.push_back(p.predicted);
+  }
+  c.pairs = static_cast<long>(recorded.size());
+  if (c.pairs > 0) {
+    c.mean_error = sum / static_cast<double>(c.pairs);
+    c.rms_error = std::sqrt(sum2 / static_cast<double>(c.pairs));
+  }
+  const validate::Fit fit = validate::fit_through_origin(recorded, predicted);
+  c.fitted = fit.ok;
+  c.k = fit.k;
+  c.r_squared = fit.r_squared;
+  return c;
+}
+
+std::string report_text(const std::string& name, const Input& in, const Result& r, const Comparison& c) {
+  std::ostringstream t;
+  char buf[256];
+  t << "replay of " << name << "\n";
+  std::snprintf(buf, sizeof buf, "  frames in %zu, DEPTH %ld, answered %ld, dropped (no FORCE) %ld\n", in.frames.size(),
+                r.depth_frames, r.answered, r.depth_frames - r.answered);
+  t << buf;
+  std::snprintf(buf, sizeof buf,
+                "  rejected: crc %u, dlc %u, sequence %u, range %u; stale periods %u; not for the node's input %u"
+                " (MEASURED_FORCE, recorded FORCE/STATUS)\n",
+                r.counters.crc_errors, r.counters.dlc_errors, r.counters.sequence_errors, r.counters.range_errors,
+                r.counters.timeouts, r.counters.ignored);
+  t << buf;
+  std::snprintf(buf, sizeof buf, "  FORCE flagged %ld (stale %ld); parameter sets accepted %u, rejected %u\n",
+                r.flagged_forces, r.stale_forces, r.counters.param_accepted, r.counters.param_rejected);
+  t << buf;
+  t << "  latency in the replay: 0 us on the virtual clock (FORCE in the same iteration as its DEPTH)\n";
+  const LatencyStats& rl = r.recorded_latency;
+  if (rl.answered > 0) {
+    std::snprintf(buf, sizeof buf, "  latency in the recording (%ld of %ld DEPTH answered): p50 %.0f us, p99 %.0f us, max %.0f us\n",
+                  rl.answered, rl.depth_frames, rl.p50_us, rl.p99_us, rl.max_us);
+    t << buf;
+  }
+  if (c.pairs > 0) {
+    std::snprintf(buf, sizeof buf,
+                  "  against the recording (%ld pairs): mean error %.3f N, RMS %.3f N, max |error| %.3f N, k %.4f, R2 %.4f\n",
+                  c.pairs, c.mean_error, c.rms_error, c.max_abs_error, c.k, c.r_squared);
+    t << buf;
+  } else {
+    t << "  no recorded forces in the input (no MEASURED_FORCE frames or DEM samples)\n";
+  }
+  std::snprintf(buf, sizeof buf, "  input: %ld comment lines, %ld DROPCOUNT lines, %ld frames on unknown ids, %zu problems%s\n",
+                in.comment_lines, in.dropcount_lines, in.unknown_id_frames, in.issues.size(),
+                in.complete ? "" : " (stopped at the first: --on-error fatal)");
+  t << buf;
+  for (const InputIssue& i : in.issues) t << "    " << i.where << ": " << i.what << "\n";
+  if (!in.dem.run_id.empty()) {
+    std::snprintf(buf, sizeof buf, "  DEM run '%s' replayed; %ld samples of other runs in the log skipped (--run picks one)\n",
+                  in.dem.run_id.c_str(), in.other_run_samples);
+    t << buf;
+  }
+  return t.str();
+}
+
+std::string report_json(const std::string& name, const Input& in, const Result& r, const Comparison& c) {
+  nlohmann::json j;
+  j["input"] = name;
+  j["frames_in"] = in.frames.size();
+  j["depth_frames"] = r.depth_frames;
+  j["answered"] = r.answered;
+  j["dropped"] = r.depth_frames - r.answered;
+  j["flagged_forces"] = r.flagged_forces;
+  j["stale_forces"] = r.stale_forces;
+  j["rejected"] = {{"crc", r.counters.crc_errors}, {"dlc", r.counters.dlc_errors},
+                   {"sequence", r.counters.sequence_errors}, {"range", r.counters.range_errors}};
+  j["stale_periods"] = r.counters.timeouts;
+  j["ignored_ids"] = r.counters.ignored;
+  j["param_sets"] = {{"accepted", r.counters.param_accepted}, {"rejected", r.counters.param_rejected}};
+  j["latency_us"] = 0;  // virtual clock
+  j["recorded_latency_us"] = {{"answered", r.recorded_latency.answered}, {"depth_frames", r.recorded_latency.depth_frames},
+                              {"p50", r.recorded_latency.p50_us}, {"p99", r.recorded_latency.p99_us},
+                              {"max", r.recorded_latency.max_us}};
+  j["unknown_id_frames"] = in.unknown_id_frames;
+  j["dem_run"] = in.dem.run_id;
+  j["other_run_samples"] = in.other_run_samples;
+  j["comment_lines"] = in.comment_lines;
+  j["dropcount_lines"] = in.dropcount_lines;
+  j["comparison"] = {{"pairs", c.pairs},         {"mean_error_N", c.mean_error}, {"rms_error_N", c.rms_error},
+                     {"max_abs_error_N", c.max_abs_error}, {"k", c.k}, {"r_squared", c.r_squared},
+                     {"fitted", c.fitted}};
+  j["input_problems"] = nlohmann::json::array();
+  for (const InputIssue& i : in.issues) j["input_problems"].push_back({{"where", i.where}, {"what", i.what}});
+  j["input_complete"] = in.complete;
+  return j.dump(2) + "\n";
+}
+
+std::string bus_candump(const Result& r) {
+  std::string out;
+  for (const can::LogFrame& f : r.bus) out += can::format_candump_line(f) + "\n";
+  return out;
+}
+
+bool write_estimates_lcm(const Result& r, const std::string& path, std::string& error) {
+  lcmlog::EventLogWriter w;
+  if (!w.open(path)) {
+    error = w.error();
+    return false;
+  }
+  std::uint8_t buf[256];
+  for (const Pair& p : r.pairs) {
+    malt_rt::force_estimate_t m{};
+    m.utime = p.time;
+    m.depth = p.depth;
+    m.force = p.predicted;
+    m.status = static_cast<std::int8_t>(p.status);
+    const int n = m.encode(buf, 0, sizeof buf);
+    if (n < 0 || !w.write(p.time, channels::force_estimate, buf, static_cast<std::size_t>(n))) {
+      error = "cannot write " + path;
+      return false;
+    }
+  }
+  if (!w.commit()) {
+    error = w.error();
+    return false;
+  }
+  return true;
+}
+
+std::string pairs_csv(const Result& r) {
+  std::ostringstream csv;
+  csv << "time_s,depth_m,recorded_N,predicted_N,status\n";
+  csv.precision(10);
+  for (const Pair& p : r.pairs)
+    csv << static_cast<double>(p.time) * 1e-6 << ',' << p.depth << ',' << p.recorded << ',' << p.predicted << ','
+        << int(p.status) << '\n';
+  return csv.str();
+}
+
+}  // namespace malt::replay

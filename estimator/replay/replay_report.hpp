@@ -1,0 +1,29 @@
+// What a replay shows: forces against the recording (mean, RMS and max
+// error, k and R² of Eq. 10), latency, dropped and flagged frames, input
+// problems; as text and JSON. And the output logs (candump text, LCM).
+#pragma once
+#include <string>
+
+#include "replay/replay_engine.hpp"
+#include "replay/replay_input.hpp"
+
+namespace malt::replay {
+
+struct Comparison {
+  long pairs{0};
+  double mean_error{0}, rms_error{0}, max_abs_error{0};  ///< predicted - recorded [N]
+  double k{0}, r_squared{0};
+  bool fitted{false};
+};
+
+Comparison compare(const Result& r);
+std::string report_text(const std::string& input_name, const Input& in, const Result& r, const Comparison& c);
+std::string report_json(const std::string& input_name, const Input& in, const Result& r, const Comparison& c);
+/// The bus as a candump -l log (deterministic text).
+std::string bus_candump(const Result& r);
+/// force_estimate_t per FORCE frame, on MALT_FORCE_ESTIMATE, utime = recorded time.
+bool write_estimates_lcm(const Result& r, const std::string& path, std::string& error);
+/// depth, recorded, predicted per pair (for scripts/plot_replay.py).
+std::string pairs_csv(const Result& r);
+
+}  // namespace malt::replay
