@@ -1,1 +1,21 @@
-# Benchmarks (see bench/README.md)
+# Benchmarks (see bench/README.md). Only added when find_package(benchmark)
+# succeeds (top-level CMakeLists.txt).
+find_package(Threads REQUIRED)
+
+add_executable(bench_accuracy bench_accuracy.cpp)
+target_link_libraries(bench_accuracy PRIVATE malt malt_reference benchmark::benchmark Threads::Threads)
+malt_warnings(bench_accuracy)
+
+# Recorded in the JSON context so docs/accuracy.md can state how it was built.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _malt_bench_config)
+target_compile_definitions(bench_accuracy PRIVATE
+  MALT_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+  MALT_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  MALT_BENCH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_malt_bench_config}}")
+
+# Node core: processing time per DEPTH frame (p50/p99), a plain program.
+if(TARGET malt_can)
+  add_executable(node_frame_time node_frame_time.cpp)
+  target_link_libraries(node_frame_time PRIVATE malt_can)
+  malt_warnings(node_frame_time)
+endif()
