@@ -34,9 +34,20 @@ malt_test(test_firmware_reference LABEL reference
   LIBS malt_reference)
 
 # Allocation counting replaces global operator new/malloc: its own binary.
-malt_test(test_no_allocation LABEL unit SOURCES firmware/test_no_allocation.cpp LIBS malt)
-# The replaced operators pair malloc with free on purpose.
-target_compile_options(test_no_allocation PRIVATE -Wno-mismatched-new-delete)
+# AddressSanitizer interposes malloc itself, so these two tests are built in
+# the unsanitized presets only (ci and default run them).
+string(FIND "${CMAKE_CXX_FLAGS}" "-fsanitize=address" MALT_ASAN_AT)
+if(MALT_ASAN_AT EQUAL -1)
+  set(MALT_COUNT_ALLOCATIONS ON)
+else()
+  set(MALT_COUNT_ALLOCATIONS OFF)
+  message(STATUS "AddressSanitizer build: the allocation-counting tests are left out (they replace malloc too)")
+endif()
+if(MALT_COUNT_ALLOCATIONS)
+  malt_test(test_no_allocation LABEL unit SOURCES firmware/test_no_allocation.cpp LIBS malt)
+  # The replaced operators pair malloc with free on purpose.
+  target_compile_options(test_no_allocation PRIVATE -Wno-mismatched-new-delete)
+endif()
 
 # The C API from a C program (no GoogleTest).
 add_executable(test_c_api firmware/test_c_api.c)
@@ -53,8 +64,10 @@ if(TARGET malt_node_config)
     LIBS malt_node_config)
   target_compile_definitions(test_can_node PRIVATE MALT_DBC_PATH="${PROJECT_SOURCE_DIR}/msgs/can/malt_node.dbc"
                                                    MALT_EXAMPLE_CONFIG="${PROJECT_SOURCE_DIR}/config/node.example.toml")
-  malt_test(test_node_no_allocation LABEL unit SOURCES can/test_node_no_allocation.cpp LIBS malt_can)
-  target_compile_options(test_node_no_allocation PRIVATE -Wno-mismatched-new-delete)
+  if(MALT_COUNT_ALLOCATIONS)
+    malt_test(test_node_no_allocation LABEL unit SOURCES can/test_node_no_allocation.cpp LIBS malt_can)
+    target_compile_options(test_node_no_allocation PRIVATE -Wno-mismatched-new-delete)
+  endif()
 endif()
 
 # The real-SocketCAN test (qemu guest): input maker and judge run on the host.

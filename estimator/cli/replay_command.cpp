@@ -146,7 +146,7 @@ struct ExampleCase {
   int corrupt_every;   // flip a data bit every n-th DEPTH (0: none)
   int pause_at;        // a 0.5 s gap before this DEPTH (-1: none)
   bool other_traffic;  // other ECUs' frames (11- and 29-bit, RTR), DROPCOUNT and comment lines
-  int param_at;        // a PARAM set (twice the cohesion) before this DEPTH (-1: none)
+  int param_at;        // a PARAM set (cohesion +800 Pa) before this DEPTH (-1: none)
   bool live_answers;   // the log was recorded on a live node's bus: its FORCE answers are in it
 };
 
@@ -159,7 +159,7 @@ constexpr ExampleCase kCases[] = {
     {"timeouts", "a 0.5 s silence mid-penetration (stale)", 0.02, 0, -1, 0, 60, false, -1, false},
     {"bus_traffic", "other ECUs on the bus (11/29-bit, RTR), drop-count and comment lines", 0.02, 0, -1, 0, -1, true, -1,
      false},
-    {"param_change", "a new parameter set (cohesion doubled) mid-penetration", 0.02, 0, -1, 0, -1, false, 50, false},
+    {"param_change", "a new parameter set mid-penetration (cohesion +800 Pa)", 0.02, 0, -1, 0, -1, false, 50, false},
     {"live_recording", "recorded on a live node's bus: its FORCE answers 200-400 us after DEPTH", 0.02, 0, -1, 0,
      -1, false, -1, true},
 };
@@ -178,7 +178,7 @@ std::string example_log(const ExampleCase& c, const node::FileConfig& cfg, const
   auto line = [&](const can::Frame& f) { line_at(t, f); };
   node::NodeCore live(cfg.node);  // the node that answered on the recorded bus
   live.install_model(model, cfg.param_set_id);
-  double cohesion_factor = 1.0;
+  bool changed_in = false;
   Modeld changed;
   for (int i = 1; i <= 100; ++i) {
     const double z = 0.0005 * i;  // 50 mm/s at 100 Hz
@@ -186,14 +186,14 @@ std::string example_log(const ExampleCase& c, const node::FileConfig& cfg, const
     if (i == c.jump_at) counter = static_cast<std::uint8_t>((counter + 3) & 15);
     if (i == c.param_at) {
       Soil soil = cfg.soil;
-      soil.cohesion *= 2;
+      soil.cohesion += 800;  // Pa: the default bed is dry
       float v[can::kParamFieldCount + 1] = {};
       can::param_values(soil, cfg.intruder, cfg.options, v);
       can::Frame seq[can::kParamSequenceFrames];
       const int n = can::encode_param_sequence(ids, 7, v, seq);
       for (int k = 0; k < n; ++k) line_at(t - 5000 + 100 * k, seq[k]);
       Modeld::configure(soil, cfg.intruder, cfg.options, changed);
-      cohesion_factor = 2.0;
+      changed_in = true;
     }
     if (c.other_traffic && i % 10 == 0) {
       out += "; candump -L style comment: an ECU burst follows\n";
@@ -214,7 +214,7 @@ std::string example_log(const ExampleCase& c, const node::FileConfig& cfg, const
       rtr.dlc = 0;
       line_at(t - 1000, rtr);
     }
-    const Modeld& truth = cohesion_factor > 1 ? changed : model;
+    const Modeld& truth = changed_in ? changed : model;
     can::Frame load;
     can::encode_measured_force(can::MeasuredForceMsg{truth.force(z).force / 1.1 * (1 + c.noise * gauss(rng)), counter},
                                load);

@@ -149,10 +149,14 @@ bool write_estimates_lcm(const Result& r, const std::string& path, std::string& 
 std::string pairs_csv(const Result& r) {
   std::ostringstream csv;
   csv << "time_s,depth_m,recorded_N,predicted_N,status\n";
+  char time[32];
   csv.precision(10);
-  for (const Pair& p : r.pairs)
-    csv << static_cast<double>(p.time) * 1e-6 << ',' << p.depth << ',' << p.recorded << ',' << p.predicted << ','
-        << int(p.status) << '\n';
+  for (const Pair& p : r.pairs) {
+    // Seconds with all six microsecond digits (epoch times need 16 digits).
+    std::snprintf(time, sizeof time, "%lld.%06lld", static_cast<long long>(p.time / 1000000),
+                  static_cast<long long>(p.time % 1000000));
+    csv << time << ',' << p.depth << ',' << p.recorded << ',' << p.predicted << ',' << int(p.status) << '\n';
+  }
   return csv.str();
 }
 

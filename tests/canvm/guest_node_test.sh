@@ -35,4 +35,21 @@ node_pid=$!
 sleep 1
 malt-can-latency vcan0 "${LATENCY_FRAMES:-10000}" > /results/latency.txt
 kill -TERM $node_pid
-wait $node_pid
+wait $node_pid || true
+
+# Hardware in the loop: `malt replay --hil` puts a recorded log's DEPTH
+# frames onto vcan0 at recorded timing; a real node answers them; the replay
+# captures the bus. The node's answers must equal the replay's own.
+cat > /tmp/hil.toml <<'TOML'
+[can]
+interface = "vcan0"
+[timing]
+stale_policy = "stop"
+TOML
+malt-can-node --config /tmp/hil.toml 2> /results/hil_node_stderr.txt &
+node_pid=$!
+sleep 1
+malt replay /input/hil.log --config /tmp/hil.toml --hil vcan0 --hil-send inputs --out /results/hil \
+  > /results/hil_stdout.txt 2>&1
+kill -TERM $node_pid
+wait $node_pid || true

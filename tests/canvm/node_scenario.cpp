@@ -6,6 +6,7 @@
 // to go stale, then fresh DEPTH frames. The node runs with the guest's
 // node.toml (depth timeout 200 ms, stale FORCE every 100 ms).
 #include <cmath>
+#include <deque>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -105,41 +106,54 @@ int check(const std::string& path) {
   bool param_seen = false;
   can::StatusMsg last_status{};
   bool have_status = false;
+  // Each valid DEPTH is answered by one non-stale FORCE, in order. Matched
+  // first in, first out rather than "before the next DEPTH": under software
+  // emulation the next DEPTH may reach the bus before the answer does.
+  struct Pending {
+    double depth;
+    bool after_param;
+  };
+  std::deque<Pending> pending;
+  bool have_counter = false;
+  std::uint8_t last_counter = 0;
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const can::Frame& f = frames[i].frame;
     if (f.id == 0x303) param_seen = true;
     if (f.id == 0x302) have_status = can::decode_status(f, last_status) == can::DecodeError::none || have_status;
     if (f.id == 0x301) {
       can::ForceMsg fm;
-      if (can::decode_force(f, fm) == can::DecodeError::none && (fm.status & can::force_stale)) ++stale_forces;
+      if (can::decode_force(f, fm) != can::DecodeError::none) {
+        expect(false, "a FORCE frame does not decode");
+        continue;
+      }
+      if (fm.status & can::force_stale) {
+        ++stale_forces;
+        continue;
+      }
+      if (pending.empty()) {
+        expect(false, "a FORCE (" + std::to_string(fm.force) + " N, line " + std::to_string(i + 1) + ") with no valid DEPTH to answer");
+        continue;
+      }
+      const Pending p = pending.front();
+      pending.pop_front();
+      ++answered;
+      const double expected = (p.after_param ? two : one).force(p.depth).force;
+      const bool close = std::fabs(fm.force - expected) <= 0.5;
+      if (p.after_param && close) ++doubled;
+      expect(close, "FORCE " + std::to_string(fm.force) + " N for depth " + std::to_string(p.depth) + " m, expected " +
+                        std::to_string(expected));
+      continue;
     }
     if (f.id != 0x300) continue;
     ++depth_frames;
     can::DepthMsg d;
-    const bool valid = can::decode_depth(f, d) == can::DecodeError::none;
-    // The reply is the next FORCE before the next DEPTH.
-    const can::ForceMsg* reply = nullptr;
-    can::ForceMsg fm;
-    for (std::size_t k = i + 1; k < frames.size() && frames[k].frame.id != 0x300; ++k) {
-      if (frames[k].frame.id == 0x301 && can::decode_force(frames[k].frame, fm) == can::DecodeError::none &&
-          !(fm.status & can::force_stale)) {
-        reply = &fm;
-        break;
-      }
-    }
-    if (reply == nullptr) {
-      if (valid && d.depth > 0.0405 && d.depth < 0.0425) continue;  // the repeated-counter frame is rejected
-      if (valid) ++unanswered_valid;
-      continue;
-    }
-    expect(valid, "a FORCE answered an invalid DEPTH frame");
-    ++answered;
-    const double expected = (param_seen ? two : one).force(d.depth).force;
-    const bool close = std::fabs(reply->force - expected) <= 0.5;
-    if (param_seen && close) ++doubled;
-    expect(close, "FORCE " + std::to_string(reply->force) + " N for depth " + std::to_string(d.depth) + " m, expected " +
-                      std::to_string(expected));
+    if (can::decode_depth(f, d) != can::DecodeError::none) continue;  // rejected: no answer expected
+    if (have_counter && d.counter == last_counter) continue;  // a repeated counter is rejected
+    have_counter = true;
+    last_counter = d.counter;
+    pending.push_back(Pending{d.depth, param_seen});
   }
+  unanswered_valid = static_cast<int>(pending.size());
   std::printf("check: %d DEPTH frames, %d answered, %d stale FORCE frames, %d after the new parameter set\n",
               depth_frames, answered, stale_forces, doubled);
   expect(depth_frames == 83, "expected 83 DEPTH frames on the bus, saw " + std::to_string(depth_frames));
