@@ -91,6 +91,13 @@ if(TARGET malt_validate)
     LIBS malt_validate)
 endif()
 
+# `malt validate --publish` through the real command line (LCM file provider).
+if(TARGET malt_cli)
+  malt_test(test_validate_publish LABEL unit SOURCES estimator/test_validate_publish.cpp LIBS malt_validate)
+  target_compile_definitions(test_validate_publish PRIVATE MALT_CLI_PATH="$<TARGET_FILE:malt_cli>")
+  add_dependencies(test_validate_publish malt_cli)
+endif()
+
 # Interop with LCM's stock tools (lcm-logplayer, lcm-logger), over UDP multicast
 # with ttl=0 inside a private network namespace (unshare -n). Exit 77 = skipped
 # (LCM tools missing or no network namespace available). RUN_SERIAL: the live
