@@ -119,3 +119,10 @@ if(TARGET malt_replay)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/replay/golden_replay.sh $<TARGET_FILE:malt_cli>)
   set_tests_properties(replay_golden_outputs PROPERTIES LABELS unit TIMEOUT 120)
 endif()
+
+# DEM simulator.
+if(TARGET malt_sim_engine)
+  malt_test(test_sim_unit LABEL unit
+    SOURCES sim/test_contact_kernel.cpp sim/test_collisions.cpp sim/test_intruder_surface.cpp sim/test_world.cpp
+    LIBS malt_sim_engine)
+endif()

@@ -1,0 +1,183 @@
+// One contact, evaluated from the side of particle i (the neighbour list is
+// full, so every pair is evaluated once from each side, with results that are
+// exact negatives: no atomics, and the same numbers for any thread count).
+//
+// n points from the partner to i; δ > 0 is overlap, δ < 0 a gap. Forces and
+// torques returned are those on i. Effects are compile-time (effects.hpp).
+//   normal: Hertz, F_n = k_n δ - γ_n v_n                   (contact_law.hpp)
+//   tangential: spring history ξ += v_t Δt, F_t = -k_t ξ - γ_t v_t, Coulomb
+//     limited to μ |F_n| (LIGGGHTS tangential history: when sliding the
+//     spring is rescaled and no dashpot is added)
+//   rolling, Eq. 2: M_r = min[0.525 |F_n| χ r*, 0.25 (χ r*)² |k_n δθ_r + γ_n ω_r|]
+//   twisting, Eq. 2: M_s = min[0.65 μ |F_n| χ r*, 0.5 (χ r*)² |k_t δθ_s + γ_t ω_s|]
+//   cohesion, Eq. 3: F_c = (C/μ_gg)(r_i+r_j)² towards the partner in contact;
+//     after separation (1 + δ/(Δx (r_i+r_j))) of it, for a bonded pair only,
+//     until the gap reaches Δx (r_i+r_j) and the bond breaks.
+#pragma once
+#include <cmath>
+
+#include "engine/contact_law.hpp"
+#include "engine/effects.hpp"
+#include "engine/particles.hpp"
+
+namespace malt::sim {
+
+/// What a contact remembers between steps (per directed pair).
+struct PairHistory {
+  Vec3 shear{Vec3::Zero()};  ///< tangential spring ξ [m]
+  Vec3 roll{Vec3::Zero()};   ///< rolling rotation δθ_r [rad]
+  double twist{0};           ///< twisting rotation δθ_s [rad]
+  bool bonded{false};        ///< Eq. 3: was in contact, the tail applies
+};
+
+struct ContactResult {
+  Vec3 force{Vec3::Zero()};
+  Vec3 torque{Vec3::Zero()};
+  double overlap{0};  ///< δ [m] (for blow-up checks)
+  bool active{false};
+};
+
+/// Re-projects a history vector onto the current tangent plane, keeping its
+/// length (the contact frame turns with the pair).
+inline void to_tangent_plane(Vec3& h, const Vec3& n) {
+  const double before = h.squaredNorm();
+  if (before == 0.0) return;
+  h -= h.dot(n) * n;
+  const double after = h.squaredNorm();
+  if (after > 0.0) h *= std::sqrt(before / after);
+}
+
+/// Normal + tangential part, shared by grain pairs and walls.
+/// `v_rel` is the velocity of i's contact point relative to the partner's.
+template <class E>
+inline void hertz_mindlin(const LawConstants& law, const Vec3& n, double overlap, double r_eff, double m_eff,
+                          const Vec3& v_rel, double lever_i, double friction, double dt, PairHistory& h,
+                          ContactResult& out, double& fn_abs, double& kn, double& gn, double& kt, double& gt) {
+  const double root = std::sqrt(r_eff * overlap);
+  kn = 4.0 / 3.0 * law.e_star * root;
+  const double vn = v_rel.dot(n);
+  gn = 0.0;
+  if constexpr (E::damping) gn = law.damp_factor * std::sqrt(2.0 * law.e_star * root * m_eff);
+  const double fn = kn * overlap - gn * vn;
+  fn_abs = std::fabs(fn);
+  out.force += fn * n;
+  kt = 8.0 * law.g_star * root;
+  gt = 0.0;
+  if constexpr (E::tangential) {
+    if constexpr (E::damping) gt = law.damp_factor * std::sqrt(kt * m_eff);
+    const Vec3 vt = v_rel - vn * n;
+    to_tangent_plane(h.shear, n);
+    h.shear += vt * dt;
+    Vec3 ft = -kt * h.shear;
+    const double f_max = friction * fn_abs;
+    const double f_el = ft.norm();
+    if (f_el > f_max) {  // sliding: spring held at the Coulomb limit
+      if (f_el > 0.0) {
+        ft *= f_max / f_el;
+        h.shear = -ft / kt;
+      } else {
+        ft.setZero();
+      }
+    } else {
+      ft -= gt * vt;
+    }
+    out.force += ft;
+    out.torque += -lever_i * n.cross(ft);  // i's contact point is at -lever_i n from its centre
+  }
+}
+
+/// Grain i against grain j. `d` = x_i - x_j (minimum image).
+template <class E>
+inline ContactResult grain_contact(const LawConstants& law, const GrainInteraction& g, const Vec3& d, double ri,
+                                   double rj, double mi, double mj, const Vec3& vi, const Vec3& vj, const Vec3& wi,
+                                   const Vec3& wj, double dt, PairHistory& h) {
+  ContactResult out;
+  const double dist2 = d.squaredNorm();
+  const double rsum = ri + rj;
+  double reach = rsum;
+  if constexpr (E::cohesion) reach = rsum * (1.0 + g.cohesion_range);
+  if (dist2 >= reach * reach || dist2 == 0.0) {
+    h = PairHistory{};  // out of range: the contact and its bond are over
+    return out;
+  }
+  const double dist = std::sqrt(dist2);
+  const Vec3 n = d / dist;
+  const double overlap = rsum - dist;
+  out.overlap = overlap;
+  out.active = true;
+  if constexpr (E::cohesion) {
+    const double f0 = g.cohesion / g.friction * rsum * rsum;
+    if (overlap > 0.0) {
+      h.bonded = true;
+      out.force -= f0 * n;
+    } else if (h.bonded) {
+      out.force -= f0 * (1.0 + overlap / (g.cohesion_range * rsum)) * n;
+    }
+    if (overlap <= 0.0) {
+      h.shear.setZero();
+      h.roll.setZero();
+      h.twist = 0.0;
+      return out;
+    }
+  }
+  const double r_eff = ri * rj / rsum;
+  const double m_eff = mi * mj / (mi + mj);
+  // Contact point at the middle of the overlap (LIGGGHTS: r - δ/2).
+  const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
+  const Vec3 v_rel = vi - vj - (li * wi + lj * wj).cross(n);
+  double fn_abs, kn, gn, kt, gt;
+  hertz_mindlin<E>(law, n, overlap, r_eff, m_eff, v_rel, li, g.friction, dt, h, out, fn_abs, kn, gn, kt, gt);
+  const double chi_r = g.rolling_shape * r_eff;
+  if constexpr (E::rolling) {
+    const Vec3 dw = wi - wj;
+    const Vec3 wr = dw - dw.dot(n) * n;
+    to_tangent_plane(h.roll, n);
+    h.roll += wr * dt;
+    const double c = 0.25 * chi_r * chi_r;
+    Vec3 m = c * (kn * h.roll + gn * wr);
+    const double m_max = 0.525 * fn_abs * chi_r;
+    const double m_abs = m.norm();
+    if (m_abs > m_max) {
+      m *= m_max / m_abs;
+      h.roll = (c > 0.0 && kn > 0.0) ? Vec3((m / c - gn * wr) / kn) : Vec3::Zero();
+    }
+    out.torque -= m;
+  }
+  if constexpr (E::twisting) {
+    const double ws = (wi - wj).dot(n);
+    h.twist += ws * dt;
+    const double c = 0.5 * chi_r * chi_r;
+    double m = c * (kt * h.twist + gt * ws);
+    const double m_max = 0.65 * g.friction * fn_abs * chi_r;
+    if (std::fabs(m) > m_max) {
+      m = std::copysign(m_max, m);
+      h.twist = (c > 0.0 && kt > 0.0) ? (m / c - gt * ws) / kt : 0.0;
+    }
+    out.torque -= m * n;
+  }
+  return out;
+}
+
+/// Grain i against a rigid wall (floor or intruder surface). `n` points from
+/// the wall into i, `gap` is the distance from i's centre to the surface,
+/// `v_wall` the surface velocity at the contact point.
+template <class E>
+inline ContactResult wall_contact(const LawConstants& law, const Vec3& n, double gap, double ri, double mi,
+                                  const Vec3& vi, const Vec3& wi, const Vec3& v_wall, double friction, double dt,
+                                  PairHistory& h) {
+  ContactResult out;
+  const double overlap = ri - gap;
+  if (overlap <= 0.0) {
+    h = PairHistory{};
+    return out;
+  }
+  out.overlap = overlap;
+  out.active = true;
+  const double li = ri - 0.5 * overlap;
+  const Vec3 v_rel = vi - v_wall - (li * wi).cross(n);
+  double fn_abs, kn, gn, kt, gt;
+  hertz_mindlin<E>(law, n, overlap, ri, mi, v_rel, li, friction, dt, h, out, fn_abs, kn, gn, kt, gt);
+  return out;
+}
+
+}  // namespace malt::sim

@@ -1,0 +1,57 @@
+// Contact law parameters and the per-pair constants of Hertz-Mindlin as
+// LIGGGHTS 3.8 defines them (gran model hertz, tangential history; both
+// bodies of one material):
+//   1/E* = 2(1-ν²)/E,  1/G* = 4(2-ν)(1+ν)/E,  R* = r_i r_j/(r_i+r_j),  m* = m_i m_j/(m_i+m_j)
+//   k_n = 4/3 E* √(R* δ)            (F_n = k_n δ, i.e. ∝ δ^{3/2})
+//   γ_n = -2 √(5/6) β √(S_n m*),   S_n = 2 E* √(R* δ)
+//   k_t = 8 G* √(R* δ),            γ_t = -2 √(5/6) β √(k_t m*)
+//   β = ln e / √(ln² e + π²)        (e: restitution coefficient)
+// A wall (floor, intruder) is a body of infinite radius and mass: R* = r_i, m* = m_i.
+#pragma once
+#include <cmath>
+
+namespace malt::sim {
+
+struct Material {
+  double youngs_modulus{1e9};  ///< E [Pa]
+  double poisson_ratio{0.25};  ///< ν [-]
+  double restitution{0.9};     ///< e [-]
+  double density{2500};        ///< ρ_g of the grains [kg/m³]
+};
+
+/// Grain interaction parameters of a bed type (paper Sec. 2.1).
+struct GrainInteraction {
+  double friction{0.3};         ///< μ_gg, grain-grain (and grain-floor) Coulomb friction [-]
+  double rolling_shape{0.0};    ///< χ of Eq. 2 [-]
+  double cohesion{0.0};         ///< C of Eq. 3 [Pa]
+  double cohesion_range{0.1};   ///< Δx of Eq. 3, tail length as a fraction of r_i + r_j [-]
+  double intruder_friction{0.3};  ///< μ_og [-]
+};
+
+/// Constants of the law that do not depend on the pair.
+struct LawConstants {
+  double e_star{0};     ///< E* [Pa]
+  double g_star{0};     ///< G* [Pa]
+  double beta{0};       ///< β [-], negative for e < 1
+  double damp_factor{0};  ///< -2 √(5/6) β [-] (0 without damping)
+
+  static LawConstants of(const Material& m) {
+    LawConstants c;
+    const double nu = m.poisson_ratio;
+    c.e_star = m.youngs_modulus / (2.0 * (1.0 - nu * nu));
+    c.g_star = m.youngs_modulus / (4.0 * (2.0 - nu) * (1.0 + nu));
+    const double le = std::log(m.restitution);
+    c.beta = m.restitution >= 1.0 ? 0.0 : le / std::sqrt(le * le + M_PI * M_PI);
+    c.damp_factor = -2.0 * std::sqrt(5.0 / 6.0) * c.beta;
+    return c;
+  }
+};
+
+/// Rayleigh time of the smallest grain: the wave-speed bound on Δt that DEM
+/// codes check (T_R = π r √(ρ/G) / (0.1631 ν + 0.8766), G = E / (2(1+ν))).
+inline double rayleigh_time(const Material& m, double min_radius) {
+  const double g = m.youngs_modulus / (2.0 * (1.0 + m.poisson_ratio));
+  return M_PI * min_radius * std::sqrt(m.density / g) / (0.1631 * m.poisson_ratio + 0.8766);
+}
+
+}  // namespace malt::sim

@@ -1,0 +1,104 @@
+// The force loop of one effect combination (included by world.cpp only).
+// Each particle sums its own contacts (full neighbour list), so threads never
+// write the same memory, and the intruder's force is summed afterwards in
+// particle order: the same numbers for any number of threads.
+#pragma once
+#include <cmath>
+
+#include "engine/world.hpp"
+
+namespace malt::sim {
+
+template <std::uint32_t Mask>
+bool World::compute_forces(StepError& error) {
+  using E = Effects<Mask>;
+  const std::size_t n = p_.size();
+  const double dt = s_.timestep;
+  const Vec3 gravity(0, 0, -s_.gravity);
+  const bool with_intruder = intruder_.present && surface_;
+  const Vec3 apex = intruder_.apex, v_intruder = intruder_.velocity;
+  Vec3 box = Vec3::Zero();
+  if (with_intruder) box = surface_->half_extent();
+  const double blowup = s_.blowup_overlap;
+  bool failed = false;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 f = p_.m[i] * gravity;
+    Vec3 t = Vec3::Zero();
+    const Vec3 xi = p_.x[i], vi = p_.v[i], wi = p_.w[i];
+    const double ri = p_.r[i], mi = p_.m[i];
+    const char* bad = nullptr;
+    std::string partner;
+    for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
+      NeighborEntry& e = list_.entry(k);
+      const std::uint32_t j = e.j;
+      const ContactResult c = grain_contact<E>(law_, s_.grains, s_.domain.image(xi - p_.x[j]), ri, p_.r[j], mi,
+                                               p_.m[j], vi, p_.v[j], wi, p_.w[j], dt, e.h);
+      if (!c.active) continue;
+      f += c.force;
+      t += c.torque;
+      if (c.overlap > blowup * std::fmin(ri, p_.r[j]) && bad == nullptr) {
+        bad = "overlap blow-up (overlap beyond the limit of the smaller radius: time step too large or grains too soft)";
+        partner = "particle " + std::to_string(p_.id[j]);
+      }
+    }
+    // Floor at z = 0 (friction μ_gg).
+    {
+      const ContactResult c = wall_contact<E>(law_, Vec3::UnitZ(), xi.z(), ri, mi, vi, wi, Vec3::Zero(),
+                                              s_.grains.friction, dt, hist_.floor[i]);
+      f += c.force;
+      t += c.torque;
+      if (c.active && c.overlap > blowup * ri && bad == nullptr) {
+        bad = "overlap blow-up against the floor";
+        partner = "floor";
+      }
+    }
+    Vec3 fi = Vec3::Zero();
+    if (with_intruder) {
+      const Vec3 rel = s_.domain.image(xi - apex);
+      if (std::fabs(rel.x()) < box.x() + ri && std::fabs(rel.y()) < box.y() + ri && rel.z() > -ri &&
+          rel.z() < box.z() + ri) {
+        const SurfaceQuery q = surface_->query(rel);
+        // Intruder contacts: Hertz-Mindlin with μ_og, no rolling, twisting or cohesion.
+        const ContactResult c = wall_contact<Effects<Mask & (kDamping | kTangential)>>(
+            law_, q.normal, q.gap, ri, mi, vi, wi, v_intruder, s_.grains.intruder_friction, dt, hist_.intruder[i]);
+        f += c.force;
+        t += c.torque;
+        fi = -c.force;
+        if (c.active && c.overlap > blowup * ri && bad == nullptr) {
+          bad = "overlap blow-up against the intruder";
+          partner = "intruder";
+        }
+      } else {
+        hist_.intruder[i] = PairHistory{};
+      }
+    }
+    intruder_force_[i] = fi;
+    p_.f[i] = f;
+    p_.t[i] = t;
+    if (bad == nullptr && !(std::isfinite(f.x()) && std::isfinite(f.y()) && std::isfinite(f.z()) &&
+                            std::isfinite(t.squaredNorm()) && std::isfinite(xi.squaredNorm()))) {
+      bad = "non-finite force, torque or position (NaN or Inf)";
+      partner = "its contacts";
+    }
+    if (bad != nullptr) {
+#pragma omp critical(malt_sim_step_error)
+      if (!failed || p_.id[i] < error.particle) {
+        failed = true;
+        error.failed = true;
+        error.step = steps_;
+        error.particle = p_.id[i];
+        error.partner = partner;
+        error.cause = bad;
+      }
+    }
+  }
+  if (with_intruder) {
+    Vec3 total = Vec3::Zero();
+    for (std::size_t i = 0; i < n; ++i) total += intruder_force_[i];
+    intruder_.force = total;
+  }
+  return !failed;
+}
+
+}  // namespace malt::sim

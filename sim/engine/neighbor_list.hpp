@@ -1,0 +1,64 @@
+// Verlet neighbour lists built from a cell grid, with periodic wrap in x and
+// y, and the contact history carried across rebuilds. Full lists (each pair
+// appears for both particles), sorted by the partner's stable id so that a
+// rebuild finds an old history by binary search. A rebuild also sorts the
+// particles by cell, which keeps neighbours close in memory.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "engine/contact_kernel.hpp"
+#include "engine/domain.hpp"
+#include "engine/particles.hpp"
+
+namespace malt::sim {
+
+struct NeighborEntry {
+  std::uint32_t j{0};  ///< current index of the partner
+  PairHistory h;
+};
+
+/// Per-particle state that must follow a particle when the order changes.
+struct ParticleHistories {
+  std::vector<PairHistory> floor;     ///< contact with the floor
+  std::vector<PairHistory> intruder;  ///< contact with the intruder
+  std::vector<Vec3> x_at_build;       ///< position at the last rebuild (skin check)
+};
+
+class NeighborList {
+ public:
+  /// `reach` = how far past r_i + r_j a pair interacts, as a fraction of
+  /// r_i + r_j (Eq. 3 tail Δx, or 0); `skin` [m] is the extra margin.
+  void configure(double reach_fraction, double skin) {
+    reach_ = reach_fraction;
+    skin_ = skin;
+  }
+  /// Sorts `p` (and `hist`) by cell and rebuilds the lists.
+  void build(Particles& p, ParticleHistories& hist, const Domain& dom);
+  /// True when some particle moved more than skin/2 since the last build.
+  bool needs_rebuild(const Particles& p, const ParticleHistories& hist, const Domain& dom) const;
+
+  std::uint32_t begin(std::size_t i) const { return offset_[i]; }
+  std::uint32_t end(std::size_t i) const { return offset_[i + 1]; }
+  NeighborEntry& entry(std::uint32_t k) { return entries_[k]; }
+  const NeighborEntry& entry(std::uint32_t k) const { return entries_[k]; }
+  std::size_t entry_count() const { return entries_.size(); }
+  std::size_t bytes() const;
+  long builds() const { return builds_; }
+
+  // For checkpoints: the lists with histories, by stable ids.
+  const std::vector<std::uint32_t>& offsets() const { return offset_; }
+  const std::vector<NeighborEntry>& entries() const { return entries_; }
+  void restore(std::vector<std::uint32_t> offsets, std::vector<NeighborEntry> entries) {
+    offset_ = std::move(offsets);
+    entries_ = std::move(entries);
+  }
+
+ private:
+  double reach_{0}, skin_{1e-4};
+  std::vector<std::uint32_t> offset_{0};
+  std::vector<NeighborEntry> entries_;
+  long builds_{0};
+};
+
+}  // namespace malt::sim

@@ -1,0 +1,151 @@
+#include "engine/world.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include "engine/force_loop.hpp"
+
+namespace malt::sim {
+
+std::string StepError::message() const {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "step %ld: particle %u, contact with %s: %s", step, particle, partner.c_str(),
+                cause.c_str());
+  return buf;
+}
+
+std::string World::check(const WorldSettings& s, double min_radius) {
+  const Material& m = s.material;
+  if (!(m.youngs_modulus > 0)) return "material.youngs_modulus must be > 0";
+  if (!(m.poisson_ratio >= 0 && m.poisson_ratio < 0.5)) return "material.poisson_ratio must be in [0, 0.5)";
+  if (!(m.restitution > 0 && m.restitution <= 1)) return "material.restitution must be in (0, 1]";
+  if (!(m.density > 0)) return "material.density must be > 0";
+  if (!(s.timestep > 0)) return "timestep must be > 0";
+  if (!(min_radius > 0)) return "grain radius must be > 0";
+  if ((s.effects & kCohesion) && s.grains.cohesion > 0 && !(s.grains.friction > 0))
+    return "cohesion needs grains.friction > 0 (Eq. 3 divides C by mu_gg)";
+  const double tr = rayleigh_time(m, min_radius);
+  if (s.timestep > s.max_dt_rayleigh * tr) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "timestep %.3g s is too large: the Rayleigh time of the smallest grain (r = %.3g m) is %.3g s, "
+                  "and the step must not exceed %.2g of it (%.3g s)",
+                  s.timestep, min_radius, tr, s.max_dt_rayleigh, s.max_dt_rayleigh * tr);
+    return buf;
+  }
+  return "";
+}
+
+World::World(const WorldSettings& s) : s_(s), law_(LawConstants::of(s.material)) { set_effects(s.effects); }
+
+void World::set_effects(std::uint32_t mask) {
+  s_.effects = mask & kAllEffects;
+  law_ = LawConstants::of(s_.material);
+  if (!(s_.effects & kDamping)) law_.damp_factor = 0.0;
+  forces_ = force_function(s_.effects);
+}
+
+void World::set_intruder(const IntruderGeometry& g, const Vec3& apex, const Vec3& velocity) {
+  surface_ = std::make_unique<IntruderSurface>(g);
+  intruder_.present = true;
+  intruder_.apex = apex;
+  intruder_.velocity = velocity;
+  for (auto& h : hist_.intruder) h = PairHistory{};
+}
+
+void World::add_particle(const Vec3& x, double radius) {
+  Vec3 pos = x;
+  s_.domain.wrap(pos);
+  p_.add(pos, radius, s_.material.density);
+  hist_.floor.emplace_back();
+  hist_.intruder.emplace_back();
+}
+
+void World::rebuild() {
+  double r_max = 0;
+  for (double r : p_.r) r_max = std::fmax(r_max, r);
+  const double reach = (s_.effects & kCohesion) ? s_.grains.cohesion_range : 0.0;
+  list_.configure(reach, s_.skin_fraction * 2.0 * r_max);
+  list_.build(p_, hist_, s_.domain);
+  intruder_force_.assign(p_.size(), Vec3::Zero());
+}
+
+double World::kinetic_energy() const {
+  double e = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    e += 0.5 * p_.m[i] * p_.v[i].squaredNorm() + 0.5 / p_.inv_i[i] * p_.w[i].squaredNorm();
+  return e;
+}
+
+double World::potential_energy() const {
+  double e = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) e += p_.m[i] * s_.gravity * p_.x[i].z();
+  return e;
+}
+
+double World::elastic_energy() const {
+  auto hertz = [&](double r_eff, double overlap) {
+    return overlap > 0.0 ? 8.0 / 15.0 * law_.e_star * std::sqrt(r_eff) * std::pow(overlap, 2.5) : 0.0;
+  };
+  double e = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
+      const std::uint32_t j = list_.entry(k).j;
+      if (j < i) continue;  // each pair once
+      const double dist = s_.domain.image(p_.x[i] - p_.x[j]).norm();
+      e += hertz(p_.r[i] * p_.r[j] / (p_.r[i] + p_.r[j]), p_.r[i] + p_.r[j] - dist);
+    }
+    e += hertz(p_.r[i], p_.r[i] - p_.x[i].z());
+    if (intruder_.present && surface_)
+      e += hertz(p_.r[i], p_.r[i] - surface_->query(s_.domain.image(p_.x[i] - intruder_.apex)).gap);
+  }
+  return e;
+}
+
+std::size_t World::memory_bytes() const {
+  const std::size_t n = p_.size();
+  return n * (5 * sizeof(Vec3) + 4 * sizeof(double) + sizeof(std::uint32_t)) +
+         hist_.floor.capacity() * sizeof(PairHistory) * 2 + hist_.x_at_build.capacity() * sizeof(Vec3) +
+         intruder_force_.capacity() * sizeof(Vec3) + list_.bytes();
+}
+
+bool World::step(StepError& error) {
+  const double dt = s_.timestep, half = 0.5 * dt;
+  const std::size_t n = p_.size();
+  // Velocity Verlet (Eq. 1): half kick, drift, forces, half kick.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    p_.v[i] += half * p_.inv_m[i] * p_.f[i];
+    p_.w[i] += half * p_.inv_i[i] * p_.t[i];
+    p_.x[i] += dt * p_.v[i];
+    s_.domain.wrap(p_.x[i]);
+  }
+  if (intruder_.present) intruder_.apex += dt * intruder_.velocity;
+  if (list_.needs_rebuild(p_, hist_, s_.domain)) rebuild();
+  ++steps_;
+  time_ += dt;
+  if (!(this->*forces_)(error)) return false;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    p_.v[i] += half * p_.inv_m[i] * p_.f[i];
+    p_.w[i] += half * p_.inv_i[i] * p_.t[i];
+  }
+  return true;
+}
+
+// ---- one force function per combination of effects ---------------------
+// 2^5 instantiations of the force loop; the scene's mask picks one at
+// set-up, so the inner loop never tests for an effect at run time.
+
+template <std::size_t... M>
+World::ForceFn World::pick(std::uint32_t mask, std::index_sequence<M...>) {
+  static constexpr ForceFn table[] = {&World::compute_forces<static_cast<std::uint32_t>(M)>...};
+  return table[mask];
+}
+
+World::ForceFn World::force_function(std::uint32_t mask) {
+  return pick(mask & kAllEffects, std::make_index_sequence<std::size_t{1} << kEffectCount>{});
+}
+
+}  // namespace malt::sim

@@ -1,0 +1,115 @@
+// The DEM world: grains, floor, the intruder, and one velocity-Verlet step
+// (Eq. 1) with the contact kernel instantiated for the scene's effects.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "engine/contact_law.hpp"
+#include "engine/domain.hpp"
+#include "engine/effects.hpp"
+#include "engine/neighbor_list.hpp"
+#include "engine/particles.hpp"
+#include "geometry/intruder_surface.hpp"
+
+namespace malt::sim {
+
+struct WorldSettings {
+  Domain domain;
+  Material material;
+  GrainInteraction grains;
+  std::uint32_t effects{kAllEffects};
+  double timestep{4e-6};         ///< Δt [s]
+  double gravity{9.81};          ///< [m/s²], acting along -z
+  double skin_fraction{0.15};    ///< Verlet skin as a fraction of the largest diameter [-]
+  double blowup_overlap{0.25};   ///< an overlap beyond this fraction of the smaller radius is a blow-up [-]
+  /// Δt must not exceed this fraction of the Rayleigh time [-]; the paper's
+  /// 4e-6 s for 1.7 mm grains is 0.55 of it.
+  double max_dt_rayleigh{0.6};
+};
+
+/// The intruder as the engine drives it: its apex moves at a constant velocity.
+struct IntruderState {
+  bool present{false};
+  Vec3 apex{Vec3::Zero()};      ///< position of the tip [m]
+  Vec3 velocity{Vec3::Zero()};  ///< [m/s] (negative z: downwards)
+  Vec3 force{Vec3::Zero()};     ///< total force of the grains on it, last step [N]
+};
+
+/// Why a step failed: which particle, which contact, what.
+struct StepError {
+  bool failed{false};
+  long step{0};
+  std::uint32_t particle{0};  ///< stable id
+  std::string partner;        ///< "particle N", "floor", "intruder"
+  std::string cause;
+  std::string message() const;
+};
+
+class World {
+ public:
+  /// Checks the settings (Δt against the Rayleigh time, parameters); an empty
+  /// string when they are usable, else what is wrong.
+  static std::string check(const WorldSettings& s, double min_radius);
+
+  explicit World(const WorldSettings& s);
+  void set_intruder(const IntruderGeometry& g, const Vec3& apex, const Vec3& velocity);
+  void remove_intruder() { intruder_.present = false; }
+  void set_grains(const GrainInteraction& g) { s_.grains = g; }
+  void set_effects(std::uint32_t mask);
+
+  Particles& particles() { return p_; }
+  const Particles& particles() const { return p_; }
+  void add_particle(const Vec3& x, double radius);
+  /// Must be called after particles were added or moved by hand.
+  void rebuild();
+
+  /// One step; false with `error` filled on NaN or overlap blow-up (the
+  /// state is then that of the failed step: restore a snapshot).
+  bool step(StepError& error);
+
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  const IntruderState& intruder() const { return intruder_; }
+  const IntruderSurface* intruder_surface() const { return surface_.get(); }
+  const WorldSettings& settings() const { return s_; }
+  double kinetic_energy() const;
+  double potential_energy() const;  ///< gravity [J]
+  /// Hertz normal elastic energy, 8/15 E* √R* δ^{5/2} per contact (floor and
+  /// intruder included); tangential springs not included [J].
+  double elastic_energy() const;
+  const NeighborList& neighbors() const { return list_; }
+  std::size_t memory_bytes() const;
+
+  // For checkpoints.
+  ParticleHistories& histories() { return hist_; }
+  NeighborList& neighbor_list() { return list_; }
+  void restore_clock(double time, long steps) {
+    time_ = time;
+    steps_ = steps;
+  }
+  IntruderState& intruder_state() { return intruder_; }
+
+ private:
+  template <std::uint32_t Mask>
+  bool compute_forces(StepError& error);
+  using ForceFn = bool (World::*)(StepError&);
+  static ForceFn force_function(std::uint32_t mask);
+  template <std::size_t... M>
+  static ForceFn pick(std::uint32_t mask, std::index_sequence<M...>);
+
+  WorldSettings s_;
+  LawConstants law_;
+  Particles p_;
+  ParticleHistories hist_;
+  NeighborList list_;
+  IntruderState intruder_;
+  std::unique_ptr<IntruderSurface> surface_;
+  std::vector<Vec3> intruder_force_;  ///< per particle, summed in index order (deterministic)
+  ForceFn forces_{nullptr};
+  double time_{0};
+  long steps_{0};
+};
+
+}  // namespace malt::sim
