@@ -9,7 +9,7 @@ seconds=${1:-20}
 out=build/fuzz
 mkdir -p "$out"
 flags=(-std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-       -Ifirmware_lib/include -Ifirmware_lib/src -Iestimator)
+       -Ifirmware_lib/include -Ifirmware_lib/src -Iestimator -Icommon)
 firmware=(firmware_lib/src/*.cpp)
 can=(estimator/can/signals.cpp estimator/can/codec.cpp estimator/can/ids.cpp estimator/node/node_core.cpp)
 

@@ -5,91 +5,23 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "toml_reader.hpp"
+
 namespace malt::node {
 namespace {
 
-struct Reader {
-  const toml::table& root;
-  std::string source;
-  std::string error;
-
-  std::string where(const toml::node* n) const {
-    const auto line = n != nullptr ? n->source().begin.line : 0;
-    return source + ":" + std::to_string(line) + ": ";
-  }
-  bool fail(const toml::node* n, const std::string& key, const std::string& what) {
-    if (error.empty()) error = where(n) + key + " " + what;
-    return false;
-  }
-  const toml::node* at(const std::string& key) const { return root.at_path(key).node(); }
-
-  bool number(const std::string& key, double& out, double lo, double hi) {
-    const toml::node* n = at(key);
-    if (n == nullptr) return true;  // optional: keep the default
-    std::optional<double> v = n->value<double>();
-    if (!v || !(n->is_floating_point() || n->is_integer())) return fail(n, key, "must be a number");
-    if (!std::isfinite(*v) || *v < lo || *v > hi)
-      return fail(n, key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    out = *v;
-    return true;
-  }
-  template <typename Int>
-  bool integer(const std::string& key, Int& out, long long lo, long long hi) {
-    const toml::node* n = at(key);
-    if (n == nullptr) return true;
-    if (!n->is_integer()) return fail(n, key, "must be an integer");
-    const long long v = *n->value<long long>();
-    if (v < lo || v > hi) return fail(n, key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    out = static_cast<Int>(v);
-    return true;
-  }
-  bool boolean(const std::string& key, bool& out) {
-    const toml::node* n = at(key);
-    if (n == nullptr) return true;
-    if (!n->is_boolean()) return fail(n, key, "must be true or false");
-    out = *n->value<bool>();
-    return true;
-  }
-  bool text(const std::string& key, std::string& out) {
-    const toml::node* n = at(key);
-    if (n == nullptr) return true;
-    if (!n->is_string()) return fail(n, key, "must be a string");
-    out = *n->value<std::string>();
-    return true;
-  }
-  template <typename E>
-  bool choice(const std::string& key, E& out, std::initializer_list<std::pair<const char*, E>> options) {
-    std::string s;
-    const toml::node* n = at(key);
-    if (n == nullptr) return true;
-    if (!text(key, s)) return false;
-    std::string names;
-    for (const auto& o : options) {
-      if (s == o.first) {
-        out = o.second;
-        return true;
-      }
-      names += std::string(names.empty() ? "" : ", ") + o.first;
-    }
-    return fail(n, key, "must be one of " + names + " (got \"" + s + "\")");
-  }
+struct Reader : config::TomlReader {
   bool millis(const std::string& key, can::Micros& out) {
     double ms = static_cast<double>(out) / 1000.0;
     if (!number(key, ms, 0.001, 3.6e6)) return false;
     out = static_cast<can::Micros>(std::llround(ms * 1000.0));
     return true;
   }
-  bool degrees(const std::string& key, double& rad, double lo, double hi) {
-    double deg = rad / limits::deg;
-    if (!number(key, deg, lo, hi)) return false;
-    rad = deg * limits::deg;
-    return true;
-  }
 };
 
 /// Keys the file may hold; anything else is a typo worth reporting.
 bool known_keys(Reader& r) {
-  static const char* kKnown[] = {
+  return r.known_keys({
       "can.interface", "can.id_format", "can.depth_id", "can.force_id", "can.status_id", "can.param_id",
       "j1939.priority", "j1939.source_address", "j1939.peer_address", "j1939.depth_pgn", "j1939.force_pgn",
       "j1939.status_pgn", "j1939.param_pgn", "timing.depth_timeout_ms", "timing.status_period_ms",
@@ -98,31 +30,15 @@ bool known_keys(Reader& r) {
       "soil.grain_density", "soil.packing_fraction", "soil.gravity", "soil.cohesion", "soil.grain_friction",
       "intruder.shape", "intruder.tip_half_angle_deg", "intruder.base_half_width", "intruder.prism_length",
       "intruder.body_length", "intruder.interface_friction", "intruder.tooth_count", "model.failure_mode",
-      "model.cohesion_rule", "model.interface_friction", "model.accuracy", "model.param_set_id"};
-  for (const auto& [section, value] : r.root) {
-    const toml::table* t = value.as_table();
-    if (t == nullptr) return r.fail(&value, std::string(section.str()), "must be a [section]");
-    for (const auto& [key, v] : *t) {
-      const std::string full = std::string(section.str()) + "." + std::string(key.str());
-      bool ok = false;
-      for (const char* k : kKnown) ok = ok || full == k;
-      if (!ok) return r.fail(&v, full, "is not a known key");
-    }
-  }
-  return true;
+      "model.cohesion_rule", "model.interface_friction", "model.accuracy", "model.param_set_id"});
 }
 
 }  // namespace
 
 bool parse_node_config(const std::string& text, const std::string& source_name, FileConfig& out, std::string& error) {
   toml::table root;
-  try {  // Debian's toml++ reports syntax errors by exception
-    root = toml::parse(text, source_name);
-  } catch (const toml::parse_error& e) {
-    error = source_name + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description());
-    return false;
-  }
-  Reader r{root, source_name, {}};
+  if (!config::TomlReader::parse(text, source_name, root, error)) return false;
+  Reader r{{root, source_name, {}}};
   FileConfig c;
   can::IdConfig& ids = c.node.ids;
   bool ok = known_keys(r) && r.text("can.interface", c.process.interface) &&
