@@ -9,3 +9,24 @@ target_include_directories(malt_sim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_sim_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_options(malt_sim_engine PRIVATE -O3)
 malt_warnings(malt_sim_engine)
+
+# Scene files (TOML), shared TOML reader in common/.
+find_package(tomlplusplus REQUIRED)
+add_library(malt_sim_scene scene/scene.cpp)
+target_include_directories(malt_sim_scene PUBLIC ${PROJECT_SOURCE_DIR}/common)
+target_link_libraries(malt_sim_scene PUBLIC malt_sim_engine tomlplusplus::tomlplusplus)
+malt_warnings(malt_sim_scene)
+
+# Protocols (bed preparation, penetration), checkpoints, LCM messages.
+add_library(malt_sim_run protocols/bed_analysis.cpp protocols/penetration_run.cpp io/checkpoint.cpp
+  io/run_messages.cpp)
+target_include_directories(malt_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(malt_sim_run PUBLIC malt_sim_scene malt_msgs malt_lcmlog)
+malt_warnings(malt_sim_run)
+
+# The command-line program.
+find_package(CLI11 REQUIRED)
+add_executable(malt_sim cli/main.cpp cli/sim_runner.cpp)
+set_target_properties(malt_sim PROPERTIES OUTPUT_NAME malt-sim)
+target_link_libraries(malt_sim PRIVATE malt_sim_run CLI11::CLI11)
+malt_warnings(malt_sim)

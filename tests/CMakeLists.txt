@@ -126,3 +126,6 @@ if(TARGET malt_sim_engine)
     SOURCES sim/test_contact_kernel.cpp sim/test_collisions.cpp sim/test_intruder_surface.cpp sim/test_world.cpp
     LIBS malt_sim_engine)
 endif()
+if(TARGET malt_sim_run)
+  malt_test(test_sim_run LABEL unit SOURCES sim/test_scene_and_run.cpp LIBS malt_sim_run)
+endif()

@@ -13,9 +13,20 @@ struct Domain {
 
   /// Minimum-image separation. Exactly antisymmetric: image(-d) == -image(d),
   /// which keeps the two evaluations of a pair exact negatives.
+  /// Valid for |d| < 1.5 L (positions are wrapped every step); compares
+  /// instead of dividing, as this runs once per neighbour entry per step.
   Vec3 image(Vec3 d) const {
-    d.x() -= lx * std::nearbyint(d.x() / lx);
-    d.y() -= ly * std::nearbyint(d.y() / ly);
+    const double hx = 0.5 * lx, hy = 0.5 * ly;
+    if (d.x() > hx) {
+      d.x() -= lx;
+    } else if (d.x() < -hx) {
+      d.x() += lx;
+    }
+    if (d.y() > hy) {
+      d.y() -= ly;
+    } else if (d.y() < -hy) {
+      d.y() += ly;
+    }
     return d;
   }
   /// Wraps a position back into [0, lx) × [0, ly).

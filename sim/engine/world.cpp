@@ -62,13 +62,22 @@ void World::add_particle(const Vec3& x, double radius) {
   hist_.intruder.emplace_back();
 }
 
-void World::rebuild() {
+void World::configure_neighbors() {
   double r_max = 0;
   for (double r : p_.r) r_max = std::fmax(r_max, r);
   const double reach = (s_.effects & kCohesion) ? s_.grains.cohesion_range : 0.0;
   list_.configure(reach, s_.skin_fraction * 2.0 * r_max);
-  list_.build(p_, hist_, s_.domain);
   intruder_force_.assign(p_.size(), Vec3::Zero());
+}
+
+void World::rebuild() {
+  configure_neighbors();
+  list_.build(p_, hist_, s_.domain);
+}
+
+void World::restore_neighbors(std::vector<std::uint32_t> offsets, std::vector<NeighborEntry> entries) {
+  configure_neighbors();
+  list_.restore(std::move(offsets), std::move(entries));
 }
 
 double World::kinetic_energy() const {
@@ -122,7 +131,7 @@ bool World::step(StepError& error) {
     s_.domain.wrap(p_.x[i]);
   }
   if (intruder_.present) intruder_.apex += dt * intruder_.velocity;
-  if (list_.needs_rebuild(p_, hist_, s_.domain)) rebuild();
+  if (list_.needs_rebuild(p_, hist_, s_.domain)) list_.build(p_, hist_, s_.domain);
   ++steps_;
   time_ += dt;
   if (!(this->*forces_)(error)) return false;

@@ -84,7 +84,9 @@ class World {
 
   // For checkpoints.
   ParticleHistories& histories() { return hist_; }
-  NeighborList& neighbor_list() { return list_; }
+  const ParticleHistories& histories() const { return hist_; }
+  /// Puts back lists saved from this world (same particles, same order).
+  void restore_neighbors(std::vector<std::uint32_t> offsets, std::vector<NeighborEntry> entries);
   void restore_clock(double time, long steps) {
     time_ = time;
     steps_ = steps;
@@ -92,6 +94,7 @@ class World {
   IntruderState& intruder_state() { return intruder_; }
 
  private:
+  void configure_neighbors();
   template <std::uint32_t Mask>
   bool compute_forces(StepError& error);
   using ForceFn = bool (World::*)(StepError&);

@@ -1,0 +1,31 @@
+// malt-sim: the DEM simulator of the paper's penetration experiments.
+//   malt-sim run SCENE.toml [--out DIR] [--lcm-url URL] [--threads N]
+//   malt-sim run --resume DIR/checkpoint.bin
+#include <CLI/CLI.hpp>
+
+#include "cli/sim_runner.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"malt-sim: DEM penetration runs (Iikawa & Katsuragi 2025) for the MALT-RT validator"};
+  app.require_subcommand(1);
+  malt::sim::RunnerOptions opt;
+  CLI::App* run = app.add_subcommand("run", "Prepare the bed, penetrate it, write run.lcm and samples.csv");
+  run->add_option("scene", opt.scene_path, "Scene file (TOML)");
+  run->add_option("--resume", opt.resume_path, "Continue from this checkpoint instead (the scene is inside it)");
+  run->add_option("--out", opt.out_dir, "Output folder (overrides output.directory)");
+  run->add_option("--lcm-url", opt.lcm_url, "Also publish live on this LCM URL");
+  run->add_option("--threads", opt.threads, "OpenMP threads (default: the scene's, 0 = all cores)");
+  run->add_flag("--quiet", opt.quiet, "No progress line");
+  run->add_option("--stop-after-steps", opt.stop_after_steps, "Act as if interrupted after N steps (tests)");
+  int rc = 0;
+  run->callback([&] {
+    if (opt.scene_path.empty() == opt.resume_path.empty()) {
+      std::fprintf(stderr, "malt-sim run: give a scene file or --resume CHECKPOINT (one of them)\n");
+      rc = 2;
+      return;
+    }
+    rc = malt::sim::run_scene(opt);
+  });
+  CLI11_PARSE(app, argc, argv);
+  return rc;
+}

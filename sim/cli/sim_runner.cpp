@@ -1,0 +1,248 @@
+#include "cli/sim_runner.hpp"
+
+#include <omp.h>
+#include <sys/stat.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "channels.hpp"
+#include "io/checkpoint.hpp"
+#include "io/run_messages.hpp"
+#include "lcmlog/event_log.hpp"
+
+namespace malt::sim {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+using Clock = std::chrono::steady_clock;
+
+bool read_text(const std::string& path, std::string& text, std::string& error) {
+  std::ifstream in(path);
+  if (!in) {
+    error = path + ": cannot open";
+    return false;
+  }
+  std::ostringstream s;
+  s << in.rdbuf();
+  text = s.str();
+  return true;
+}
+
+bool write_atomically(const std::string& path, const std::string& text, std::string& error) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (f == nullptr) {
+    error = tmp + ": cannot write";
+    return false;
+  }
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (std::fclose(f) != 0 || !ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    error = path + ": write failed";
+    return false;
+  }
+  return true;
+}
+
+template <typename Msg>
+bool log_message(lcmlog::EventLogWriter& w, std::int64_t utime, const char* channel, const Msg& m) {
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
+  if (m.encode(buf.data(), 0, static_cast<int>(buf.size())) < 0) return false;
+  return w.write(utime, channel, buf.data(), buf.size());
+}
+
+// The results of a run so far: LCM log (header, samples, end), samples.csv.
+bool write_results(const PenetrationRun& run, const std::string& dir, int status, double wall,
+                   const std::string& message, std::string& error) {
+  lcmlog::EventLogWriter log;
+  if (!log.open(dir + "/run.lcm")) {
+    error = log.error();
+    return false;
+  }
+  const auto header = run_header(run);
+  bool ok = log_message(log, header.utime, channels::dem_header, header);
+  std::ostringstream csv;
+  csv << "time_s,depth_m,force_z_N,force_x_N,force_y_N\n";
+  csv.precision(10);
+  int index = 0;
+  for (const Sample& s : run.state().samples) {
+    const auto m = run_sample(run, s, index++);
+    ok = ok && log_message(log, m.utime, channels::dem_sample, m);
+    csv << s.time << ',' << s.depth << ',' << s.force.z() << ',' << s.force.x() << ',' << s.force.y() << '\n';
+  }
+  const auto end = run_end(run, status, wall, message);
+  ok = ok && log_message(log, end.utime, channels::dem_end, end);
+  if (!ok || !log.commit()) {
+    error = dir + "/run.lcm: " + (log.error().empty() ? std::string("encode failed") : log.error());
+    return false;
+  }
+  return write_atomically(dir + "/samples.csv", csv.str(), error);
+}
+
+}  // namespace
+
+int run_scene(const RunnerOptions& opt) {
+  std::string error, scene_text, source;
+  if (!opt.resume_path.empty()) {
+    if (!read_checkpoint_scene(opt.resume_path, scene_text, error)) {
+      std::fprintf(stderr, "malt-sim: %s\n", error.c_str());
+      return 2;
+    }
+    source = opt.resume_path + " (scene)";
+  } else if (!read_text(opt.scene_path, scene_text, error)) {
+    std::fprintf(stderr, "malt-sim: %s\n", error.c_str());
+    return 2;
+  } else {
+    source = opt.scene_path;
+  }
+  Scene scene;
+  if (!parse_scene(scene_text, source, scene, error)) {
+    std::fprintf(stderr, "malt-sim: %s\n", error.c_str());
+    return 2;
+  }
+  if (!opt.out_dir.empty()) scene.output.directory = opt.out_dir;
+  if (!opt.lcm_url.empty()) scene.output.lcm_url = opt.lcm_url;
+  if (opt.threads >= 0) scene.threads = opt.threads;
+  if (scene.threads > 0) omp_set_num_threads(scene.threads);
+  const std::string dir = scene.output.directory;
+  for (std::size_t at = dir.find('/', 1); ; at = dir.find('/', at + 1)) {  // mkdir -p
+    ::mkdir(dir.substr(0, at).c_str(), 0755);
+    if (at == std::string::npos) break;
+  }
+  const std::string checkpoint = dir + "/checkpoint.bin";
+
+  PenetrationRun run(scene);
+  if (!opt.resume_path.empty()) {
+    if (!load_checkpoint(opt.resume_path, run, error)) {
+      std::fprintf(stderr, "malt-sim: %s\n", error.c_str());
+      return 2;
+    }
+    if (!opt.quiet)
+      std::fprintf(stderr, "malt-sim: resumed '%s' at t = %.6f s, step %ld, phase %s\n", scene.name.c_str(),
+                   run.world().time(), run.world().steps(), phase_name(run.state().phase));
+  } else {
+    run.start();
+  }
+
+  std::unique_ptr<lcm::LCM> bus;
+  if (!scene.output.lcm_url.empty()) {
+    bus = std::make_unique<lcm::LCM>(scene.output.lcm_url);
+    if (!bus->good()) {
+      std::fprintf(stderr, "malt-sim: cannot open LCM URL '%s'\n", scene.output.lcm_url.c_str());
+      return 2;
+    }
+  }
+  bool header_sent = false;
+  int published = 0;
+  auto publish_header = [&] {
+    if (bus && !header_sent) {
+      const auto h = run_header(run);
+      bus->publish(channels::dem_header, &h);
+      header_sent = true;
+    }
+  };
+
+  g_stop.store(false);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const auto wall0 = Clock::now();
+  auto last_print = wall0, last_checkpoint = wall0;
+  const long step0 = run.world().steps();
+  const double sim0 = run.world().time();
+  const std::size_t grains = run.world().particles().size();
+  const int cores = omp_get_max_threads();
+
+  RunHooks hooks;
+  hooks.on_sample = [&](const Sample& s) {
+    if (!bus) return;
+    publish_header();
+    const auto m = run_sample(run, s, static_cast<int>(run.state().samples.size()) - 1);
+    bus->publish(channels::dem_sample, &m);
+    ++published;
+  };
+  std::atomic<bool> stop{false};
+  hooks.on_progress = [&](const World& w, const RunState& st) {
+    if (opt.stop_after_steps > 0 && w.steps() >= opt.stop_after_steps) stop.store(true);
+    if (g_stop.load()) stop.store(true);
+    const auto now = Clock::now();
+    if (std::chrono::duration<double>(now - last_checkpoint).count() >= scene.output.checkpoint_every_s) {
+      std::string e;
+      if (!save_checkpoint(checkpoint, scene_text, run, e)) std::fprintf(stderr, "malt-sim: %s\n", e.c_str());
+      last_checkpoint = now;
+    }
+    if (opt.quiet || std::chrono::duration<double>(now - last_print).count() < 2.0) return;
+    last_print = now;
+    const double wall = std::chrono::duration<double>(now - wall0).count();
+    const double steps_per_s = static_cast<double>(w.steps() - step0) / wall;
+    const double ns = 1e9 / (steps_per_s * static_cast<double>(grains)) * cores;
+    char eta[64] = "";
+    if (st.phase == Phase::penetrate) {
+      const double left_sim = (scene.penetration.target_depth - run.depth()) / scene.penetration.velocity;
+      const double sim_per_wall = (w.time() - sim0) / wall;
+      std::snprintf(eta, sizeof eta, ", depth %.2f/%.2f mm, ETA %.0f s", run.depth() * 1e3,
+                    scene.penetration.target_depth * 1e3, left_sim / sim_per_wall);
+    }
+    std::fprintf(stderr, "[%s] t = %.4f s, step %ld, %.0f steps/s, %.0f ns per particle-step per core%s\n",
+                 phase_name(st.phase), w.time(), w.steps(), steps_per_s, ns, eta);
+  };
+
+  const RunStatus status = run.run(stop, hooks, error);
+  const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+
+  std::string io_error;
+  if (status == RunStatus::interrupted) {
+    if (!save_checkpoint(checkpoint, scene_text, run, io_error) ||
+        !write_results(run, dir, 1, wall, "interrupted; resume from " + checkpoint, io_error)) {
+      std::fprintf(stderr, "malt-sim: %s\n", io_error.c_str());
+      return 1;
+    }
+    if (bus) {
+      publish_header();
+      const auto e = run_end(run, 1, wall, "interrupted");
+      bus->publish(channels::dem_end, &e);
+    }
+    std::fprintf(stderr, "malt-sim: interrupted at t = %.6f s (step %ld); checkpoint %s; resume with "
+                 "malt-sim run --resume %s\n", run.world().time(), run.world().steps(), checkpoint.c_str(),
+                 checkpoint.c_str());
+    return 3;
+  }
+  if (status == RunStatus::failed) {
+    // The last periodic checkpoint is the last good state; the failed state
+    // is kept apart for inspection.
+    std::string e;
+    save_checkpoint(dir + "/failed_state.bin", scene_text, run, e);
+    write_results(run, dir, 2, wall, error, e);
+    std::fprintf(stderr, "malt-sim: engine failure: %s\n  last good state: %s (periodic checkpoint, if one was "
+                 "written); failed state: %s/failed_state.bin\n", error.c_str(), checkpoint.c_str(), dir.c_str());
+    return 1;
+  }
+  if (!write_results(run, dir, 0, wall, "", io_error)) {
+    std::fprintf(stderr, "malt-sim: %s\n", io_error.c_str());
+    return 1;
+  }
+  if (bus) {
+    publish_header();
+    const auto e = run_end(run, 0, wall, "");
+    bus->publish(channels::dem_end, &e);
+  }
+  const RunState& st = run.state();
+  std::printf("run %s: %zu grains, packing %.3f (%s), surface at %.2f mm, %zu samples to %.1f mm, "
+              "%ld steps in %.1f s wall\nwrote %s/run.lcm and %s/samples.csv\n",
+              run_id_of(scene).c_str(), grains, st.bed.packing_fraction, st.settled ? "settled" : "NOT settled",
+              st.bed.surface_height * 1e3, st.samples.size(), scene.penetration.target_depth * 1e3,
+              run.world().steps(), wall, dir.c_str(), dir.c_str());
+  return 0;
+}
+
+}  // namespace malt::sim

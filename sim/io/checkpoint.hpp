@@ -1,0 +1,28 @@
+// Checkpoints of a penetration run: the scene text, the run's progress and
+// the whole engine state (grains, contact histories, neighbour lists in their
+// current order, intruder, clock), so a resumed run continues bit for bit.
+//
+// Format (little-endian, version 1):
+//   "MALTCKPT" | u32 version | u64 payload bytes | payload | u64 FNV-1a of payload
+// A wrong magic, version, size or checksum is a clear error; the file is
+// written to <path>.tmp, flushed and renamed, so a crash never leaves a torn
+// checkpoint under the real name.
+#pragma once
+#include <string>
+
+#include "protocols/penetration_run.hpp"
+
+namespace malt::sim {
+
+constexpr unsigned kCheckpointVersion = 1;
+
+bool save_checkpoint(const std::string& path, const std::string& scene_text, const PenetrationRun& run,
+                     std::string& error);
+
+/// Reads the scene text stored in a checkpoint (to rebuild the Scene first).
+bool read_checkpoint_scene(const std::string& path, std::string& scene_text, std::string& error);
+
+/// Restores `run` (constructed from the checkpoint's scene) to the saved state.
+bool load_checkpoint(const std::string& path, PenetrationRun& run, std::string& error);
+
+}  // namespace malt::sim

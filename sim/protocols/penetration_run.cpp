@@ -1,0 +1,148 @@
+#include "protocols/penetration_run.hpp"
+
+#include <cmath>
+#include <random>
+
+namespace malt::sim {
+
+const char* phase_name(Phase p) {
+  switch (p) {
+    case Phase::settle: return "settle";
+    case Phase::relax: return "relax";
+    case Phase::penetrate: return "penetrate";
+    case Phase::done: return "done";
+  }
+  return "?";
+}
+
+PenetrationRun::PenetrationRun(const Scene& scene) : scene_(scene), world_(scene.world) {}
+
+void PenetrationRun::start() {
+  // A loose lattice with random jitter (deterministic from the seed), every
+  // grain at rest: the column falls and settles onto the floor.
+  const std::vector<double> radii = grain_radii(scene_);
+  double r_max = 0;
+  for (double r : radii) r_max = std::fmax(r_max, r);
+  const double a = 2.2 * r_max;
+  const Domain& d = scene_.world.domain;
+  const int nx = std::max(1, static_cast<int>(d.lx / a)), ny = std::max(1, static_cast<int>(d.ly / a));
+  const double ax = d.lx / nx, ay = d.ly / ny;
+  std::mt19937_64 rng(scene_.seed ^ 0x5eedULL);
+  std::uniform_real_distribution<double> jitter(-0.08 * a, 0.08 * a);
+  double top = 0;
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    const std::size_t layer = k / static_cast<std::size_t>(nx * ny), in_layer = k % static_cast<std::size_t>(nx * ny);
+    const double x = (static_cast<double>(in_layer % static_cast<std::size_t>(nx)) + 0.5) * ax + jitter(rng);
+    const double y = (static_cast<double>(in_layer / static_cast<std::size_t>(nx)) + 0.5) * ay + jitter(rng);
+    const double z = 1.1 * r_max + static_cast<double>(layer) * a + 0.5 * std::fabs(jitter(rng));
+    world_.add_particle(Vec3(x, y, z), radii[k]);
+    top = std::fmax(top, z);
+  }
+  state_ = RunState{};
+  state_.phase = Phase::settle;
+  state_.phase_start = 0;
+  // The column needs at least its free-fall time to land.
+  state_.settle_min_time = scene_.world.gravity > 0 ? 1.5 * std::sqrt(2.0 * top / scene_.world.gravity) : 0.0;
+  apply_phase_settings();
+  world_.rebuild();
+}
+
+void PenetrationRun::apply_phase_settings() {
+  GrainInteraction g = scene_.world.grains;
+  std::uint32_t effects = scene_.world.effects;
+  if (state_.phase == Phase::settle) {
+    g.friction = scene_.preparation.rain_friction;
+    g.rolling_shape = scene_.preparation.rain_rolling_shape;
+    g.cohesion = 0;
+    effects &= ~kCohesion;
+    if (g.rolling_shape == 0.0) effects &= ~(kRolling | kTwisting);  // χ = 0: no torque, no cost
+  }
+  world_.set_grains(g);
+  world_.set_effects(effects);
+}
+
+double PenetrationRun::depth() const {
+  return state_.bed.surface_height - world_.intruder().apex.z();
+}
+
+bool PenetrationRun::step_settle() {
+  const double t = world_.time() - state_.phase_start;
+  if (world_.steps() % 200 != 0) return true;
+  const BedMeasure m = measure_bed(world_);
+  const bool calm = t >= state_.settle_min_time && m.max_speed < scene_.preparation.settle_speed;
+  if (calm || t >= scene_.preparation.settle_time_max) {
+    state_.settled = calm;
+    state_.bed = m;
+    state_.phase = Phase::relax;
+    state_.phase_start = world_.time();
+    apply_phase_settings();
+    world_.rebuild();  // the cohesion reach may change the neighbour cut-off
+  }
+  return true;
+}
+
+bool PenetrationRun::step_relax() {
+  if (world_.time() - state_.phase_start >= scene_.preparation.relax_time) {
+    state_.bed = measure_bed(world_);
+    begin_penetration();
+  }
+  return true;
+}
+
+void PenetrationRun::begin_penetration() {
+  state_.phase = Phase::penetrate;
+  state_.phase_start = world_.time();
+  const PenetrationSpec& pen = scene_.penetration;
+  const Domain& d = scene_.world.domain;
+  const Vec3 apex(0.5 * d.lx, 0.5 * d.ly, state_.bed.surface_height + pen.start_gap);
+  world_.set_intruder(pen.intruder, apex, Vec3(0, 0, -pen.velocity));
+  state_.next_sample_depth = -pen.start_gap + pen.sample_dz;
+  state_.force_sum.setZero();
+  state_.force_steps = 0;
+  state_.next_snapshot_depth = 0;
+}
+
+bool PenetrationRun::step_penetrate(const RunHooks& hooks) {
+  state_.force_sum += world_.intruder().force;
+  ++state_.force_steps;
+  const double z = depth();
+  if (z >= state_.next_sample_depth - 1e-12 * scene_.penetration.sample_dz) {
+    Sample s;
+    s.time = world_.time();
+    s.depth = state_.next_sample_depth;
+    s.force = state_.force_sum / static_cast<double>(state_.force_steps);
+    state_.samples.push_back(s);
+    if (hooks.on_sample) hooks.on_sample(s);
+    state_.force_sum.setZero();
+    state_.force_steps = 0;
+    state_.next_sample_depth += scene_.penetration.sample_dz;
+  }
+  const double every = scene_.output.vtk_every_depth;
+  if (every > 0 && z >= state_.next_snapshot_depth) {
+    if (hooks.on_depth_snapshot) hooks.on_depth_snapshot(world_, state_);
+    state_.next_snapshot_depth += every;
+  }
+  if (z >= scene_.penetration.target_depth) state_.phase = Phase::done;
+  return true;
+}
+
+RunStatus PenetrationRun::run(const std::atomic<bool>& stop, const RunHooks& hooks, std::string& error) {
+  while (state_.phase != Phase::done) {
+    if (stop.load(std::memory_order_relaxed)) return RunStatus::interrupted;
+    StepError err;
+    if (!world_.step(err)) {
+      error = err.message();
+      return RunStatus::failed;
+    }
+    switch (state_.phase) {
+      case Phase::settle: step_settle(); break;
+      case Phase::relax: step_relax(); break;
+      case Phase::penetrate: step_penetrate(hooks); break;
+      case Phase::done: break;
+    }
+    if (hooks.on_progress && world_.steps() % 1000 == 0) hooks.on_progress(world_, state_);
+  }
+  return RunStatus::done;
+}
+
+}  // namespace malt::sim

@@ -1,0 +1,81 @@
+// The paper's protocol as one resumable run (Sec. 2.1):
+//   settle:    grains rained from a loose lattice settle with μ_gg = 0.3,
+//              χ = 0 and no cohesion until the fastest is slower than
+//              settle_speed;
+//   relax:     the type's μ_gg, χ, C and effects switched on, relaxed;
+//   penetrate: the intruder is driven down at constant velocity from just
+//              above the surface; the mean force over each Δz of travel is a sample;
+//   done.
+// Every step can be interrupted; the state (world + this run's progress) is
+// what a checkpoint stores, so a resumed run continues bit for bit.
+#pragma once
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/world.hpp"
+#include "protocols/bed_analysis.hpp"
+#include "scene/scene.hpp"
+
+namespace malt::sim {
+
+enum class Phase : int { settle = 0, relax = 1, penetrate = 2, done = 3 };
+const char* phase_name(Phase p);
+
+struct Sample {
+  double time{0};    ///< simulated time at the end of the window [s]
+  double depth{0};   ///< tip depth below the surface [m]
+  Vec3 force{Vec3::Zero()};  ///< mean force of the grains on the intruder over the window [N]
+};
+
+struct RunState {
+  Phase phase{Phase::settle};
+  double phase_start{0};          ///< simulated time the phase began [s]
+  double settle_min_time{0};      ///< a settle phase lasts at least the fall time [s]
+  BedMeasure bed;                 ///< measured when settling ended, then after relaxing
+  double next_sample_depth{0};    ///< [m]
+  Vec3 force_sum{Vec3::Zero()};   ///< over the current sample window [N]
+  long force_steps{0};
+  std::vector<Sample> samples;
+  double next_snapshot_depth{0};  ///< next VTK snapshot [m]
+  bool settled{false};            ///< false: settle_time_max reached first
+};
+
+enum class RunStatus { done, interrupted, failed };
+
+struct RunHooks {
+  std::function<void(const Sample&)> on_sample;             ///< each new sample (live publication)
+  std::function<void(const World&, const RunState&)> on_progress;  ///< called about every 1000 steps
+  std::function<void(const World&, const RunState&)> on_depth_snapshot;  ///< every vtk_every_depth
+};
+
+class PenetrationRun {
+ public:
+  explicit PenetrationRun(const Scene& scene);
+  /// A fresh run: rains the grains.
+  void start();
+  /// Runs until done, `stop` becomes true (interrupted) or the engine fails.
+  RunStatus run(const std::atomic<bool>& stop, const RunHooks& hooks, std::string& error);
+
+  World& world() { return world_; }
+  const World& world() const { return world_; }
+  RunState& state() { return state_; }
+  const RunState& state() const { return state_; }
+  const Scene& scene() const { return scene_; }
+  /// Effects and grain parameters the engine uses in the current phase.
+  void apply_phase_settings();
+  double depth() const;
+
+ private:
+  bool step_settle();
+  bool step_relax();
+  bool step_penetrate(const RunHooks& hooks);
+  void begin_penetration();
+
+  Scene scene_;
+  World world_;
+  RunState state_;
+};
+
+}  // namespace malt::sim

@@ -1,0 +1,68 @@
+// A scene file (TOML) names everything a run needs: the bed, the grains and
+// their effects, the intruder, the protocol and the output. See
+// sim/scenes/*.toml for examples and docs/simulator.md for every key.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "engine/world.hpp"
+#include "geometry/intruder_surface.hpp"
+
+namespace malt::sim {
+
+struct BedSpec {
+  double size_x{0.04}, size_y{0.04};  ///< periodic extent [m]
+  long particles{2000};               ///< grains rained in [-]
+  std::vector<double> diameters{1.7e-3, 2.0e-3, 2.3e-3};  ///< before scaling [m]
+  std::vector<double> number_ratio{1, 2, 1};               ///< [-]
+  double diameter_scale{1.0};         ///< multiplies every diameter [-]
+};
+
+struct PreparationSpec {
+  /// While raining and settling, the paper uses μ_gg = 0.3 and χ = 0 (then
+  /// switches to the type's values and relaxes).
+  double rain_friction{0.3};
+  double rain_rolling_shape{0.0};
+  double settle_time_max{1.0};        ///< give up settling after this much simulated time [s]
+  double settle_speed{0.005};         ///< settled when the fastest grain is slower than this [m/s]
+  double relax_time{0.05};            ///< after switching to the type's parameters [s]
+};
+
+struct PenetrationSpec {
+  IntruderGeometry intruder;
+  double velocity{0.05};       ///< downwards [m/s] (the paper: 50 mm/s)
+  double start_gap{0.002};     ///< tip above the free surface at the start [m]
+  double target_depth{0.02};   ///< stop when the tip is this deep [m]
+  double sample_dz{0.0005};    ///< a sample every Δz of travel [m]
+};
+
+struct OutputSpec {
+  std::string directory{"out/sim"};  ///< results, checkpoints, VTK
+  std::string lcm_url;               ///< also publish live (e.g. udpm://...?ttl=0), empty: log file only
+  double vtk_every_depth{0};         ///< a VTK snapshot every this much depth [m] (0: none)
+  double checkpoint_every_s{60};     ///< wall-clock seconds between checkpoints [s]
+};
+
+struct Scene {
+  std::string name{"scene"};
+  std::string source;       ///< file it came from
+  unsigned seed{1};
+  std::string bed_type{"custom"};  ///< "A".."D" (paper types) or "custom", for the run header
+  double repose_angle{0.0};        ///< φ to tell the validator [rad] (0: unknown)
+  int failure_mode{-1};            ///< 0 general, 1 punching, -1 let the validator choose
+  WorldSettings world;
+  BedSpec bed;
+  PreparationSpec preparation;
+  PenetrationSpec penetration;
+  OutputSpec output;
+  int threads{0};                  ///< OpenMP threads (0: all cores)
+};
+
+/// Parses a scene; errors name the file, line and key.
+bool parse_scene(const std::string& text, const std::string& source, Scene& out, std::string& error);
+bool load_scene(const std::string& path, Scene& out, std::string& error);
+
+/// The grain radii of the bed in rain order (deterministic from the seed).
+std::vector<double> grain_radii(const Scene& s);
+
+}  // namespace malt::sim

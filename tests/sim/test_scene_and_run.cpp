@@ -1,0 +1,156 @@
+// Scene files (errors name file, line and key), and a whole tiny run:
+// interrupted, checkpointed and resumed, it gives the same samples bit for
+// bit as a run that was never stopped; damaged checkpoints are refused.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
+#include "io/checkpoint.hpp"
+#include "protocols/penetration_run.hpp"
+#include "scene/scene.hpp"
+
+namespace {
+using namespace malt::sim;
+
+// ~250 grains in a 12 mm box and a small cone: a second or two.
+const char* kTinyScene = R"(
+[scene]
+name = "tiny"
+seed = 3
+[grains]
+friction = 0.5
+rolling_shape = 0.3
+[bed]
+size_x = 0.012
+size_y = 0.012
+particles = 250
+[engine]
+timestep = 4e-6
+[preparation]
+settle_speed = 0.05
+relax_time = 0.004
+[intruder]
+shape = "cone"
+tip_half_angle_deg = 30
+base_half_width = 0.003
+body_length = 0.01
+[penetration]
+velocity = 0.1
+start_gap = 0.0005
+target_depth = 0.002
+sample_dz = 0.0005
+)";
+
+Scene tiny() {
+  Scene s;
+  std::string error;
+  EXPECT_TRUE(parse_scene(kTinyScene, "tiny.toml", s, error)) << error;
+  return s;
+}
+
+TEST(Scene, ErrorsNameTheFileLineAndKey) {
+  Scene s;
+  std::string error;
+  EXPECT_FALSE(parse_scene("[bed]\nsize_x = -1\n", "a.toml", s, error));
+  EXPECT_EQ(error.rfind("a.toml:2: bed.size_x must be in", 0), 0U) << error;
+  EXPECT_FALSE(parse_scene("[bed]\nsize_z = 1\n", "b.toml", s, error));
+  EXPECT_EQ(error.rfind("b.toml:2: bed.size_z is not a known key", 0), 0U) << error;
+  EXPECT_FALSE(parse_scene("[intruder]\nshape = \"sphere\"\n", "c.toml", s, error));
+  EXPECT_NE(error.find("c.toml:2: intruder.shape must be one of cone"), std::string::npos) << error;
+  EXPECT_FALSE(parse_scene("[bed]\ndiameters = [1e-3, 2e-3]\n", "d.toml", s, error));
+  EXPECT_NE(error.find("number_ratio"), std::string::npos) << error;
+  EXPECT_FALSE(parse_scene("[engine]\ntimestep = 1e-4\n", "e.toml", s, error));
+  EXPECT_NE(error.find("e.toml:2: timestep"), std::string::npos) << error;
+  EXPECT_NE(error.find("Rayleigh"), std::string::npos) << error;
+  EXPECT_FALSE(parse_scene("[bed\n", "f.toml", s, error));
+  EXPECT_EQ(error.rfind("f.toml:1:", 0), 0U) << error;
+  EXPECT_FALSE(parse_scene("[effects]\ncohesion = true\n[grains]\nfriction = 0\n", "g.toml", s, error));
+  EXPECT_NE(error.find("grains.friction"), std::string::npos) << error;
+}
+
+TEST(Scene, EffectsListedInTheFileAreTheOnesTheEngineRuns) {
+  Scene s;
+  std::string error;
+  ASSERT_TRUE(parse_scene("[effects]\nrolling = false\ntwisting = false\ncohesion = true\n[grains]\ncohesion = 200\n",
+                          "x.toml", s, error))
+      << error;
+  EXPECT_EQ(s.world.effects, static_cast<std::uint32_t>(kDamping | kTangential | kCohesion));
+}
+
+std::vector<Sample> run_to_end(PenetrationRun& run) {
+  std::atomic<bool> stop{false};
+  std::string error;
+  EXPECT_EQ(run.run(stop, RunHooks{}, error), RunStatus::done) << error;
+  return run.state().samples;
+}
+
+TEST(PenetrationRun, InterruptedAndResumedGivesTheSameSamplesBitForBit) {
+  const Scene scene = tiny();
+  PenetrationRun straight(scene);
+  straight.start();
+  const std::vector<Sample> expected = run_to_end(straight);
+  ASSERT_GE(expected.size(), 4U);
+  EXPECT_GT(straight.state().bed.packing_fraction, 0.4);
+
+  // Interrupt in the middle of the penetration, checkpoint, resume in a new run.
+  PenetrationRun first(scene);
+  first.start();
+  std::atomic<bool> stop{false};
+  RunHooks hooks;
+  hooks.on_sample = [&](const Sample&) {
+    if (first.state().samples.size() == 3) stop = true;
+  };
+  std::string error;
+  ASSERT_EQ(first.run(stop, hooks, error), RunStatus::interrupted) << error;
+  const std::string path = ::testing::TempDir() + "tiny_checkpoint.bin";
+  ASSERT_TRUE(save_checkpoint(path, kTinyScene, first, error)) << error;
+
+  std::string scene_text;
+  ASSERT_TRUE(read_checkpoint_scene(path, scene_text, error)) << error;
+  EXPECT_EQ(scene_text, kTinyScene);
+  PenetrationRun resumed(scene);
+  ASSERT_TRUE(load_checkpoint(path, resumed, error)) << error;
+  EXPECT_EQ(resumed.world().steps(), first.world().steps());
+  const std::vector<Sample> got = run_to_end(resumed);
+  ASSERT_EQ(got.size(), expected.size());
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    EXPECT_EQ(got[k].time, expected[k].time) << "sample " << k;
+    EXPECT_EQ(got[k].depth, expected[k].depth) << "sample " << k;
+    EXPECT_EQ(got[k].force, expected[k].force) << "sample " << k;  // bit for bit
+  }
+  EXPECT_EQ(resumed.world().particles().x, straight.world().particles().x);
+}
+
+TEST(PenetrationRun, DamagedCheckpointsAreRefusedWithAReason) {
+  const Scene scene = tiny();
+  PenetrationRun run(scene);
+  run.start();
+  std::string error;
+  const std::string path = ::testing::TempDir() + "damaged_checkpoint.bin";
+  ASSERT_TRUE(save_checkpoint(path, kTinyScene, run, error)) << error;
+  std::string bytes;
+  {
+    std::ifstream f(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(f), {});
+  }
+  auto attempt = [&](const std::string& content) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << content;
+    PenetrationRun target(scene);
+    std::string why;
+    EXPECT_FALSE(load_checkpoint(path, target, why));
+    return why;
+  };
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] = static_cast<char>(flipped[bytes.size() / 2] ^ 0x10);
+  EXPECT_NE(attempt(flipped).find("checksum"), std::string::npos);
+  EXPECT_NE(attempt(bytes.substr(0, bytes.size() - 100)).find("truncated"), std::string::npos);
+  EXPECT_NE(attempt("not a checkpoint at all, just some text").find("not a MALT-RT checkpoint"), std::string::npos);
+  std::string version = bytes;
+  version[8] = 9;
+  EXPECT_NE(attempt(version).find("version"), std::string::npos);
+}
+
+}  // namespace
