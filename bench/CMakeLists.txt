@@ -19,3 +19,10 @@ if(TARGET malt_can)
   target_link_libraries(node_frame_time PRIVATE malt_can)
   malt_warnings(node_frame_time)
 endif()
+
+# DEM engine: cost of each effect and throughput on a fixed bed (a plain program).
+if(TARGET malt_sim_run)
+  add_executable(bench_sim bench_sim.cpp)
+  target_link_libraries(bench_sim PRIVATE malt_sim_run)
+  malt_warnings(bench_sim)
+endif()

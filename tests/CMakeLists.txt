@@ -128,4 +128,22 @@ if(TARGET malt_sim_engine)
 endif()
 if(TARGET malt_sim_run)
   malt_test(test_sim_run LABEL unit SOURCES sim/test_scene_and_run.cpp LIBS malt_sim_run)
+  # A whole DEM run (~30 s): label dem, run by the ci preset, not under sanitizers.
+  malt_test(test_dem_runs LABEL dem SOURCES sim/test_dem_runs.cpp LIBS malt_sim_run)
+  target_compile_definitions(test_dem_runs PRIVATE MALT_SCENES_DIR="${PROJECT_SOURCE_DIR}/sim/scenes")
+endif()
+
+# DEM simulator output: intruder meshes (STL), VTK snapshots, LIGGGHTS deck.
+if(TARGET malt_sim_io)
+  malt_test(test_sim_io LABEL unit
+    SOURCES sim/test_intruder_mesh.cpp sim/test_vtk_writer.cpp sim/test_liggghts_deck.cpp
+    LIBS malt_sim_io)
+  # The deck of a tiny scene through the real LIGGGHTS, one rank, a few
+  # hundred steps. Exit 77 = skipped (no liggghts binary).
+  if(TARGET malt-sim-deck)
+    add_test(NAME liggghts_deck_runs
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/liggghts_deck_runs.sh $<TARGET_FILE:malt-sim-deck>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/sim/liggghts_tiny_scene.toml)
+    set_tests_properties(liggghts_deck_runs PROPERTIES LABELS liggghts TIMEOUT 300 SKIP_RETURN_CODE 77)
+  endif()
 endif()

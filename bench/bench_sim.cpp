@@ -1,0 +1,142 @@
+// What each physical effect costs in the DEM inner loop, and the engine's
+// throughput, on one fixed settled bed. A plain program (each measurement is
+// thousands of steps, not a micro-benchmark):
+//   bench_sim SCENE.toml [--steps N] [--json OUT.json]
+// The bed is prepared once (settle + relax, as the run does) and kept as a
+// checkpoint next to the JSON (<OUT>.bed.bin) so reruns skip it. Then, for
+// each effect combination, the engine is restored to that state and timed
+// over N steps with 1 thread and with all threads; the intruder is in the bed
+// (its tip one third of the target depth down) so its contacts are counted.
+// Reports ns per particle-step per core: wall time × threads / (grains × steps).
+#include <omp.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "io/checkpoint.hpp"
+#include "protocols/penetration_run.hpp"
+#include "scene/scene.hpp"
+
+using namespace malt::sim;
+
+namespace {
+
+double time_steps(PenetrationRun& run, long steps) {
+  World& w = run.world();
+  StepError err;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < steps; ++k) {
+    if (!w.step(err)) {
+      std::fprintf(stderr, "bench_sim: %s\n", err.message().c_str());
+      std::exit(1);
+    }
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: bench_sim SCENE.toml [--steps N] [--json OUT.json]\n");
+    return 2;
+  }
+  const std::string scene_path = argv[1];
+  long steps = 2000;
+  std::string json = "out/bench_sim.json";
+  for (int i = 2; i + 1 < argc; i += 2) {
+    if (std::strcmp(argv[i], "--steps") == 0) steps = std::atol(argv[i + 1]);
+    if (std::strcmp(argv[i], "--json") == 0) json = argv[i + 1];
+  }
+  std::ifstream in(scene_path);
+  std::stringstream text;
+  text << in.rdbuf();
+  Scene scene;
+  std::string error;
+  if (!parse_scene(text.str(), scene_path, scene, error)) {
+    std::fprintf(stderr, "bench_sim: %s\n", error.c_str());
+    return 2;
+  }
+  const std::string bed = json + ".bed.bin";
+  {
+    PenetrationRun probe(scene);
+    std::string why;
+    if (!load_checkpoint(bed, probe, why)) {
+      std::fprintf(stderr, "bench_sim: preparing the bed (%s)\n", why.c_str());
+      PenetrationRun prep(scene);
+      prep.start();
+      std::atomic<bool> stop{false};
+      RunHooks hooks;
+      hooks.on_progress = [&](const World&, const RunState& st) {
+        if (st.phase == Phase::penetrate && prep.depth() > scene.penetration.target_depth / 3) stop = true;
+      };
+      if (prep.run(stop, hooks, error) == RunStatus::failed || !save_checkpoint(bed, text.str(), prep, error)) {
+        std::fprintf(stderr, "bench_sim: %s\n", error.c_str());
+        return 1;
+      }
+    }
+  }
+  const int cores = omp_get_num_procs();
+  struct Row {
+    std::string effects;
+    int threads;
+    double ns_per_particle_step_core;
+    double contacts_per_grain;
+  };
+  std::vector<Row> rows;
+  const std::uint32_t masks[] = {0,
+                                 kDamping,
+                                 kDamping | kTangential,
+                                 kDamping | kTangential | kRolling,
+                                 kDamping | kTangential | kRolling | kTwisting,
+                                 kDamping | kTangential | kRolling | kTwisting | kCohesion};
+  std::size_t grains = 0;
+  std::size_t bytes = 0;
+  for (std::uint32_t mask : masks) {
+    for (int threads : {1, cores}) {
+      PenetrationRun run(scene);
+      if (!load_checkpoint(bed, run, error)) {
+        std::fprintf(stderr, "bench_sim: %s\n", error.c_str());
+        return 1;
+      }
+      Scene s = scene;
+      run.world().set_effects(mask);
+      if (mask & kCohesion) {
+        GrainInteraction g = run.world().settings().grains;
+        if (g.cohesion == 0) g.cohesion = 100;  // a cohesive bed of the same grains
+        run.world().set_grains(g);
+        run.world().rebuild();  // the tail widens the neighbour cut-off
+      }
+      omp_set_num_threads(threads);
+      time_steps(run, steps / 10);  // warm-up: caches, rebuilds
+      const double wall = time_steps(run, steps);
+      grains = run.world().particles().size();
+      bytes = run.world().memory_bytes();
+      const double ns = wall * 1e9 * threads / (static_cast<double>(grains) * static_cast<double>(steps));
+      const double contacts = static_cast<double>(run.world().neighbors().entry_count()) / static_cast<double>(grains);
+      rows.push_back({effect_list(mask), threads, ns, contacts});
+      std::printf("%-48s threads %d: %7.1f ns per particle-step per core (%.1f neighbour entries per grain)\n",
+                  effect_list(mask).c_str(), threads, ns, contacts);
+      std::fflush(stdout);
+    }
+  }
+  std::printf("grains %zu, memory %.0f bytes per grain\n", grains, static_cast<double>(bytes) / grains);
+  std::ofstream out(json + ".tmp");
+  out << "{\n  \"scene\": \"" << scene_path << "\",\n  \"grains\": " << grains << ",\n  \"steps\": " << steps
+      << ",\n  \"bytes_per_grain\": " << static_cast<double>(bytes) / grains << ",\n  \"rows\": [\n";
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    out << "    {\"effects\": \"" << rows[k].effects << "\", \"threads\": " << rows[k].threads
+        << ", \"ns_per_particle_step_per_core\": " << rows[k].ns_per_particle_step_core
+        << ", \"neighbour_entries_per_grain\": " << rows[k].contacts_per_grain << "}" << (k + 1 < rows.size() ? "," : "")
+        << "\n";
+  out << "  ]\n}\n";
+  out.close();
+  std::rename((json + ".tmp").c_str(), json.c_str());
+  return 0;
+}
