@@ -115,14 +115,16 @@ int main(int argc, char** argv) {
       }
       omp_set_num_threads(threads);
       time_steps(run, steps / 10);  // warm-up: caches, rebuilds
+      const long builds0 = run.world().neighbors().builds();
       const double wall = time_steps(run, steps);
+      const long builds = run.world().neighbors().builds() - builds0;
       grains = run.world().particles().size();
       bytes = run.world().memory_bytes();
       const double ns = wall * 1e9 * threads / (static_cast<double>(grains) * static_cast<double>(steps));
       const double contacts = static_cast<double>(run.world().neighbors().entry_count()) / static_cast<double>(grains);
       rows.push_back({effect_list(mask), threads, ns, contacts});
-      std::printf("%-48s threads %d: %7.1f ns per particle-step per core (%.1f neighbour entries per grain)\n",
-                  effect_list(mask).c_str(), threads, ns, contacts);
+      std::printf("%-48s threads %d: %7.1f ns per particle-step per core (%.1f neighbour entries per grain, "
+                  "%ld list rebuilds)\n", effect_list(mask).c_str(), threads, ns, contacts, builds);
       std::fflush(stdout);
     }
   }

@@ -22,13 +22,24 @@
 
 namespace malt::sim {
 
+// The kernel is a handful of small functions; force them inline so that each
+// effect combination compiles to one loop body (GCC otherwise keeps calls).
+#define MALT_SIM_INLINE [[gnu::always_inline]] inline
+
 /// What a contact remembers between steps (per directed pair).
 struct PairHistory {
   Vec3 shear{Vec3::Zero()};  ///< tangential spring ξ [m]
   Vec3 roll{Vec3::Zero()};   ///< rolling rotation δθ_r [rad]
   double twist{0};           ///< twisting rotation δθ_s [rad]
   bool bonded{false};        ///< Eq. 3: was in contact, the tail applies
+  bool touched{false};       ///< holds state (cheap test before clearing it)
 };
+
+/// Forgets a contact that is over (most neighbour entries are not in
+/// contact: test one flag instead of rewriting 64 bytes every step).
+MALT_SIM_INLINE void forget(PairHistory& h) {
+  if (h.touched) h = PairHistory{};
+}
 
 struct ContactResult {
   Vec3 force{Vec3::Zero()};
@@ -39,7 +50,7 @@ struct ContactResult {
 
 /// Re-projects a history vector onto the current tangent plane, keeping its
 /// length (the contact frame turns with the pair).
-inline void to_tangent_plane(Vec3& h, const Vec3& n) {
+MALT_SIM_INLINE void to_tangent_plane(Vec3& h, const Vec3& n) {
   const double before = h.squaredNorm();
   if (before == 0.0) return;
   h -= h.dot(n) * n;
@@ -50,28 +61,33 @@ inline void to_tangent_plane(Vec3& h, const Vec3& n) {
 /// Normal + tangential part, shared by grain pairs and walls.
 /// `v_rel` is the velocity of i's contact point relative to the partner's.
 template <class E>
-inline void hertz_mindlin(const LawConstants& law, const Vec3& n, double overlap, double r_eff, double m_eff,
+MALT_SIM_INLINE void hertz_mindlin(const LawConstants& law, const Vec3& n, double overlap, double r_eff, double m_eff,
                           const Vec3& v_rel, double lever_i, double friction, double dt, PairHistory& h,
                           ContactResult& out, double& fn_abs, double& kn, double& gn, double& kt, double& gt) {
   const double root = std::sqrt(r_eff * overlap);
   kn = 4.0 / 3.0 * law.e_star * root;
   const double vn = v_rel.dot(n);
   gn = 0.0;
-  if constexpr (E::damping) gn = law.damp_factor * std::sqrt(2.0 * law.e_star * root * m_eff);
+  [[maybe_unused]] double root4 = 0.0;  // (R* δ)^{1/4}, shared by both dashpots
+  if constexpr (E::damping) {
+    root4 = std::sqrt(root);
+    gn = law.damp_factor * std::sqrt(2.0 * law.e_star * m_eff) * root4;
+  }
   const double fn = kn * overlap - gn * vn;
   fn_abs = std::fabs(fn);
   out.force += fn * n;
   kt = 8.0 * law.g_star * root;
   gt = 0.0;
   if constexpr (E::tangential) {
-    if constexpr (E::damping) gt = law.damp_factor * std::sqrt(kt * m_eff);
+    if constexpr (E::damping) gt = law.damp_factor * std::sqrt(8.0 * law.g_star * m_eff) * root4;
     const Vec3 vt = v_rel - vn * n;
     to_tangent_plane(h.shear, n);
     h.shear += vt * dt;
     Vec3 ft = -kt * h.shear;
     const double f_max = friction * fn_abs;
-    const double f_el = ft.norm();
-    if (f_el > f_max) {  // sliding: spring held at the Coulomb limit
+    const double f_el2 = ft.squaredNorm();
+    if (f_el2 > f_max * f_max) {  // sliding: spring held at the Coulomb limit
+      const double f_el = std::sqrt(f_el2);
       if (f_el > 0.0) {
         ft *= f_max / f_el;
         h.shear = -ft / kt;
@@ -88,7 +104,7 @@ inline void hertz_mindlin(const LawConstants& law, const Vec3& n, double overlap
 
 /// Grain i against grain j. `d` = x_i - x_j (minimum image).
 template <class E>
-inline ContactResult grain_contact(const LawConstants& law, const GrainInteraction& g, const Vec3& d, double ri,
+MALT_SIM_INLINE ContactResult grain_contact(const LawConstants& law, const GrainInteraction& g, const Vec3& d, double ri,
                                    double rj, double mi, double mj, const Vec3& vi, const Vec3& vj, const Vec3& wi,
                                    const Vec3& wj, double dt, PairHistory& h) {
   ContactResult out;
@@ -97,9 +113,10 @@ inline ContactResult grain_contact(const LawConstants& law, const GrainInteracti
   double reach = rsum;
   if constexpr (E::cohesion) reach = rsum * (1.0 + g.cohesion_range);
   if (dist2 >= reach * reach || dist2 == 0.0) {
-    h = PairHistory{};  // out of range: the contact and its bond are over
+    forget(h);  // out of range: the contact and its bond are over
     return out;
   }
+  h.touched = true;
   const double dist = std::sqrt(dist2);
   const Vec3 n = d / dist;
   const double overlap = rsum - dist;
@@ -136,9 +153,9 @@ inline ContactResult grain_contact(const LawConstants& law, const GrainInteracti
     const double c = 0.25 * chi_r * chi_r;
     Vec3 m = c * (kn * h.roll + gn * wr);
     const double m_max = 0.525 * fn_abs * chi_r;
-    const double m_abs = m.norm();
-    if (m_abs > m_max) {
-      m *= m_max / m_abs;
+    const double m_abs2 = m.squaredNorm();
+    if (m_abs2 > m_max * m_max) {
+      m *= m_max / std::sqrt(m_abs2);
       h.roll = (c > 0.0 && kn > 0.0) ? Vec3((m / c - gn * wr) / kn) : Vec3::Zero();
     }
     out.torque -= m;
@@ -162,15 +179,16 @@ inline ContactResult grain_contact(const LawConstants& law, const GrainInteracti
 /// the wall into i, `gap` is the distance from i's centre to the surface,
 /// `v_wall` the surface velocity at the contact point.
 template <class E>
-inline ContactResult wall_contact(const LawConstants& law, const Vec3& n, double gap, double ri, double mi,
+MALT_SIM_INLINE ContactResult wall_contact(const LawConstants& law, const Vec3& n, double gap, double ri, double mi,
                                   const Vec3& vi, const Vec3& wi, const Vec3& v_wall, double friction, double dt,
                                   PairHistory& h) {
   ContactResult out;
   const double overlap = ri - gap;
   if (overlap <= 0.0) {
-    h = PairHistory{};
+    forget(h);
     return out;
   }
+  h.touched = true;
   out.overlap = overlap;
   out.active = true;
   const double li = ri - 0.5 * overlap;

@@ -70,7 +70,7 @@ bool World::compute_forces(StepError& error) {
           partner = "intruder";
         }
       } else {
-        hist_.intruder[i] = PairHistory{};
+        forget(hist_.intruder[i]);
       }
     }
     intruder_force_[i] = fi;

@@ -43,7 +43,7 @@ struct Out {
     vec3(h.shear);
     vec3(h.roll);
     pod(h.twist);
-    pod(static_cast<std::uint8_t>(h.bonded));
+    pod(static_cast<std::uint8_t>(h.bonded | (h.touched << 1)));
   }
   template <typename T, typename F>
   void list(const std::vector<T>& v, F each) {
@@ -86,7 +86,9 @@ struct In {
     h.shear = vec3();
     h.roll = vec3();
     h.twist = pod<double>();
-    h.bonded = pod<std::uint8_t>() != 0;
+    const auto flags = pod<std::uint8_t>();
+    h.bonded = (flags & 1) != 0;
+    h.touched = (flags & 2) != 0;
     return h;
   }
   /// A count no larger than the bytes left could hold (a corrupt count fails here).
