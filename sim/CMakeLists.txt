@@ -18,7 +18,7 @@ target_link_libraries(malt_sim_scene PUBLIC malt_sim_engine tomlplusplus::tomlpl
 malt_warnings(malt_sim_scene)
 
 # Protocols (bed preparation, penetration), checkpoints, LCM messages.
-add_library(malt_sim_run protocols/bed_analysis.cpp protocols/penetration_run.cpp io/checkpoint.cpp
+add_library(malt_sim_run protocols/bed_analysis.cpp protocols/penetration_run.cpp protocols/bed_reuse.cpp io/checkpoint.cpp
   io/run_messages.cpp)
 target_include_directories(malt_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_sim_run PUBLIC malt_sim_scene malt_msgs malt_lcmlog)
@@ -30,3 +30,15 @@ add_executable(malt_sim cli/main.cpp cli/sim_runner.cpp)
 set_target_properties(malt_sim PROPERTIES OUTPUT_NAME malt-sim)
 target_link_libraries(malt_sim PRIVATE malt_sim_run CLI11::CLI11)
 malt_warnings(malt_sim)
+
+# Output meshes and snapshots (STL, legacy VTK) and the LIGGGHTS deck of a
+# scene. Uses the Scene struct only (no TOML parsing): the engine suffices.
+add_library(malt_sim_io geometry/intruder_mesh.cpp io/atomic_file.cpp io/vtk_writer.cpp liggghts/deck_writer.cpp)
+target_include_directories(malt_sim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(malt_sim_io PUBLIC malt_sim_engine)
+malt_warnings(malt_sim_io)
+
+# malt-sim-deck SCENE.toml OUTDIR: the LIGGGHTS deck of a scene file.
+add_executable(malt-sim-deck liggghts/deck_main.cpp)
+target_link_libraries(malt-sim-deck PRIVATE malt_sim_io malt_sim_scene)
+malt_warnings(malt-sim-deck)

@@ -132,6 +132,11 @@ if(TARGET malt_sim_run)
   malt_test(test_dem_runs LABEL dem SOURCES sim/test_dem_runs.cpp LIBS malt_sim_run)
   target_compile_definitions(test_dem_runs PRIVATE MALT_SCENES_DIR="${PROJECT_SOURCE_DIR}/sim/scenes")
 endif()
+if(TARGET malt_sim AND TARGET malt_cli)
+  add_test(NAME sim_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/sim_cli.sh $<TARGET_FILE:malt_sim>
+                                $<TARGET_FILE:malt_cli>)
+  set_tests_properties(sim_cli PROPERTIES LABELS unit TIMEOUT 300)
+endif()
 
 # DEM simulator output: intruder meshes (STL), VTK snapshots, LIGGGHTS deck.
 if(TARGET malt_sim_io)

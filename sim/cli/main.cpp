@@ -1,6 +1,7 @@
 // malt-sim: the DEM simulator of the paper's penetration experiments.
 //   malt-sim run SCENE.toml [--out DIR] [--lcm-url URL] [--threads N]
 //   malt-sim run --resume DIR/checkpoint.bin
+//   malt-sim prepare SCENE.toml --out DIR        (then: malt-sim run OTHER.toml --bed DIR/bed.bin)
 #include <CLI/CLI.hpp>
 
 #include "cli/sim_runner.hpp"
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "Prepare the bed, penetrate it, write run.lcm and samples.csv");
   run->add_option("scene", opt.scene_path, "Scene file (TOML)");
   run->add_option("--resume", opt.resume_path, "Continue from this checkpoint instead (the scene is inside it)");
+  run->add_option("--bed", opt.bed_path, "Penetrate this prepared bed (malt-sim prepare) instead of making one");
   run->add_option("--out", opt.out_dir, "Output folder (overrides output.directory)");
   run->add_option("--lcm-url", opt.lcm_url, "Also publish live on this LCM URL");
   run->add_option("--threads", opt.threads, "OpenMP threads (default: the scene's, 0 = all cores)");
@@ -25,6 +27,16 @@ int main(int argc, char** argv) {
       return;
     }
     rc = malt::sim::run_scene(opt);
+  });
+  malt::sim::RunnerOptions prep;
+  CLI::App* prepare = app.add_subcommand("prepare", "Rain, settle and relax the bed only; write <out>/bed.bin");
+  prepare->add_option("scene", prep.scene_path, "Scene file (TOML)")->required();
+  prepare->add_option("--out", prep.out_dir, "Output folder (overrides output.directory)");
+  prepare->add_option("--threads", prep.threads, "OpenMP threads");
+  prepare->add_flag("--quiet", prep.quiet, "No progress line");
+  prepare->callback([&] {
+    prep.prepare_only = true;
+    rc = malt::sim::run_scene(prep);
   });
   CLI11_PARSE(app, argc, argv);
   return rc;

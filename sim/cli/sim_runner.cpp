@@ -17,6 +17,7 @@
 #include "io/checkpoint.hpp"
 #include "io/run_messages.hpp"
 #include "lcmlog/event_log.hpp"
+#include "protocols/bed_reuse.hpp"
 
 namespace malt::sim {
 namespace {
@@ -129,6 +130,27 @@ int run_scene(const RunnerOptions& opt) {
     if (!opt.quiet)
       std::fprintf(stderr, "malt-sim: resumed '%s' at t = %.6f s, step %ld, phase %s\n", scene.name.c_str(),
                    run.world().time(), run.world().steps(), phase_name(run.state().phase));
+  } else if (!opt.bed_path.empty()) {
+    // Reuse a prepared bed: same grains and preparation, this scene's intruder.
+    std::string bed_text;
+    Scene bed_scene;
+    if (!read_checkpoint_scene(opt.bed_path, bed_text, error) ||
+        !parse_scene(bed_text, opt.bed_path + " (scene)", bed_scene, error) ||
+        !(error = bed_mismatch(bed_scene, scene)).empty() || !load_checkpoint(opt.bed_path, run, error)) {
+      std::fprintf(stderr, "malt-sim: bed %s cannot be used for %s: %s\n", opt.bed_path.c_str(),
+                   scene.name.c_str(), error.c_str());
+      return 2;
+    }
+    if (run.state().phase != Phase::penetrate || !run.state().samples.empty()) {
+      std::fprintf(stderr, "malt-sim: %s is not a prepared bed (phase %s, %zu samples); make one with "
+                   "malt-sim prepare\n", opt.bed_path.c_str(), phase_name(run.state().phase),
+                   run.state().samples.size());
+      return 2;
+    }
+    run.restart_penetration();
+    if (!opt.quiet)
+      std::fprintf(stderr, "malt-sim: penetrating the prepared bed %s (packing %.3f)\n", opt.bed_path.c_str(),
+                   run.state().bed.packing_fraction);
   } else {
     run.start();
   }
@@ -195,7 +217,7 @@ int run_scene(const RunnerOptions& opt) {
                  phase_name(st.phase), w.time(), w.steps(), steps_per_s, ns, eta);
   };
 
-  const RunStatus status = run.run(stop, hooks, error);
+  const RunStatus status = run.run(stop, hooks, error, opt.prepare_only ? Phase::penetrate : Phase::done);
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
@@ -226,6 +248,18 @@ int run_scene(const RunnerOptions& opt) {
     std::fprintf(stderr, "malt-sim: engine failure: %s\n  last good state: %s (periodic checkpoint, if one was "
                  "written); failed state: %s/failed_state.bin\n", error.c_str(), checkpoint.c_str(), dir.c_str());
     return 1;
+  }
+  if (opt.prepare_only) {
+    const std::string bed = dir + "/bed.bin";
+    if (!save_checkpoint(bed, scene_text, run, io_error)) {
+      std::fprintf(stderr, "malt-sim: %s\n", io_error.c_str());
+      return 1;
+    }
+    std::printf("bed of %zu grains ready: packing %.3f (%s), surface at %.2f mm; wrote %s\n"
+                "penetrate it with: malt-sim run SCENE --bed %s\n", grains, run.state().bed.packing_fraction,
+                run.state().settled ? "settled" : "NOT settled", run.state().bed.surface_height * 1e3, bed.c_str(),
+                bed.c_str());
+    return 0;
   }
   if (!write_results(run, dir, 0, wall, "", io_error)) {
     std::fprintf(stderr, "malt-sim: %s\n", io_error.c_str());

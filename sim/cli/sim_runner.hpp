@@ -9,6 +9,8 @@ namespace malt::sim {
 struct RunnerOptions {
   std::string scene_path;   ///< a scene file, or
   std::string resume_path;  ///< a checkpoint to continue from
+  std::string bed_path;     ///< a prepared bed (malt-sim prepare) to penetrate
+  bool prepare_only{false}; ///< stop once the bed is ready; write <out>/bed.bin
   std::string out_dir;      ///< overrides output.directory
   std::string lcm_url;      ///< overrides output.lcm_url
   int threads{-1};          ///< overrides scene.threads

@@ -102,6 +102,12 @@ void PenetrationRun::begin_penetration() {
   state_.next_snapshot_depth = 0;
 }
 
+void PenetrationRun::restart_penetration() {
+  state_.samples.clear();
+  apply_phase_settings();
+  begin_penetration();
+}
+
 bool PenetrationRun::step_penetrate(const RunHooks& hooks) {
   state_.force_sum += world_.intruder().force;
   ++state_.force_steps;
@@ -126,8 +132,9 @@ bool PenetrationRun::step_penetrate(const RunHooks& hooks) {
   return true;
 }
 
-RunStatus PenetrationRun::run(const std::atomic<bool>& stop, const RunHooks& hooks, std::string& error) {
-  while (state_.phase != Phase::done) {
+RunStatus PenetrationRun::run(const std::atomic<bool>& stop, const RunHooks& hooks, std::string& error,
+                               Phase until) {
+  while (state_.phase != Phase::done && state_.phase != until) {
     if (stop.load(std::memory_order_relaxed)) return RunStatus::interrupted;
     StepError err;
     if (!world_.step(err)) {

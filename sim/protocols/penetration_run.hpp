@@ -55,8 +55,10 @@ class PenetrationRun {
   explicit PenetrationRun(const Scene& scene);
   /// A fresh run: rains the grains.
   void start();
-  /// Runs until done, `stop` becomes true (interrupted) or the engine fails.
-  RunStatus run(const std::atomic<bool>& stop, const RunHooks& hooks, std::string& error);
+  /// Runs until done (or until the phase `until` begins), `stop` becomes
+  /// true (interrupted) or the engine fails.
+  RunStatus run(const std::atomic<bool>& stop, const RunHooks& hooks, std::string& error,
+                Phase until = Phase::done);
 
   World& world() { return world_; }
   const World& world() const { return world_; }
@@ -65,6 +67,9 @@ class PenetrationRun {
   const Scene& scene() const { return scene_; }
   /// Effects and grain parameters the engine uses in the current phase.
   void apply_phase_settings();
+  /// After a prepared bed was loaded (phase penetrate, no samples): puts this
+  /// run's intruder above it and starts the penetration afresh.
+  void restart_penetration();
   double depth() const;
 
  private:
