@@ -14,6 +14,7 @@ packages=(
   crossbuild-essential-arm64 qemu-user qemu-system-arm
   python3 python3-matplotlib gnuplot-nox
   libomp-dev
+  liggghts openmpi-bin
   clang
 )
 

@@ -28,7 +28,7 @@ malt_warnings(malt_sim_run)
 find_package(CLI11 REQUIRED)
 add_executable(malt_sim cli/main.cpp cli/sim_runner.cpp)
 set_target_properties(malt_sim PROPERTIES OUTPUT_NAME malt-sim)
-target_link_libraries(malt_sim PRIVATE malt_sim_run CLI11::CLI11)
+target_link_libraries(malt_sim PRIVATE malt_sim_run malt_sim_io CLI11::CLI11)
 malt_warnings(malt_sim)
 
 # Output meshes and snapshots (STL, legacy VTK) and the LIGGGHTS deck of a

@@ -16,6 +16,7 @@
 #include "channels.hpp"
 #include "io/checkpoint.hpp"
 #include "io/run_messages.hpp"
+#include "io/vtk_writer.hpp"
 #include "lcmlog/event_log.hpp"
 #include "protocols/bed_reuse.hpp"
 
@@ -190,6 +191,17 @@ int run_scene(const RunnerOptions& opt) {
     const auto m = run_sample(run, s, static_cast<int>(run.state().samples.size()) - 1);
     bus->publish(channels::dem_sample, &m);
     ++published;
+  };
+  // VTK snapshots for ParaView: grains and the intruder, every vtk_every_depth.
+  const TriangleMesh mesh = intruder_mesh(scene.penetration.intruder);
+  int snapshot = 0;
+  hooks.on_depth_snapshot = [&](const World& w, const RunState&) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/snapshot_%04d", snapshot++);
+    std::string e;
+    if (!write_particles_vtk(w.particles(), dir + name + "_grains.vtk", e) ||
+        !write_mesh_vtk(mesh, w.intruder().apex, dir + name + "_intruder.vtk", e))
+      std::fprintf(stderr, "malt-sim: %s\n", e.c_str());
   };
   std::atomic<bool> stop{false};
   hooks.on_progress = [&](const World& w, const RunState& st) {

@@ -46,8 +46,10 @@ IntruderSurface::IntruderSurface(const IntruderGeometry& g) : g_(g) {
 void IntruderSurface::add_face(std::vector<Vec3> v) {
   // Orient the face outwards whatever order it was listed in: a point of the
   // body (convex solid) must lie behind its plane.
-  const Vec3 interior(0, 0, g_.tip_height() + 0.5 * g_.body_length);
-  Vec3 n = (v[1] - v[0]).cross(v[2] - v[0]).normalized();
+  const Vec3 interior(0, 0, 0.5 * g_.height());
+  const Vec3 c = (v[1] - v[0]).cross(v[2] - v[0]);
+  if (c.norm() <= 1e-12 * g_.height() * g_.height()) return;  // zero area (no body): not a face
+  Vec3 n = c.normalized();
   if (n.dot(v[0] - interior) < 0.0) {
     std::reverse(v.begin(), v.end());
     n = -n;

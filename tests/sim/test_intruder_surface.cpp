@@ -125,3 +125,20 @@ TEST(IntruderSurface, ApexAndFacesOfTheCone) {
 }
 
 }  // namespace
+
+namespace {
+TEST(IntruderSurface, NoBodyMeansNoDegenerateFaces) {
+  for (IntruderShape shape : {IntruderShape::cone, IntruderShape::square_pyramid, IntruderShape::triangular_prism}) {
+    IntruderGeometry g;
+    g.shape = shape;
+    g.body_length = 0;
+    g.base_half_width = 0.02;
+    const IntruderSurface s(g);
+    for (const Vec3& p : {Vec3(0.03, 0.001, 0.02), Vec3(0.001, 0.002, 0.05), Vec3(0.0, 0.0, 0.01)}) {
+      const SurfaceQuery q = s.query(p);
+      EXPECT_TRUE(std::isfinite(q.gap) && std::isfinite(q.normal.norm())) << static_cast<int>(shape);
+      EXPECT_NEAR(q.normal.norm(), 1.0, 1e-12);
+    }
+  }
+}
+}  // namespace

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The deck malt-sim-deck writes runs in the real LIGGGHTS (one rank) and the
+# force file it leaves parses with our reader. Usage: DECK_TOOL SCENE.toml.
+# Exit 77 (skipped) when there is no liggghts binary.
+set -euo pipefail
+tool=$1 scene=$2
+if ! command -v liggghts >/dev/null 2>&1; then
+  echo "liggghts not installed (apt-get install liggghts): skipped"
+  exit 77
+fi
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$tool" "$scene" "$work/deck"
+cd "$work/deck"
+# The tiny scene settles in a few thousand steps; the penetration is cut to
+# 400 steps (4 samples) to keep the test short.
+# (Not -screen none: LIGGGHTS 3.8's insertion writes to the screen handle
+# unchecked and crashes without one; the screen goes to a file instead.)
+if ! liggghts -in in.penetration -log log.liggghts -echo none \
+     -var pen_steps 400 -var sample_every 100 >screen.txt 2>&1; then
+  echo "liggghts failed; end of its log:"
+  tail -40 log.liggghts
+  exit 1
+fi
+grep -E "^(MALT|Loop time)" log.liggghts
+"$tool" --forces force.dat
+samples=$("$tool" --forces force.dat 2>/dev/null | wc -l)
+if [ "$samples" -lt 3 ]; then
+  echo "expected at least 3 force samples, got $samples"
+  exit 1
+fi
+echo "ok: $samples samples"
