@@ -7,7 +7,8 @@ add_library(malt_sim_engine
   geometry/intruder_surface.cpp)
 target_include_directories(malt_sim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_sim_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
-target_compile_options(malt_sim_engine PRIVATE -O3)
+# -fno-math-errno: sqrt becomes one instruction (nothing here reads errno).
+target_compile_options(malt_sim_engine PRIVATE -O3 -fno-math-errno)
 malt_warnings(malt_sim_engine)
 
 # Scene files (TOML), shared TOML reader in common/.

@@ -81,7 +81,7 @@ void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& do
   // Neighbour cells, without duplicates when a dimension has fewer than 3 cells.
   offset_.assign(n + 1, 0);
   entries_.clear();
-  entries_.reserve(old_entries.size() + n);
+  entries_.reserve(old_entries.size() + old_entries.size() / 16 + 64);  // little slack: memory per grain counts
   std::vector<int> near;
   for (std::size_t i = 0; i < n; ++i) {
     const int c = cell_of(p.x[i]);
