@@ -3,12 +3,13 @@
 // thousands of steps, not a micro-benchmark):
 //   bench_sim SCENE.toml [--steps N] [--json OUT.json] [--mask EFFECT_BITS]
 // The bed is prepared once (settle + relax, as the run does) and kept as a
-// checkpoint next to the JSON (<OUT>.bed.bin) so reruns skip it. Then, for
+// checkpoint (out/bench_sim_bed_<scene name>.bin) so reruns skip it. Then, for
 // each effect combination, the engine is restored to that state and timed
 // over N steps with 1 thread and with all threads; the intruder is in the bed
 // (its tip one third of the target depth down) so its contacts are counted.
 // Reports ns per particle-step per core: wall time × threads / (grains × steps).
 #include <omp.h>
+#include <sys/stat.h>
 
 #include <atomic>
 #include <chrono>
@@ -65,7 +66,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_sim: %s\n", error.c_str());
     return 2;
   }
-  const std::string bed = json + ".bed.bin";
+  ::mkdir("out", 0755);
+  const std::string bed = "out/bench_sim_bed_" + scene.name + ".bin";  // cache, outside docs/
   {
     PenetrationRun probe(scene);
     std::string why;
