@@ -135,7 +135,7 @@ endif()
 if(TARGET malt_sim AND TARGET malt_cli)
   add_test(NAME sim_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/sim_cli.sh $<TARGET_FILE:malt_sim>
                                 $<TARGET_FILE:malt_cli>)
-  set_tests_properties(sim_cli PROPERTIES LABELS unit TIMEOUT 300)
+  set_tests_properties(sim_cli PROPERTIES LABELS dem TIMEOUT 300)  # whole runs: not under sanitizers
 endif()
 
 # DEM simulator output: intruder meshes (STL), VTK snapshots, LIGGGHTS deck.
