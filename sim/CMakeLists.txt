@@ -20,14 +20,14 @@ malt_warnings(malt_sim_scene)
 
 # Protocols (bed preparation, penetration), checkpoints, LCM messages.
 add_library(malt_sim_run protocols/bed_analysis.cpp protocols/penetration_run.cpp protocols/bed_reuse.cpp io/checkpoint.cpp
-  io/run_messages.cpp)
+  io/run_messages.cpp io/run_log.cpp)
 target_include_directories(malt_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(malt_sim_run PUBLIC malt_sim_scene malt_msgs malt_lcmlog)
+target_link_libraries(malt_sim_run PUBLIC malt_sim_scene malt_sim_io malt_msgs malt_lcmlog)
 malt_warnings(malt_sim_run)
 
 # The command-line program.
 find_package(CLI11 REQUIRED)
-add_executable(malt_sim cli/main.cpp cli/sim_runner.cpp)
+add_executable(malt_sim cli/main.cpp cli/sim_runner.cpp cli/import_liggghts.cpp)
 set_target_properties(malt_sim PROPERTIES OUTPUT_NAME malt-sim)
 target_link_libraries(malt_sim PRIVATE malt_sim_run malt_sim_io CLI11::CLI11)
 malt_warnings(malt_sim)

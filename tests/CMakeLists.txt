@@ -148,7 +148,8 @@ if(TARGET malt_sim_io)
   if(TARGET malt-sim-deck)
     add_test(NAME liggghts_deck_runs
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/liggghts_deck_runs.sh $<TARGET_FILE:malt-sim-deck>
-                     ${CMAKE_CURRENT_SOURCE_DIR}/sim/liggghts_tiny_scene.toml)
+                     ${CMAKE_CURRENT_SOURCE_DIR}/sim/liggghts_tiny_scene.toml $<TARGET_FILE:malt_sim>
+                     $<TARGET_FILE:malt_cli>)
     set_tests_properties(liggghts_deck_runs PROPERTIES LABELS liggghts TIMEOUT 300 SKIP_RETURN_CODE 77)
   endif()
 endif()

@@ -2,8 +2,10 @@
 //   malt-sim run SCENE.toml [--out DIR] [--lcm-url URL] [--threads N]
 //   malt-sim run --resume DIR/checkpoint.bin
 //   malt-sim prepare SCENE.toml --out DIR        (then: malt-sim run OTHER.toml --bed DIR/bed.bin)
+//   malt-sim import-liggghts SCENE.toml force.dat --packing P --surface H   (a LIGGGHTS run, same outputs)
 #include <CLI/CLI.hpp>
 
+#include "cli/import_liggghts.hpp"
 #include "cli/sim_runner.hpp"
 
 int main(int argc, char** argv) {
@@ -38,6 +40,15 @@ int main(int argc, char** argv) {
     prep.prepare_only = true;
     rc = malt::sim::run_scene(prep);
   });
+  malt::sim::ImportOptions imp;
+  CLI::App* import = app.add_subcommand("import-liggghts",
+                                        "Turn a LIGGGHTS run of a scene (malt-sim-deck) into run.lcm and samples.csv");
+  import->add_option("scene", imp.scene_path, "The scene file the deck was written from")->required();
+  import->add_option("forces", imp.forces_path, "force.dat written by the deck")->required();
+  import->add_option("--packing", imp.packing, "Packing fraction the LIGGGHTS bed reached (its log prints it)")->required();
+  import->add_option("--surface", imp.surface, "Surface height of that bed [m] (its log prints it)")->required();
+  import->add_option("--out", imp.out_dir, "Output folder (default: output.directory + -liggghts)");
+  import->callback([&] { rc = malt::sim::import_liggghts(imp); });
   CLI11_PARSE(app, argc, argv);
   return rc;
 }

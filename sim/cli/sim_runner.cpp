@@ -2,6 +2,7 @@
 
 #include <omp.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -15,6 +16,7 @@
 
 #include "channels.hpp"
 #include "io/checkpoint.hpp"
+#include "io/run_log.hpp"
 #include "io/run_messages.hpp"
 #include "io/vtk_writer.hpp"
 #include "lcmlog/event_log.hpp"
@@ -38,56 +40,6 @@ bool read_text(const std::string& path, std::string& text, std::string& error) {
   s << in.rdbuf();
   text = s.str();
   return true;
-}
-
-bool write_atomically(const std::string& path, const std::string& text, std::string& error) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) {
-    error = tmp + ": cannot write";
-    return false;
-  }
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    error = path + ": write failed";
-    return false;
-  }
-  return true;
-}
-
-template <typename Msg>
-bool log_message(lcmlog::EventLogWriter& w, std::int64_t utime, const char* channel, const Msg& m) {
-  std::vector<std::uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
-  if (m.encode(buf.data(), 0, static_cast<int>(buf.size())) < 0) return false;
-  return w.write(utime, channel, buf.data(), buf.size());
-}
-
-// The results of a run so far: LCM log (header, samples, end), samples.csv.
-bool write_results(const PenetrationRun& run, const std::string& dir, int status, double wall,
-                   const std::string& message, std::string& error) {
-  lcmlog::EventLogWriter log;
-  if (!log.open(dir + "/run.lcm")) {
-    error = log.error();
-    return false;
-  }
-  const auto header = run_header(run);
-  bool ok = log_message(log, header.utime, channels::dem_header, header);
-  std::ostringstream csv;
-  csv << "time_s,depth_m,force_z_N,force_x_N,force_y_N\n";
-  csv.precision(10);
-  int index = 0;
-  for (const Sample& s : run.state().samples) {
-    const auto m = run_sample(run, s, index++);
-    ok = ok && log_message(log, m.utime, channels::dem_sample, m);
-    csv << s.time << ',' << s.depth << ',' << s.force.z() << ',' << s.force.x() << ',' << s.force.y() << '\n';
-  }
-  const auto end = run_end(run, status, wall, message);
-  ok = ok && log_message(log, end.utime, channels::dem_end, end);
-  if (!ok || !log.commit()) {
-    error = dir + "/run.lcm: " + (log.error().empty() ? std::string("encode failed") : log.error());
-    return false;
-  }
-  return write_atomically(dir + "/samples.csv", csv.str(), error);
 }
 
 }  // namespace
@@ -115,6 +67,20 @@ int run_scene(const RunnerOptions& opt) {
   if (!opt.lcm_url.empty()) scene.output.lcm_url = opt.lcm_url;
   if (opt.threads >= 0) scene.threads = opt.threads;
   if (scene.threads > 0) omp_set_num_threads(scene.threads);
+  // A scene that does not fit this machine is LIGGGHTS's (MPI, many nodes):
+  // say so before allocating. ~1.2 KB per grain measured (docs/sim-performance.md).
+  {
+    long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+    const double ram = static_cast<double>(pages) * static_cast<double>(page);
+    const double need = 1300.0 * static_cast<double>(scene.bed.particles);
+    if (ram > 0 && need > 0.7 * ram) {
+      std::fprintf(stderr, "malt-sim: %ld grains need about %.1f GB, more than 70%% of this machine's %.1f GB: run "
+                   "this scene with LIGGGHTS instead:\n  malt-sim-deck %s DECK && cd DECK && mpirun -np N liggghts "
+                   "-in in.penetration\n  then: malt-sim import-liggghts %s DECK/force.dat --packing P --surface H\n",
+                   scene.bed.particles, need / 1e9, ram / 1e9, source.c_str(), source.c_str());
+      return 2;
+    }
+  }
   const std::string dir = scene.output.directory;
   for (std::size_t at = dir.find('/', 1); ; at = dir.find('/', at + 1)) {  // mkdir -p
     ::mkdir(dir.substr(0, at).c_str(), 0755);

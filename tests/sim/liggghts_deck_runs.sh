@@ -30,3 +30,16 @@ if [ "$samples" -lt 3 ]; then
   exit 1
 fi
 echo "ok: $samples samples"
+
+# The LIGGGHTS run as our run log: import it and let the validator read it.
+sim=${3:-}
+malt=${4:-}
+if [ -n "$sim" ] && [ -n "$malt" ]; then
+  psi=$(sed -n 's/.*MALT bed: psi = \([0-9.eE+-]*\).*/\1/p' log.liggghts | tail -1)
+  surface=$(sed -n 's/.*surface = \([0-9.eE+-]*\) m.*/\1/p' log.liggghts | tail -1)
+  [ -n "$psi" ] && [ -n "$surface" ] || { echo "no 'MALT bed: psi = ..., surface = ...' line in log.liggghts"; exit 1; }
+  "$sim" import-liggghts "$scene" force.dat --packing "$psi" --surface "$surface" --out imported
+  "$malt" validate --log imported/run.lcm --out imported/validation > validate.txt
+  grep -q "modified" validate.txt || { cat validate.txt; echo "validator did not report the imported run"; exit 1; }
+  echo "ok: imported and validated"
+fi

@@ -1,0 +1,55 @@
+#include "cli/import_liggghts.hpp"
+
+#include <sys/stat.h>
+
+#include <array>
+#include <cstdio>
+#include <vector>
+
+#include "io/run_log.hpp"
+#include "liggghts/deck_writer.hpp"
+#include "protocols/penetration_run.hpp"
+
+namespace malt::sim {
+
+int import_liggghts(const ImportOptions& o) {
+  Scene scene;
+  std::string error;
+  if (!load_scene(o.scene_path, scene, error)) {
+    std::fprintf(stderr, "malt-sim import-liggghts: %s\n", error.c_str());
+    return 2;
+  }
+  std::vector<std::array<double, 2>> depth_force;
+  if (!read_liggghts_forces(o.forces_path, depth_force, error)) {
+    std::fprintf(stderr, "malt-sim import-liggghts: %s\n", error.c_str());
+    return 2;
+  }
+  if (!(o.packing > 0 && o.packing < 1)) {
+    std::fprintf(stderr, "malt-sim import-liggghts: --packing must be in (0, 1) (the bed's psi, from the LIGGGHTS log)\n");
+    return 2;
+  }
+  PenetrationRun run(scene);  // no grains: a carrier for the header and the samples
+  RunState& st = run.state();
+  st.phase = Phase::done;
+  st.settled = true;
+  st.bed.packing_fraction = o.packing;
+  st.bed.surface_height = o.surface;
+  for (const auto& [depth, fz] : depth_force) {
+    Sample s;
+    s.depth = depth;
+    s.time = (depth + scene.penetration.start_gap) / scene.penetration.velocity;
+    s.force = Vec3(0, 0, fz);
+    st.samples.push_back(s);
+  }
+  const std::string dir = o.out_dir.empty() ? scene.output.directory + "-liggghts" : o.out_dir;
+  ::mkdir(dir.c_str(), 0755);
+  if (!write_results(run, dir, 0, 0.0, "imported from LIGGGHTS: " + o.forces_path, error, "liggghts")) {
+    std::fprintf(stderr, "malt-sim import-liggghts: %s\n", error.c_str());
+    return 1;
+  }
+  std::printf("imported %zu LIGGGHTS samples into %s/run.lcm and %s/samples.csv\n", depth_force.size(), dir.c_str(),
+              dir.c_str());
+  return 0;
+}
+
+}  // namespace malt::sim

@@ -1,0 +1,19 @@
+// `malt-sim import-liggghts`: a scene run by LIGGGHTS (malt-sim-deck, mpirun)
+// becomes the same LCM run log and samples.csv as our engine writes, so the
+// validator treats both engines alike.
+#pragma once
+#include <string>
+
+namespace malt::sim {
+
+struct ImportOptions {
+  std::string scene_path;
+  std::string forces_path;  ///< force.dat written by the deck
+  std::string out_dir;
+  double packing{0};        ///< ψ the LIGGGHTS bed reached (its log prints it) [-]
+  double surface{0};        ///< surface height that defines depth 0 [m]
+};
+
+int import_liggghts(const ImportOptions& options);
+
+}  // namespace malt::sim

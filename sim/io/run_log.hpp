@@ -1,0 +1,15 @@
+// A run's results as files: the LCM log the validator reads (header,
+// samples, end) and samples.csv, both written atomically.
+#pragma once
+#include <string>
+
+#include "protocols/penetration_run.hpp"
+
+namespace malt::sim {
+
+/// status: 0 complete, 1 interrupted, 2 failed (dem_run_end_t); `engine`
+/// goes into the header ("malt-sim", or "liggghts" for imported runs).
+bool write_results(const PenetrationRun& run, const std::string& dir, int status, double wall,
+                   const std::string& message, std::string& error, const std::string& engine = "malt-sim");
+
+}  // namespace malt::sim
