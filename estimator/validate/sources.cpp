@@ -42,7 +42,10 @@ bool listen_live(const LiveOptions& options, RunCollector& collector, std::strin
     return false;
   }
   LiveHandler handler{&collector};
-  bus.subscribe(".*", &LiveHandler::handle, &handler);
+  lcm::Subscription* sub = bus.subscribe(".*", &LiveHandler::handle, &handler);
+  // LCM drops messages beyond a subscriber's queue (30 by default); a DEM
+  // run arrives in bursts, so keep a deep queue rather than lose samples.
+  if (sub != nullptr) sub->setQueueCapacity(100000);
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   auto last = start;
