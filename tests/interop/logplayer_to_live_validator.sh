@@ -27,10 +27,9 @@ URL="udpm://${GROUP}:${PORT}?ttl=0"
 RUNS=16          # runs in the synthetic stream; `malt validate --runs`
 IDLE_TIMEOUT=20  # the validator gives up after this long without a message [s]
 # The synthetic log spans 160 s (a run every 10 s, its 50 samples 10-20 ms
-# apart). At speed 50 it plays in ~3.2 s with samples 0.2-0.4 ms apart. Much
-# faster (100: bursts of 50 samples in 5 ms) overflows the live validator's LCM
-# subscription queue (LCM's default capacity is 30 messages) and samples are
-# lost: the validator then reports samples_missing and this test fails.
+# apart). At speed 50 it plays in ~3.2 s with samples 0.2-0.4 ms apart. The
+# validator keeps a deep LCM queue (LCM's default of 30 messages would drop
+# samples in faster bursts); lost samples would show as samples_missing.
 SPEED=${MALT_INTEROP_PLAYER_SPEED:-50}
 
 REQUIRED_TOOLS=(lcm-logplayer unshare ip timeout)
