@@ -170,7 +170,17 @@ int run_scene(const RunnerOptions& opt) {
       std::fprintf(stderr, "malt-sim: %s\n", e.c_str());
   };
   std::atomic<bool> stop{false};
+  // The last good state, in memory: a snapshot every 1000 steps, written out
+  // if the engine fails (blow-up or NaN) so the run can be inspected or
+  // resumed with a smaller time step from just before the failure.
+  std::string last_good;
+  long last_good_step = -1;
+  const bool keep_snapshots = grains <= 2000000;  // the copy costs memory: ~250 bytes per grain
   hooks.on_progress = [&](const World& w, const RunState& st) {
+    if (keep_snapshots) {
+      last_good = checkpoint_bytes(scene_text, run);
+      last_good_step = w.steps();
+    }
     if (opt.stop_after_steps > 0 && w.steps() >= opt.stop_after_steps) stop.store(true);
     if (g_stop.load()) stop.store(true);
     const auto now = Clock::now();
@@ -218,13 +228,16 @@ int run_scene(const RunnerOptions& opt) {
     return 3;
   }
   if (status == RunStatus::failed) {
-    // The last periodic checkpoint is the last good state; the failed state
-    // is kept apart for inspection.
+    // The failed state for inspection, and the last good one to resume from.
     std::string e;
     save_checkpoint(dir + "/failed_state.bin", scene_text, run, e);
     write_results(run, dir, 2, wall, error, e);
-    std::fprintf(stderr, "malt-sim: engine failure: %s\n  last good state: %s (periodic checkpoint, if one was "
-                 "written); failed state: %s/failed_state.bin\n", error.c_str(), checkpoint.c_str(), dir.c_str());
+    std::fprintf(stderr, "malt-sim: engine failure: %s\n", error.c_str());
+    const std::string good = dir + "/last_good.bin";
+    if (!last_good.empty() && write_checkpoint_bytes(good, last_good, e))
+      std::fprintf(stderr, "  last good state (step %ld): %s (malt-sim run --resume %s)\n", last_good_step,
+                   good.c_str(), good.c_str());
+    std::fprintf(stderr, "  failed state: %s/failed_state.bin\n", dir.c_str());
     return 1;
   }
   if (opt.prepare_only) {

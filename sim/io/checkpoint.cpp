@@ -139,8 +139,7 @@ bool read_file(const std::string& path, std::string& payload, std::string& error
 
 }  // namespace
 
-bool save_checkpoint(const std::string& path, const std::string& scene_text, const PenetrationRun& run,
-                     std::string& error) {
+std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun& run) {
   Out o;
   o.text(scene_text);
   const RunState& s = run.state();
@@ -195,6 +194,15 @@ bool save_checkpoint(const std::string& path, const std::string& scene_text, con
   file.append(reinterpret_cast<const char*>(&size), 8);
   file += o.b;
   file.append(reinterpret_cast<const char*>(&sum), 8);
+  return file;
+}
+
+bool save_checkpoint(const std::string& path, const std::string& scene_text, const PenetrationRun& run,
+                     std::string& error) {
+  return write_checkpoint_bytes(path, checkpoint_bytes(scene_text, run), error);
+}
+
+bool write_checkpoint_bytes(const std::string& path, const std::string& file, std::string& error) {
   const std::string tmp = path + ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) {

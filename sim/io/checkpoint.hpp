@@ -18,6 +18,10 @@ constexpr unsigned kCheckpointVersion = 1;
 
 bool save_checkpoint(const std::string& path, const std::string& scene_text, const PenetrationRun& run,
                      std::string& error);
+/// The same checkpoint in memory (a snapshot of the last good state), and
+/// writing such bytes to a file atomically.
+std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun& run);
+bool write_checkpoint_bytes(const std::string& path, const std::string& bytes, std::string& error);
 
 /// Reads the scene text stored in a checkpoint (to rebuild the Scene first).
 bool read_checkpoint_scene(const std::string& path, std::string& scene_text, std::string& error);
