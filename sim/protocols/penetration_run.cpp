@@ -94,9 +94,25 @@ void PenetrationRun::begin_penetration() {
   state_.phase_start = world_.time();
   const PenetrationSpec& pen = scene_.penetration;
   const Domain& d = scene_.world.domain;
-  const Vec3 apex(0.5 * d.lx, 0.5 * d.ly, state_.bed.surface_height + pen.start_gap);
+  Vec3 apex(0.5 * d.lx, 0.5 * d.ly, state_.bed.surface_height + pen.start_gap);
+  // Grains stick out of a rough surface above the equivalent flat one: lift
+  // the tip until it touches none of them, or the first step would find an
+  // overlap blow-up against the intruder.
+  const IntruderSurface surface(pen.intruder);
+  const Particles& p = world_.particles();
+  for (int pass = 0; pass < 100; ++pass) {
+    double lift = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double gap = surface.query(d.image(p.x[i] - apex)).gap;
+      if (gap < p.r[i]) lift = std::fmax(lift, p.r[i] - gap);
+    }
+    if (lift == 0) break;
+    apex.z() += lift + 1e-6;
+  }
   world_.set_intruder(pen.intruder, apex, Vec3(0, 0, -pen.velocity));
-  state_.next_sample_depth = -pen.start_gap + pen.sample_dz;
+  // Samples on the grid k Δz of depth, starting above the surface.
+  const double dz = pen.sample_dz, start_depth = state_.bed.surface_height - apex.z();
+  state_.next_sample_depth = (std::floor(start_depth / dz + 1e-9) + 1.0) * dz;
   state_.force_sum.setZero();
   state_.force_steps = 0;
   state_.next_snapshot_depth = 0;
