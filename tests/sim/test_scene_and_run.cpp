@@ -15,11 +15,14 @@
 namespace {
 using namespace malt::sim;
 
-// ~250 grains in a 12 mm box and a small cone: a second or two.
+// ~250 soft grains in a 12 mm box and a small cone: well under a second
+// (soft grains allow a large step; also run under the sanitizers).
 const char* kTinyScene = R"(
 [scene]
 name = "tiny"
 seed = 3
+[material]
+youngs_modulus = 1e7
 [grains]
 friction = 0.5
 rolling_shape = 0.3
@@ -28,7 +31,7 @@ size_x = 0.012
 size_y = 0.012
 particles = 250
 [engine]
-timestep = 4e-6
+timestep = 2e-5
 [preparation]
 settle_speed = 0.05
 relax_time = 0.004
