@@ -13,6 +13,9 @@ rm -rf "$work"
 mkdir -p "$work" docs/replay
 "$malt" replay-examples --out "$work/logs" >"$work/cases.txt"
 "$malt" synth --out "$work/logs/dem_synthetic.lcm" --samples 20 --seed 3 >/dev/null
+# A real DEM run of our simulator (sim/scenes/small_cone.toml), as committed
+# for the golden test: replaying it needs no simulation.
+cp tests/replay/data/inputs/dem_malt_sim_small_cone.lcm "$work/logs/"
 md="$work/replay.md"
 {
   echo "# Replay: the example logs"
@@ -21,7 +24,7 @@ md="$work/replay.md"
   echo "$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(uname -sr). The logs are"
   echo "made by \`malt replay-examples\` (from the model, load cell F = F_model / 1.1 with noise)"
   echo "and \`malt synth --out dem_synthetic.lcm --samples 20 --seed 3\` (synthetic DEM runs, k = 1.3),"
-  echo "until the DEM simulator exists. Each case was run as"
+  echo "plus one run of the DEM simulator. Each case was run as"
   echo
   echo "    malt replay <log> --out <dir>"
   echo
@@ -35,9 +38,10 @@ md="$work/replay.md"
   echo "|---|---|"
   sed -E 's/^([a-z_]+) +[^ ]+ +\((.*)\)$/| \1 | \2 |/' "$work/cases.txt"
   echo "| dem_synthetic | a DEM LCM log: model from the run header, DEPTH + MEASURED_FORCE per sample (first run of 16) |"
+  echo "| dem_malt_sim_small_cone | a run of the DEM simulator (\`malt-sim run sim/scenes/small_cone.toml\`): its forces, below 1 N, are near the FORCE frame's 0.5 N resolution, so the bus-level k and R² are dominated by that quantisation |"
   echo
 } >"$md"
-for log in "$work"/logs/*.log "$work"/logs/dem_synthetic.lcm; do
+for log in "$work"/logs/*.log "$work"/logs/dem_synthetic.lcm "$work"/logs/dem_malt_sim_small_cone.lcm; do
   name=$(basename "${log%.*}")
   (cd "$work/logs" && "../../../$malt" replay "$(basename "$log")" --out "../$name") >"$work/$name.stdout" 2>&1
   /usr/bin/python3 scripts/plot_replay.py "$work/$name/pairs.csv" "docs/replay/$name.png" "replay: $name" >/dev/null
