@@ -11,6 +11,7 @@
 #include <omp.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -124,16 +125,17 @@ int main(int argc, char** argv) {
       const double wall = time_steps(run, steps);
       const long builds = run.world().neighbors().builds() - builds0;
       grains = run.world().particles().size();
-      bytes = run.world().memory_bytes();
+      bytes = std::max(bytes, run.world().memory_bytes());
       const double ns = wall * 1e9 * threads / (static_cast<double>(grains) * static_cast<double>(steps));
       const double contacts = static_cast<double>(run.world().neighbors().entry_count()) / static_cast<double>(grains);
       rows.push_back({effect_list(mask), threads, ns, contacts});
       std::printf("%-48s threads %d: %7.1f ns per particle-step per core (%.1f neighbour entries per grain, "
-                  "%ld list rebuilds)\n", effect_list(mask).c_str(), threads, ns, contacts, builds);
+                  "%ld list rebuilds, %.0f bytes per grain)\n", effect_list(mask).c_str(), threads, ns, contacts, builds,
+                  static_cast<double>(run.world().memory_bytes()) / static_cast<double>(grains));
       std::fflush(stdout);
     }
   }
-  std::printf("grains %zu, memory %.0f bytes per grain\n", grains, static_cast<double>(bytes) / grains);
+  std::printf("grains %zu, memory at most %.0f bytes per grain\n", grains, static_cast<double>(bytes) / grains);
   std::ofstream out(json + ".tmp");
   out << "{\n  \"scene\": \"" << scene_path << "\",\n  \"grains\": " << grains << ",\n  \"steps\": " << steps
       << ",\n  \"bytes_per_grain\": " << static_cast<double>(bytes) / grains << ",\n  \"rows\": [\n";

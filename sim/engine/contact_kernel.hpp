@@ -1,6 +1,6 @@
-// One contact, evaluated from the side of particle i (the neighbour list is
-// full, so every pair is evaluated once from each side, with results that are
-// exact negatives: no atomics, and the same numbers for any thread count).
+// One contact, evaluated once per pair from the side of particle i (the
+// neighbour list holds each pair once); the partner gets -force and
+// torque_partner.
 //
 // n points from the partner to i; δ > 0 is overlap, δ < 0 a gap. Forces and
 // torques returned are those on i. Effects are compile-time (effects.hpp).
@@ -44,6 +44,7 @@ MALT_SIM_INLINE void forget(PairHistory& h) {
 struct ContactResult {
   Vec3 force{Vec3::Zero()};
   Vec3 torque{Vec3::Zero()};
+  Vec3 torque_partner{Vec3::Zero()};  ///< on the other grain (the force on it is -force)
   double overlap{0};  ///< δ [m] (for blow-up checks)
   bool active{false};
 };
@@ -62,7 +63,8 @@ MALT_SIM_INLINE void to_tangent_plane(Vec3& h, const Vec3& n) {
 /// `v_rel` is the velocity of i's contact point relative to the partner's.
 template <class E>
 MALT_SIM_INLINE void hertz_mindlin(const LawConstants& law, const Vec3& n, double overlap, double r_eff, double m_eff,
-                          const Vec3& v_rel, double lever_i, double friction, double dt, PairHistory& h,
+                          const Vec3& v_rel, double lever_i, double lever_j, double friction, double dt,
+                          PairHistory& h,
                           ContactResult& out, double& fn_abs, double& kn, double& gn, double& kt, double& gt) {
   const double root = std::sqrt(r_eff * overlap);
   kn = 4.0 / 3.0 * law.e_star * root;
@@ -98,7 +100,9 @@ MALT_SIM_INLINE void hertz_mindlin(const LawConstants& law, const Vec3& n, doubl
       ft -= gt * vt;
     }
     out.force += ft;
-    out.torque += -lever_i * n.cross(ft);  // i's contact point is at -lever_i n from its centre
+    const Vec3 nxf = n.cross(ft);
+    out.torque -= lever_i * nxf;          // i's contact point is at -lever_i n from its centre,
+    out.torque_partner -= lever_j * nxf;  // the partner's at +lever_j n, and it feels -ft
   }
 }
 
@@ -143,7 +147,7 @@ MALT_SIM_INLINE ContactResult grain_contact(const LawConstants& law, const Grain
   const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
   const Vec3 v_rel = vi - vj - (li * wi + lj * wj).cross(n);
   double fn_abs, kn, gn, kt, gt;
-  hertz_mindlin<E>(law, n, overlap, r_eff, m_eff, v_rel, li, g.friction, dt, h, out, fn_abs, kn, gn, kt, gt);
+  hertz_mindlin<E>(law, n, overlap, r_eff, m_eff, v_rel, li, lj, g.friction, dt, h, out, fn_abs, kn, gn, kt, gt);
   const double chi_r = g.rolling_shape * r_eff;
   if constexpr (E::rolling) {
     const Vec3 dw = wi - wj;
@@ -159,6 +163,7 @@ MALT_SIM_INLINE ContactResult grain_contact(const LawConstants& law, const Grain
       h.roll = (c > 0.0 && kn > 0.0) ? Vec3((m / c - gn * wr) / kn) : Vec3::Zero();
     }
     out.torque -= m;
+    out.torque_partner += m;
   }
   if constexpr (E::twisting) {
     const double ws = (wi - wj).dot(n);
@@ -171,6 +176,7 @@ MALT_SIM_INLINE ContactResult grain_contact(const LawConstants& law, const Grain
       h.twist = (c > 0.0 && kt > 0.0) ? (m / c - gt * ws) / kt : 0.0;
     }
     out.torque -= m * n;
+    out.torque_partner += m * n;
   }
   return out;
 }
@@ -194,7 +200,7 @@ MALT_SIM_INLINE ContactResult wall_contact(const LawConstants& law, const Vec3& 
   const double li = ri - 0.5 * overlap;
   const Vec3 v_rel = vi - v_wall - (li * wi).cross(n);
   double fn_abs, kn, gn, kt, gt;
-  hertz_mindlin<E>(law, n, overlap, ri, mi, v_rel, li, friction, dt, h, out, fn_abs, kn, gn, kt, gt);
+  hertz_mindlin<E>(law, n, overlap, ri, mi, v_rel, li, 0.0, friction, dt, h, out, fn_abs, kn, gn, kt, gt);
   return out;
 }
 

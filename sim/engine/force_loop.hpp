@@ -1,8 +1,12 @@
 // The force loop of one effect combination (included by world.cpp only).
-// Each particle sums its own contacts (full neighbour list), so threads never
-// write the same memory, and the intruder's force is summed afterwards in
-// particle order: the same numbers for any number of threads.
+// Each pair is evaluated once (half lists), by the thread that owns the
+// list's grain; what the partner gets is stored with the pair and collected
+// by the partner's own pass afterwards, in a fixed order. No atomics, and the
+// same numbers for any number of threads. The intruder's force is summed in
+// particle order.
 #pragma once
+#include <omp.h>
+
 #include <cmath>
 
 #include "engine/world.hpp"
@@ -21,7 +25,17 @@ bool World::compute_forces(StepError& error) {
   if (with_intruder) box = surface_->half_extent();
   const double blowup = s_.blowup_overlap;
   bool failed = false;
-#pragma omp parallel for schedule(static)
+  // What each pair gives its partner, stored per entry and collected below.
+  const std::size_t pairs = list_.entry_count();
+  if (pair_f_.size() != pairs) {  // exact sizes: no doubling slack
+    pair_f_.assign(pairs, Vec3::Zero());
+    pair_t_.assign(pairs, Vec3::Zero());
+    pair_f_.shrink_to_fit();
+    pair_t_.shrink_to_fit();
+  }
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 f = p_.m[i] * gravity;
     Vec3 t = Vec3::Zero();
@@ -34,6 +48,8 @@ bool World::compute_forces(StepError& error) {
       const std::uint32_t j = e.j;
       const ContactResult c = grain_contact<E>(law_, s_.grains, s_.domain.image(xi - p_.x[j]), ri, p_.r[j], mi,
                                                p_.m[j], vi, p_.v[j], wi, p_.w[j], dt, e.h);
+      pair_f_[k] = c.force;
+      pair_t_[k] = c.torque_partner;
       if (!c.active) continue;
       f += c.force;
       t += c.torque;
@@ -93,6 +109,20 @@ bool World::compute_forces(StepError& error) {
       }
     }
   }
+  // Each grain collects what its pairs in other lists give it, in entry
+  // order: the same sums for any number of threads.
+#pragma omp for schedule(static)
+  for (std::size_t j = 0; j < n; ++j) {
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (std::uint32_t q = list_.incoming_begin(j); q < list_.incoming_end(j); ++q) {
+      const std::uint32_t k = list_.incoming(q);
+      f -= pair_f_[k];
+      t += pair_t_[k];
+    }
+    p_.f[j] += f;
+    p_.t[j] += t;
+  }
+  }  // omp parallel
   if (with_intruder) {
     Vec3 total = Vec3::Zero();
     for (std::size_t i = 0; i < n; ++i) total += intruder_force_[i];

@@ -14,7 +14,18 @@ bool NeighborList::needs_rebuild(const Particles& p, const ParticleHistories& hi
 }
 
 std::size_t NeighborList::bytes() const {
-  return offset_.capacity() * sizeof(std::uint32_t) + entries_.capacity() * sizeof(NeighborEntry);
+  return (offset_.capacity() + in_offset_.capacity() + in_entry_.capacity()) * sizeof(std::uint32_t) +
+         entries_.capacity() * sizeof(NeighborEntry);
+}
+
+void NeighborList::index_incoming() {
+  const std::size_t n = offset_.size() - 1;
+  in_offset_.assign(n + 1, 0);
+  for (const NeighborEntry& e : entries_) ++in_offset_[e.j + 1];
+  for (std::size_t j = 0; j < n; ++j) in_offset_[j + 1] += in_offset_[j];
+  in_entry_.resize(entries_.size());
+  std::vector<std::uint32_t> fill(in_offset_.begin(), in_offset_.end() - 1);
+  for (std::uint32_t k = 0; k < entries_.size(); ++k) in_entry_[fill[entries_[k].j]++] = k;  // increasing k
 }
 
 void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& dom) {
@@ -100,7 +111,7 @@ void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& do
     const std::size_t first = entries_.size();
     for (int cc : near)
       for (std::uint32_t j = cell_start[cc]; j < cell_start[cc + 1]; ++j) {
-        if (j == i) continue;
+        if (p.id[j] <= p.id[i]) continue;  // each pair once, under the smaller stable id (histories never flip)
         const double rsum = p.r[i] + p.r[j];
         const double lim = rsum * (1.0 + reach_) + skin_;
         if (dom.image(p.x[i] - p.x[j]).squaredNorm() < lim * lim) entries_.push_back(NeighborEntry{j, PairHistory{}});
@@ -125,6 +136,10 @@ void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& do
     }
     offset_[i + 1] = static_cast<std::uint32_t>(entries_.size());
   }
+  // A list that grew past its reservation doubled its capacity: give the
+  // slack back (memory per grain is a goal; this happens at rebuilds only).
+  if (entries_.capacity() > entries_.size() + entries_.size() / 8 + 64) entries_.shrink_to_fit();
+  index_incoming();
 }
 
 }  // namespace malt::sim

@@ -1,7 +1,8 @@
 // Verlet neighbour lists built from a cell grid, with periodic wrap in x and
-// y, and the contact history carried across rebuilds. Full lists (each pair
-// appears for both particles), sorted by the partner's stable id so that a
-// rebuild finds an old history by binary search. A rebuild also sorts the
+// y, and the contact history carried across rebuilds. Half lists: each pair
+// once, in the list of the grain with the smaller stable id (so a history
+// never changes owner or sign when grains are re-sorted), sorted by the
+// partner's stable id so that a rebuild finds an old history by binary search. A rebuild also sorts the
 // particles by cell, which keeps neighbours close in memory.
 #pragma once
 #include <cstdint>
@@ -40,6 +41,11 @@ class NeighborList {
 
   std::uint32_t begin(std::size_t i) const { return offset_[i]; }
   std::uint32_t end(std::size_t i) const { return offset_[i + 1]; }
+  /// The entries (of other grains' lists) in which grain j is the partner,
+  /// in increasing entry order: how j collects what its pairs give it.
+  std::uint32_t incoming_begin(std::size_t j) const { return in_offset_[j]; }
+  std::uint32_t incoming_end(std::size_t j) const { return in_offset_[j + 1]; }
+  std::uint32_t incoming(std::uint32_t k) const { return in_entry_[k]; }
   NeighborEntry& entry(std::uint32_t k) { return entries_[k]; }
   const NeighborEntry& entry(std::uint32_t k) const { return entries_[k]; }
   std::size_t entry_count() const { return entries_.size(); }
@@ -52,13 +58,16 @@ class NeighborList {
   void restore(std::vector<std::uint32_t> offsets, std::vector<NeighborEntry> entries) {
     offset_ = std::move(offsets);
     entries_ = std::move(entries);
+    index_incoming();
   }
 
  private:
   double reach_{0}, skin_{1e-4};
   std::vector<std::uint32_t> offset_{0};
   std::vector<NeighborEntry> entries_;
+  std::vector<std::uint32_t> in_offset_{0}, in_entry_;
   long builds_{0};
+  void index_incoming();
 };
 
 }  // namespace malt::sim

@@ -100,8 +100,7 @@ double World::elastic_energy() const {
   double e = 0;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
-      const std::uint32_t j = list_.entry(k).j;
-      if (j < i) continue;  // each pair once
+      const std::uint32_t j = list_.entry(k).j;  // half lists: each pair once
       const double dist = s_.domain.image(p_.x[i] - p_.x[j]).norm();
       e += hertz(p_.r[i] * p_.r[j] / (p_.r[i] + p_.r[j]), p_.r[i] + p_.r[j] - dist);
     }
@@ -116,7 +115,8 @@ std::size_t World::memory_bytes() const {
   const std::size_t n = p_.size();
   return n * (5 * sizeof(Vec3) + 4 * sizeof(double) + sizeof(std::uint32_t)) +
          hist_.floor.capacity() * sizeof(PairHistory) * 2 + hist_.x_at_build.capacity() * sizeof(Vec3) +
-         intruder_force_.capacity() * sizeof(Vec3) + list_.bytes();
+         intruder_force_.capacity() * sizeof(Vec3) + list_.bytes() +
+         (pair_f_.capacity() + pair_t_.capacity()) * sizeof(Vec3);
 }
 
 bool World::step(StepError& error) {

@@ -110,6 +110,7 @@ class World {
   IntruderState intruder_;
   std::unique_ptr<IntruderSurface> surface_;
   std::vector<Vec3> intruder_force_;  ///< per particle, summed in index order (deterministic)
+  std::vector<Vec3> pair_f_, pair_t_;  ///< per neighbour entry: force on and torque of the partner
   ForceFn forces_{nullptr};
   double time_{0};
   long steps_{0};

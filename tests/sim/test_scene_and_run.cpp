@@ -2,6 +2,7 @@
 // interrupted, checkpointed and resumed, it gives the same samples bit for
 // bit as a run that was never stopped; damaged checkpoints are refused.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <atomic>
 #include <cstdio>
@@ -125,6 +126,22 @@ TEST(PenetrationRun, InterruptedAndResumedGivesTheSameSamplesBitForBit) {
     EXPECT_EQ(got[k].force, expected[k].force) << "sample " << k;  // bit for bit
   }
   EXPECT_EQ(resumed.world().particles().x, straight.world().particles().x);
+}
+
+TEST(PenetrationRun, TheSameSamplesForAnyNumberOfThreads) {
+  // Each grain sums its own pairs and then what its partners stored for it,
+  // in a fixed order: the thread count cannot change a single bit.
+  const Scene scene = tiny();
+  std::vector<Sample> by_threads[2];
+  for (int t = 1; t <= 2; ++t) {
+    omp_set_num_threads(t);
+    PenetrationRun run(scene);
+    run.start();
+    by_threads[t - 1] = run_to_end(run);
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  ASSERT_EQ(by_threads[0].size(), by_threads[1].size());
+  for (std::size_t k = 0; k < by_threads[0].size(); ++k) EXPECT_EQ(by_threads[0][k].force, by_threads[1][k].force);
 }
 
 TEST(PenetrationRun, DamagedCheckpointsAreRefusedWithAReason) {
