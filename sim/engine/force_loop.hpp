@@ -5,8 +5,6 @@
 // same numbers for any number of threads. The intruder's force is summed in
 // particle order.
 #pragma once
-#include <omp.h>
-
 #include <cmath>
 
 #include "engine/world.hpp"

@@ -5,14 +5,6 @@
 
 namespace malt::sim {
 
-bool NeighborList::needs_rebuild(const Particles& p, const ParticleHistories& hist, const Domain& dom) const {
-  if (hist.x_at_build.size() != p.size()) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (dom.image(p.x[i] - hist.x_at_build[i]).squaredNorm() > limit2) return true;
-  return false;
-}
-
 std::size_t NeighborList::bytes() const {
   return (offset_.capacity() + in_offset_.capacity() + in_entry_.capacity()) * sizeof(std::uint32_t) +
          entries_.capacity() * sizeof(NeighborEntry);

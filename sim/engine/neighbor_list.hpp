@@ -36,8 +36,9 @@ class NeighborList {
   }
   /// Sorts `p` (and `hist`) by cell and rebuilds the lists.
   void build(Particles& p, ParticleHistories& hist, const Domain& dom);
-  /// True when some particle moved more than skin/2 since the last build.
-  bool needs_rebuild(const Particles& p, const ParticleHistories& hist, const Domain& dom) const;
+  /// True when, from the largest squared displacement of a grain since the
+  /// last build, some grain moved more than skin/2.
+  bool moved_too_far(double max_displacement2) const { return max_displacement2 > 0.25 * skin_ * skin_; }
 
   std::uint32_t begin(std::size_t i) const { return offset_[i]; }
   std::uint32_t end(std::size_t i) const { return offset_[i + 1]; }

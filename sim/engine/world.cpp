@@ -123,15 +123,20 @@ bool World::step(StepError& error) {
   const double dt = s_.timestep, half = 0.5 * dt;
   const std::size_t n = p_.size();
   // Velocity Verlet (Eq. 1): half kick, drift, forces, half kick.
-#pragma omp parallel for schedule(static)
+  // The skin check rides along with the drift (one pass over the grains);
+  // a max is exact, so the reduction order does not matter.
+  const bool checked = hist_.x_at_build.size() == n;
+  double moved2 = checked ? 0.0 : 1e300;
+#pragma omp parallel for schedule(static) reduction(max : moved2)
   for (std::size_t i = 0; i < n; ++i) {
     p_.v[i] += half * p_.inv_m[i] * p_.f[i];
     p_.w[i] += half * p_.inv_i[i] * p_.t[i];
     p_.x[i] += dt * p_.v[i];
     s_.domain.wrap(p_.x[i]);
+    if (checked) moved2 = std::fmax(moved2, s_.domain.image(p_.x[i] - hist_.x_at_build[i]).squaredNorm());
   }
   if (intruder_.present) intruder_.apex += dt * intruder_.velocity;
-  if (list_.needs_rebuild(p_, hist_, s_.domain)) list_.build(p_, hist_, s_.domain);
+  if (list_.moved_too_far(moved2)) list_.build(p_, hist_, s_.domain);
   ++steps_;
   time_ += dt;
   if (!(this->*forces_)(error)) return false;
