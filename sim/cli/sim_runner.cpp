@@ -8,9 +8,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -30,18 +28,6 @@ extern "C" void on_signal(int) { g_stop.store(true); }
 
 using Clock = std::chrono::steady_clock;
 
-bool read_text(const std::string& path, std::string& text, std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
-    error = path + ": cannot open";
-    return false;
-  }
-  std::ostringstream s;
-  s << in.rdbuf();
-  text = s.str();
-  return true;
-}
-
 }  // namespace
 
 int run_scene(const RunnerOptions& opt) {
@@ -52,7 +38,7 @@ int run_scene(const RunnerOptions& opt) {
       return 2;
     }
     source = opt.resume_path + " (scene)";
-  } else if (!read_text(opt.scene_path, scene_text, error)) {
+  } else if (!read_scene_text(opt.scene_path, scene_text, error)) {
     std::fprintf(stderr, "malt-sim: %s\n", error.c_str());
     return 2;
   } else {

@@ -107,15 +107,21 @@ bool parse_scene(const std::string& text, const std::string& source, Scene& out,
   return true;
 }
 
-bool load_scene(const std::string& path, Scene& out, std::string& error) {
+bool read_scene_text(const std::string& path, std::string& text, std::string& error) {
   std::ifstream in(path);
   if (!in) {
     error = path + ": cannot open the scene file";
     return false;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scene(text.str(), path, out, error);
+  std::ostringstream s;
+  s << in.rdbuf();
+  text = s.str();
+  return true;
+}
+
+bool load_scene(const std::string& path, Scene& out, std::string& error) {
+  std::string text;
+  return read_scene_text(path, text, error) && parse_scene(text, path, out, error);
 }
 
 std::vector<double> grain_radii(const Scene& s) {

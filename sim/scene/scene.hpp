@@ -61,6 +61,8 @@ struct Scene {
 /// Parses a scene; errors name the file, line and key.
 bool parse_scene(const std::string& text, const std::string& source, Scene& out, std::string& error);
 bool load_scene(const std::string& path, Scene& out, std::string& error);
+/// The file's text (checkpoints keep the scene text itself).
+bool read_scene_text(const std::string& path, std::string& text, std::string& error);
 
 /// The grain radii of the bed in rain order (deterministic from the seed).
 std::vector<double> grain_radii(const Scene& s);
