@@ -15,11 +15,14 @@ endif()
 include(GoogleTest)
 
 function(malt_test name)
-  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "LABEL;PROCESSORS" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_PROCESSORS)
+    set(T_PROCESSORS 1)
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} ${MALT_GTEST_LIBS})
   malt_warnings(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABEL}" DISCOVERY_TIMEOUT 120)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABEL}" PROCESSORS ${T_PROCESSORS} DISCOVERY_TIMEOUT 120)
 endfunction()
 
 malt_test(test_firmware_unit LABEL unit
@@ -128,14 +131,17 @@ if(TARGET malt_sim_engine)
 endif()
 if(TARGET malt_sim_run)
   malt_test(test_sim_run LABEL unit SOURCES sim/test_scene_and_run.cpp LIBS malt_sim_run)
-  # A whole DEM run (~30 s): label dem, run by the ci preset, not under sanitizers.
-  malt_test(test_dem_runs LABEL dem SOURCES sim/test_dem_runs.cpp LIBS malt_sim_run)
+  # A whole DEM run (~15 s): label dem, run by the ci preset, not under sanitizers.
+  # Whole runs use every core (OpenMP): PROCESSORS keeps ctest -j from
+  # running anything beside them, since two OpenMP jobs on two cores spin
+  # against each other (measured: 12 s + 14 s alone, 237 s each together).
+  malt_test(test_dem_runs LABEL dem PROCESSORS 2 SOURCES sim/test_dem_runs.cpp LIBS malt_sim_run)
   target_compile_definitions(test_dem_runs PRIVATE MALT_SCENES_DIR="${PROJECT_SOURCE_DIR}/sim/scenes")
 endif()
 if(TARGET malt_sim AND TARGET malt_cli)
   add_test(NAME sim_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/sim_cli.sh $<TARGET_FILE:malt_sim>
                                 $<TARGET_FILE:malt_cli>)
-  set_tests_properties(sim_cli PROPERTIES LABELS dem TIMEOUT 300)  # whole runs: not under sanitizers
+  set_tests_properties(sim_cli PROPERTIES LABELS dem PROCESSORS 2 TIMEOUT 300)  # whole runs: not under sanitizers
 endif()
 
 # DEM simulator output: intruder meshes (STL), VTK snapshots, LIGGGHTS deck.

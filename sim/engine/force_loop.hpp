@@ -31,7 +31,7 @@ bool World::compute_forces(StepError& error) {
     pair_f_.shrink_to_fit();
     pair_t_.shrink_to_fit();
   }
-#pragma omp parallel
+#pragma omp parallel if (n >= s_.parallel_min_grains)
   {
 #pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {

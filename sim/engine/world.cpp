@@ -127,7 +127,7 @@ bool World::step(StepError& error) {
   // a max is exact, so the reduction order does not matter.
   const bool checked = hist_.x_at_build.size() == n;
   double moved2 = checked ? 0.0 : 1e300;
-#pragma omp parallel for schedule(static) reduction(max : moved2)
+#pragma omp parallel for schedule(static) reduction(max : moved2) if (n >= s_.parallel_min_grains)
   for (std::size_t i = 0; i < n; ++i) {
     p_.v[i] += half * p_.inv_m[i] * p_.f[i];
     p_.w[i] += half * p_.inv_i[i] * p_.t[i];
@@ -140,7 +140,7 @@ bool World::step(StepError& error) {
   ++steps_;
   time_ += dt;
   if (!(this->*forces_)(error)) return false;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= s_.parallel_min_grains)
   for (std::size_t i = 0; i < n; ++i) {
     p_.v[i] += half * p_.inv_m[i] * p_.f[i];
     p_.w[i] += half * p_.inv_i[i] * p_.t[i];

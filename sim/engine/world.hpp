@@ -27,6 +27,13 @@ struct WorldSettings {
   /// Δt must not exceed this fraction of the Rayleigh time [-]; the paper's
   /// 4e-6 s for 1.7 mm grains is 0.55 of it.
   double max_dt_rayleigh{0.6};
+  /// Beds smaller than this run each step on one thread: below it the
+  /// fork/join of the parallel loops costs more than it saves (measured on
+  /// 2 cores: 250 grains 1.5 s on one thread, 1.9 s on two; 1,500 grains
+  /// 20.3 s on one, 15.6 s on two), and two small runs sharing a machine
+  /// do not thrash each other's spinning threads. The result is the same
+  /// bits either way.
+  std::uint32_t parallel_min_grains{1000};
 };
 
 /// The intruder as the engine drives it: its apex moves at a constant velocity.

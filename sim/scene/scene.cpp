@@ -27,7 +27,7 @@ bool parse_scene(const std::string& text, const std::string& source, Scene& out,
                           "effects.cohesion", "grains.friction", "grains.rolling_shape", "grains.cohesion",
                           "grains.cohesion_range", "bed.size_x", "bed.size_y", "bed.particles", "bed.diameters",
                           "bed.number_ratio", "bed.diameter_scale", "engine.timestep", "engine.gravity",
-                          "engine.skin_fraction", "preparation.rain_friction", "preparation.rain_rolling_shape",
+                          "engine.skin_fraction", "engine.parallel_min_grains", "preparation.rain_friction", "preparation.rain_rolling_shape",
                           "preparation.settle_time_max", "preparation.settle_speed", "preparation.relax_time",
                           "intruder.shape", "intruder.tip_half_angle_deg", "intruder.base_half_width",
                           "intruder.prism_length", "intruder.body_length", "intruder.interface_friction",
@@ -54,6 +54,7 @@ bool parse_scene(const std::string& text, const std::string& source, Scene& out,
             r.number("bed.diameter_scale", s.bed.diameter_scale, 1e-3, 1e3) &&
             r.number("engine.timestep", w.timestep, 1e-10, 1e-2) && r.number("engine.gravity", w.gravity, 0, 1000) &&
             r.number("engine.skin_fraction", w.skin_fraction, 0.01, 1) &&
+            r.integer("engine.parallel_min_grains", w.parallel_min_grains, 0, 4294967295LL) &&
             r.number("preparation.rain_friction", s.preparation.rain_friction, 0, 10) &&
             r.number("preparation.rain_rolling_shape", s.preparation.rain_rolling_shape, 0, 10) &&
             r.number("preparation.settle_time_max", s.preparation.settle_time_max, 1e-4, 1e4) &&

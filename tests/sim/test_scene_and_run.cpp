@@ -131,7 +131,8 @@ TEST(PenetrationRun, InterruptedAndResumedGivesTheSameSamplesBitForBit) {
 TEST(PenetrationRun, TheSameSamplesForAnyNumberOfThreads) {
   // Each grain sums its own pairs and then what its partners stored for it,
   // in a fixed order: the thread count cannot change a single bit.
-  const Scene scene = tiny();
+  Scene scene = tiny();
+  scene.world.parallel_min_grains = 0;  // a tiny bed would otherwise run on one thread
   std::vector<Sample> by_threads[2];
   for (int t = 1; t <= 2; ++t) {
     omp_set_num_threads(t);
