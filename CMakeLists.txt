@@ -9,6 +9,15 @@ option(MALT_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MALT_BUILD_TOOLS "Build the programs in estimator/" ON)
 option(MALT_WERROR "Treat warnings in project code as errors" OFF)
 option(MALT_GTEST_FROM_SOURCE "Build GoogleTest from /usr/src/googletest (cross builds)" OFF)
+# For DEM studies on one's own workstation: every target compiled for this
+# CPU (AVX2, FMA where it has them). Faster (docs/sim-performance.md), but
+# the binaries may not run on another machine and the last bits of results
+# differ from a generic build. Whole build, not one target: Eigen's alignment
+# must agree across all objects.
+option(MALT_NATIVE_ARCH "Compile for this machine's CPU (-march=native)" OFF)
+if(MALT_NATIVE_ARCH)
+  add_compile_options(-march=native)
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -1,7 +1,7 @@
 // What each physical effect costs in the DEM inner loop, and the engine's
 // throughput, on one fixed settled bed. A plain program (each measurement is
 // thousands of steps, not a micro-benchmark):
-//   bench_sim SCENE.toml [--steps N] [--json OUT.json] [--mask EFFECT_BITS]
+//   bench_sim SCENE.toml [--steps N] [--json OUT.json] [--mask EFFECT_BITS] [--threads N]
 // The bed is prepared once (settle + relax, as the run does) and kept as a
 // checkpoint (out/bench_sim_bed_<scene name>.bin) so reruns skip it. Then, for
 // each effect combination, the engine is restored to that state and timed
@@ -52,11 +52,13 @@ int main(int argc, char** argv) {
   const std::string scene_path = argv[1];
   long steps = 2000;
   long only_mask = -1;  // --mask M: just this combination (profiling)
+  int only_threads = 0;  // --threads N: just this thread count (profiling)
   std::string json = "out/bench_sim.json";
   for (int i = 2; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--steps") == 0) steps = std::atol(argv[i + 1]);
     if (std::strcmp(argv[i], "--json") == 0) json = argv[i + 1];
     if (std::strcmp(argv[i], "--mask") == 0) only_mask = std::atol(argv[i + 1]);
+    if (std::strcmp(argv[i], "--threads") == 0) only_threads = std::atoi(argv[i + 1]);
   }
   std::ifstream in(scene_path);
   std::stringstream text;
@@ -106,6 +108,7 @@ int main(int argc, char** argv) {
   for (std::uint32_t mask : masks) {
     if (only_mask >= 0 && mask != static_cast<std::uint32_t>(only_mask)) continue;
     for (int threads : {1, cores}) {
+      if (only_threads > 0 && threads != only_threads) continue;
       PenetrationRun run(scene);
       if (!load_checkpoint(bed, run, error)) {
         std::fprintf(stderr, "bench_sim: %s\n", error.c_str());

@@ -5,9 +5,9 @@
 // n points from the partner to i; δ > 0 is overlap, δ < 0 a gap. Forces and
 // torques returned are those on i. Effects are compile-time (effects.hpp).
 //   normal: Hertz, F_n = k_n δ - γ_n v_n                   (contact_law.hpp)
-//   tangential: spring history ξ += v_t Δt, F_t = -k_t ξ - γ_t v_t, Coulomb
-//     limited to μ |F_n| (LIGGGHTS tangential history: when sliding the
-//     spring is rescaled and no dashpot is added)
+//   tangential: spring history ξ += v_t Δt, then ξ -= (ξ·n) n, F_t = -k_t ξ
+//     - γ_t v_t, Coulomb limited to μ |F_n| (LIGGGHTS 3.8 tangential history:
+//     when sliding the spring is rescaled and no dashpot is added)
 //   rolling, Eq. 2: M_r = min[0.525 |F_n| χ r*, 0.25 (χ r*)² |k_n δθ_r + γ_n ω_r|]
 //   twisting, Eq. 2: M_s = min[0.65 μ |F_n| χ r*, 0.5 (χ r*)² |k_t δθ_s + γ_t ω_s|]
 //   cohesion, Eq. 3: F_c = (C/μ_gg)(r_i+r_j)² towards the partner in contact;
@@ -49,15 +49,10 @@ struct ContactResult {
   bool active{false};
 };
 
-/// Re-projects a history vector onto the current tangent plane, keeping its
-/// length (the contact frame turns with the pair).
-MALT_SIM_INLINE void to_tangent_plane(Vec3& h, const Vec3& n) {
-  const double before = h.squaredNorm();
-  if (before == 0.0) return;
-  h -= h.dot(n) * n;
-  const double after = h.squaredNorm();
-  if (after > 0.0) h *= std::sqrt(before / after);
-}
+/// Drops the normal part of a history vector after it was advanced: the
+/// contact frame turns with the pair. This is LIGGGHTS 3.8's order (add
+/// v_t Δt, then remove the component along n, no rescaling of the length).
+MALT_SIM_INLINE void to_tangent_plane(Vec3& h, const Vec3& n) { h -= h.dot(n) * n; }
 
 /// Normal + tangential part, shared by grain pairs and walls.
 /// `v_rel` is the velocity of i's contact point relative to the partner's.
@@ -70,10 +65,10 @@ MALT_SIM_INLINE void hertz_mindlin(const LawConstants& law, const Vec3& n, doubl
   kn = 4.0 / 3.0 * law.e_star * root;
   const double vn = v_rel.dot(n);
   gn = 0.0;
-  [[maybe_unused]] double root4 = 0.0;  // (R* δ)^{1/4}, shared by both dashpots
+  [[maybe_unused]] double sqrt_m_root = 0.0;  // √(m* √(R* δ)), shared by both dashpots
   if constexpr (E::damping) {
-    root4 = std::sqrt(root);
-    gn = law.damp_factor * std::sqrt(2.0 * law.e_star * m_eff) * root4;
+    sqrt_m_root = std::sqrt(m_eff * root);
+    gn = law.damp_n * sqrt_m_root;
   }
   const double fn = kn * overlap - gn * vn;
   fn_abs = std::fabs(fn);
@@ -81,10 +76,10 @@ MALT_SIM_INLINE void hertz_mindlin(const LawConstants& law, const Vec3& n, doubl
   kt = 8.0 * law.g_star * root;
   gt = 0.0;
   if constexpr (E::tangential) {
-    if constexpr (E::damping) gt = law.damp_factor * std::sqrt(8.0 * law.g_star * m_eff) * root4;
+    if constexpr (E::damping) gt = law.damp_t * sqrt_m_root;
     const Vec3 vt = v_rel - vn * n;
-    to_tangent_plane(h.shear, n);
     h.shear += vt * dt;
+    to_tangent_plane(h.shear, n);
     Vec3 ft = -kt * h.shear;
     const double f_max = friction * fn_abs;
     const double f_el2 = ft.squaredNorm();
@@ -106,6 +101,15 @@ MALT_SIM_INLINE void hertz_mindlin(const LawConstants& law, const Vec3& n, doubl
   }
 }
 
+/// Whether a pair at squared distance `dist2` interacts: in contact, or
+/// (with cohesion) within the tail of Eq. 3. Coincident centres do not.
+template <class E>
+MALT_SIM_INLINE bool interacts(const GrainInteraction& g, double dist2, double rsum) {
+  double reach = rsum;
+  if constexpr (E::cohesion) reach = rsum * (1.0 + g.cohesion_range);
+  return dist2 < reach * reach && dist2 != 0.0;
+}
+
 /// Grain i against grain j. `d` = x_i - x_j (minimum image).
 template <class E>
 MALT_SIM_INLINE ContactResult grain_contact(const LawConstants& law, const GrainInteraction& g, const Vec3& d, double ri,
@@ -114,15 +118,13 @@ MALT_SIM_INLINE ContactResult grain_contact(const LawConstants& law, const Grain
   ContactResult out;
   const double dist2 = d.squaredNorm();
   const double rsum = ri + rj;
-  double reach = rsum;
-  if constexpr (E::cohesion) reach = rsum * (1.0 + g.cohesion_range);
-  if (dist2 >= reach * reach || dist2 == 0.0) {
+  if (!interacts<E>(g, dist2, rsum)) {
     forget(h);  // out of range: the contact and its bond are over
     return out;
   }
   h.touched = true;
   const double dist = std::sqrt(dist2);
-  const Vec3 n = d / dist;
+  const Vec3 n = d * (1.0 / dist);  // one division, not three
   const double overlap = rsum - dist;
   out.overlap = overlap;
   out.active = true;
@@ -152,8 +154,8 @@ MALT_SIM_INLINE ContactResult grain_contact(const LawConstants& law, const Grain
   if constexpr (E::rolling) {
     const Vec3 dw = wi - wj;
     const Vec3 wr = dw - dw.dot(n) * n;
-    to_tangent_plane(h.roll, n);
     h.roll += wr * dt;
+    to_tangent_plane(h.roll, n);
     const double c = 0.25 * chi_r * chi_r;
     Vec3 m = c * (kn * h.roll + gn * wr);
     const double m_max = 0.525 * fn_abs * chi_r;

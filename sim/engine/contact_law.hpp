@@ -34,6 +34,17 @@ struct LawConstants {
   double g_star{0};     ///< G* [Pa]
   double beta{0};       ///< β [-], negative for e < 1
   double damp_factor{0};  ///< -2 √(5/6) β [-] (0 without damping)
+  // γ_n = damp_n √(m* √(R* δ)) and γ_t = damp_t √(m* √(R* δ)): the same
+  // γ as above with the pair-independent factors taken out of the root, so
+  // a contact takes one square root for both dashpots.
+  double damp_n{0};  ///< damp_factor √(2 E*) [√Pa]
+  double damp_t{0};  ///< damp_factor √(8 G*) [√Pa]
+
+  void set_damping(double factor) {
+    damp_factor = factor;
+    damp_n = factor * std::sqrt(2.0 * e_star);
+    damp_t = factor * std::sqrt(8.0 * g_star);
+  }
 
   static LawConstants of(const Material& m) {
     LawConstants c;
@@ -42,7 +53,7 @@ struct LawConstants {
     c.g_star = m.youngs_modulus / (4.0 * (2.0 - nu) * (1.0 + nu));
     const double le = std::log(m.restitution);
     c.beta = m.restitution >= 1.0 ? 0.0 : le / std::sqrt(le * le + M_PI * M_PI);
-    c.damp_factor = -2.0 * std::sqrt(5.0 / 6.0) * c.beta;
+    c.set_damping(-2.0 * std::sqrt(5.0 / 6.0) * c.beta);
     return c;
   }
 };

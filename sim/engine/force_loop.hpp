@@ -39,8 +39,9 @@ bool World::compute_forces(StepError& error) {
     Vec3 t = Vec3::Zero();
     const Vec3 xi = p_.x[i], vi = p_.v[i], wi = p_.w[i];
     const double ri = p_.r[i], mi = p_.m[i];
-    const char* bad = nullptr;
-    std::string partner;
+    const char* bad = nullptr;         // set on the first failure of this grain
+    const char* partner = nullptr;     // "floor", "intruder", ... or nullptr for a grain:
+    std::uint32_t partner_id = 0;      // the partner grain's stable id (no string in the hot loop)
     for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
       NeighborEntry& e = list_.entry(k);
       const std::uint32_t j = e.j;
@@ -51,9 +52,9 @@ bool World::compute_forces(StepError& error) {
       if (!c.active) continue;
       f += c.force;
       t += c.torque;
-      if (c.overlap > blowup * std::fmin(ri, p_.r[j]) && bad == nullptr) {
+      if (c.overlap > blowup * (ri < p_.r[j] ? ri : p_.r[j]) && bad == nullptr) {  // not std::fmin: a libm call
         bad = "overlap blow-up (overlap beyond the limit of the smaller radius: time step too large or grains too soft)";
-        partner = "particle " + std::to_string(p_.id[j]);
+        partner_id = p_.id[j];
       }
     }
     // Floor at z = 0 (friction μ_gg).
@@ -102,7 +103,7 @@ bool World::compute_forces(StepError& error) {
         error.failed = true;
         error.step = steps_;
         error.particle = p_.id[i];
-        error.partner = partner;
+        error.partner = partner != nullptr ? partner : "particle " + std::to_string(partner_id);
         error.cause = bad;
       }
     }

@@ -42,7 +42,7 @@ World::World(const WorldSettings& s) : s_(s), law_(LawConstants::of(s.material))
 void World::set_effects(std::uint32_t mask) {
   s_.effects = mask & kAllEffects;
   law_ = LawConstants::of(s_.material);
-  if (!(s_.effects & kDamping)) law_.damp_factor = 0.0;
+  if (!(s_.effects & kDamping)) law_.set_damping(0.0);
   forces_ = force_function(s_.effects);
 }
 
@@ -133,7 +133,10 @@ bool World::step(StepError& error) {
     p_.w[i] += half * p_.inv_i[i] * p_.t[i];
     p_.x[i] += dt * p_.v[i];
     s_.domain.wrap(p_.x[i]);
-    if (checked) moved2 = std::fmax(moved2, s_.domain.image(p_.x[i] - hist_.x_at_build[i]).squaredNorm());
+    if (checked) {  // a compare, not std::fmax (a libm call); a NaN is caught by the force loop
+      const double d2 = s_.domain.image(p_.x[i] - hist_.x_at_build[i]).squaredNorm();
+      if (d2 > moved2) moved2 = d2;
+    }
   }
   if (intruder_.present) intruder_.apex += dt * intruder_.velocity;
   if (list_.moved_too_far(moved2)) list_.build(p_, hist_, s_.domain);

@@ -54,6 +54,23 @@ TEST(ContactKernel, TangentialSpringSticksThenSlidesAtTheCoulombLimit) {
   EXPECT_NEAR(c.torque.y(), (kR - 0.5 * delta) * (-0.3 * fn) * -1.0, 1e-9 * fn * kR);
 }
 
+TEST(ContactKernel, ATurningContactDropsTheNormalPartOfTheSpringAsLiggghtsDoes) {
+  // LIGGGHTS 3.8: ξ += v_t Δt, then ξ -= (ξ·n) n, with no rescaling of |ξ|.
+  Pair p;
+  p.g.friction = 10;  // stays stuck
+  const double delta = 1e-6, dt = 1e-7;
+  p.h.shear = Vec3(2e-9, 0, 0);
+  p.h.touched = true;
+  // The pair turned: n is now tilted by 0.1 rad about y, towards +x.
+  const double a = 0.1, dist = 2 * kR - delta;
+  const Vec3 n(std::sin(a), 0, std::cos(a));
+  grain_contact<Effects<kTangential>>(p.law, p.g, dist * n, kR, kR, kM, kM, p.vi, p.vj, p.wi, p.wj, dt, p.h);
+  const Vec3 expected = Vec3(2e-9, 0, 0) - Vec3(2e-9, 0, 0).dot(n) * n;
+  EXPECT_NEAR((p.h.shear - expected).norm(), 0.0, 1e-12 * 2e-9);
+  EXPECT_NEAR(p.h.shear.dot(n), 0.0, 1e-12 * 2e-9);
+  EXPECT_LT(p.h.shear.norm(), 2e-9 * std::cos(a) + 1e-15);  // shortened, not rescaled
+}
+
 TEST(ContactKernel, WithoutTheTangentialEffectThereIsNoTangentialForce) {
   Pair p;
   p.vi = Vec3(1e-3, 0, 0);
