@@ -40,8 +40,8 @@ bool World::compute_forces(StepError& error) {
     const Vec3 xi = p_.x[i], vi = p_.v[i], wi = p_.w[i];
     const double ri = p_.r[i], mi = p_.m[i];
     const char* bad = nullptr;         // set on the first failure of this grain
-    const char* partner = nullptr;     // "floor", "intruder", ... or nullptr for a grain:
-    std::uint32_t partner_id = 0;      // the partner grain's stable id (no string in the hot loop)
+    const char* partner = nullptr;     // "floor", "intruder", ...; nullptr: the grain partner_id
+    std::uint32_t partner_id = 0;      // stable id (the message is built only on failure)
     for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
       NeighborEntry& e = list_.entry(k);
       const std::uint32_t j = e.j;
