@@ -16,15 +16,16 @@ if(NOT MALT_FIRMWARE_ONLY)  # hosts may link it into shared objects; MCUs need n
 endif()
 
 if(NOT MALT_FIRMWARE_ONLY)
-  # Host-only long-double reference quadrature (tests, benchmarks, generators).
+  # Host-only long-double reference quadrature (tests, benchmarks, the table
+  # generators in tools/, which sit outside firmware_lib/ because they print).
   add_library(malt_reference reference/reference_coefficients.cpp)
   target_include_directories(malt_reference PUBLIC reference)
   target_link_libraries(malt_reference PUBLIC malt)
   malt_warnings(malt_reference)
 
-  add_executable(gen_slip_line_chebyshev tools/gen_slip_line_chebyshev.cpp)
+  add_executable(gen_slip_line_chebyshev ${PROJECT_SOURCE_DIR}/tools/gen_slip_line_chebyshev.cpp)
   target_link_libraries(gen_slip_line_chebyshev PRIVATE malt_reference)
-  add_executable(gen_gauss_legendre tools/gen_gauss_legendre.cpp)
+  add_executable(gen_gauss_legendre ${PROJECT_SOURCE_DIR}/tools/gen_gauss_legendre.cpp)
 endif()
 
 # Bare-metal Cortex-M4F self-test under QEMU (set by the cortex-m4f preset).

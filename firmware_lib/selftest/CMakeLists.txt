@@ -3,11 +3,12 @@
 # scripts/cross_checks.sh m4.
 
 # Expected values come from Model<double> on the build host, computed at
-# build time: gen_expected is compiled with the host C++ compiler straight
-# from the library sources, so they always match the code under test.
+# build time: tools/gen_selftest_expected.cpp (a host program, outside
+# firmware_lib/ because it prints) is compiled with the host C++ compiler
+# straight from the library sources, so they always match the code under test.
 find_program(MALT_HOST_CXX NAMES c++ g++ clang++ REQUIRED DOC "host C++ compiler for gen_expected")
 set(_lib ${PROJECT_SOURCE_DIR}/firmware_lib)
-set(_gen_sources ${CMAKE_CURRENT_SOURCE_DIR}/gen_expected.cpp
+set(_gen_sources ${PROJECT_SOURCE_DIR}/tools/gen_selftest_expected.cpp
     ${_lib}/src/coefficients.cpp ${_lib}/src/gauss_legendre.cpp ${_lib}/src/geometry.cpp
     ${_lib}/src/model.cpp ${_lib}/src/validate.cpp ${_lib}/src/status.cpp)
 file(GLOB _lib_headers CONFIGURE_DEPENDS ${_lib}/include/malt/*.hpp ${_lib}/src/*.hpp ${_lib}/src/*.inc)

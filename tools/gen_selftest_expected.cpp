@@ -1,6 +1,8 @@
-// Host program, run at build time: writes the self-test's expected values
-// (Model<double> on the build machine) as a C++ include for the firmware.
-// Usage: gen_expected OUTPUT.inc
+// Host program, run at build time: writes the Cortex-M4F self-test's expected
+// values (Model<double> on the build machine) as a C++ include for the
+// firmware (firmware_lib/selftest/CMakeLists.txt builds and runs it). It
+// lives outside firmware_lib/ because it does file I/O, which firmware code
+// must not. Usage: gen_expected OUTPUT.inc
 #include <cstdio>
 
 #include "selftest_case.hpp"
