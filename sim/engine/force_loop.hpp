@@ -1,10 +1,13 @@
 // The force loop of one effect combination (included by world.cpp only).
 // Each pair is evaluated once (half lists), by the thread that owns the
-// list's grain; what the partner gets is stored with the pair and collected
-// by the partner's own pass afterwards, in a fixed order. No atomics, and the
-// same numbers for any number of threads. The intruder's force is summed in
-// particle order.
+// list's grain; the partner's share is added to it directly when only one
+// thread feeds that partner, else kept in a slot and summed after the pass
+// in entry order (engine/partner_plan.hpp). No atomics, and the same numbers
+// for any number of threads. The intruder's force is summed in particle
+// order.
 #pragma once
+#include <omp.h>
+
 #include <cmath>
 
 #include "engine/world.hpp"
@@ -23,18 +26,25 @@ bool World::compute_forces(StepError& error) {
   if (with_intruder) box = surface_->half_extent();
   const double blowup = s_.blowup_overlap;
   bool failed = false;
-  // What each pair gives its partner, stored per entry and collected below.
-  const std::size_t pairs = list_.entry_count();
-  if (pair_f_.size() != pairs) {  // exact sizes: no doubling slack
-    pair_f_.assign(pairs, Vec3::Zero());
-    pair_t_.assign(pairs, Vec3::Zero());
-    pair_f_.shrink_to_fit();
-    pair_t_.shrink_to_fit();
+  if (recv_f_.size() != n) {  // what each grain receives from other grains' lists (zeroed by step())
+    recv_f_.assign(n, Vec3::Zero());
+    recv_t_.assign(n, Vec3::Zero());
   }
 #pragma omp parallel if (n >= s_.parallel_min_grains)
   {
-#pragma omp for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp single
+  {
+    plan_.prepare(list_, n, omp_get_num_threads());
+    if (slot_f_.size() != plan_.slot_count()) {  // exact sizes: no doubling slack
+      slot_f_.assign(plan_.slot_count(), Vec3::Zero());
+      slot_t_.assign(plan_.slot_count(), Vec3::Zero());
+      slot_f_.shrink_to_fit();
+      slot_t_.shrink_to_fit();
+    }
+  }  // implicit barrier: every thread sees the plan
+  const int thread = omp_get_thread_num();
+  std::uint32_t slot = plan_.slot_begin(thread);
+  for (std::size_t i = plan_.chunk_begin(thread); i < plan_.chunk_end(thread); ++i) {
     Vec3 f = p_.m[i] * gravity;
     Vec3 t = Vec3::Zero();
     const Vec3 xi = p_.x[i], vi = p_.v[i], wi = p_.w[i];
@@ -47,8 +57,14 @@ bool World::compute_forces(StepError& error) {
       const std::uint32_t j = e.j;
       const ContactResult c = grain_contact<E>(law_, s_.grains, s_.domain.image(xi - p_.x[j]), ri, p_.r[j], mi,
                                                p_.m[j], vi, p_.v[j], wi, p_.w[j], dt, e.h);
-      pair_f_[k] = c.force;
-      pair_t_[k] = c.torque_partner;
+      if (plan_.shared(j)) {  // summed in entry order after the pass
+        slot_f_[slot] = c.force;
+        slot_t_[slot] = c.torque_partner;
+        ++slot;
+      } else if (c.active) {  // this thread alone feeds j, in entry order
+        recv_f_[j] -= c.force;
+        recv_t_[j] += c.torque_partner;
+      }
       if (!c.active) continue;
       f += c.force;
       t += c.torque;
@@ -108,18 +124,17 @@ bool World::compute_forces(StepError& error) {
       }
     }
   }
-  // Each grain collects what its pairs in other lists give it, in entry
-  // order: the same sums for any number of threads.
+  // The shared partners sum their slots in entry order (the serial order).
+#pragma omp barrier
 #pragma omp for schedule(static)
-  for (std::size_t j = 0; j < n; ++j) {
+  for (std::size_t s = 0; s < plan_.shared_count(); ++s) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (std::uint32_t q = list_.incoming_begin(j); q < list_.incoming_end(j); ++q) {
-      const std::uint32_t k = list_.incoming(q);
-      f -= pair_f_[k];
-      t += pair_t_[k];
+    for (std::uint32_t q = plan_.slots_begin(s); q < plan_.slots_end(s); ++q) {
+      f -= slot_f_[plan_.slot(q)];
+      t += slot_t_[plan_.slot(q)];
     }
-    p_.f[j] += f;
-    p_.t[j] += t;
+    recv_f_[plan_.shared_grain(s)] = f;
+    recv_t_[plan_.shared_grain(s)] = t;
   }
   }  // omp parallel
   if (with_intruder) {

@@ -11,6 +11,7 @@ std::size_t NeighborList::bytes() const {
 }
 
 void NeighborList::index_incoming() {
+  ++generation_;
   const std::size_t n = offset_.size() - 1;
   in_offset_.assign(n + 1, 0);
   for (const NeighborEntry& e : entries_) ++in_offset_[e.j + 1];

@@ -52,6 +52,9 @@ class NeighborList {
   std::size_t entry_count() const { return entries_.size(); }
   std::size_t bytes() const;
   long builds() const { return builds_; }
+  /// Changes whenever the lists change (build or restore): plans made from
+  /// them (World's partner plan) are stale when it differs.
+  long generation() const { return generation_; }
 
   // For checkpoints: the lists with histories, by stable ids.
   const std::vector<std::uint32_t>& offsets() const { return offset_; }
@@ -68,6 +71,7 @@ class NeighborList {
   std::vector<NeighborEntry> entries_;
   std::vector<std::uint32_t> in_offset_{0}, in_entry_;
   long builds_{0};
+  long generation_{0};
   void index_incoming();
 };
 

@@ -116,7 +116,8 @@ std::size_t World::memory_bytes() const {
   return n * (5 * sizeof(Vec3) + 4 * sizeof(double) + sizeof(std::uint32_t)) +
          hist_.floor.capacity() * sizeof(PairHistory) * 2 + hist_.x_at_build.capacity() * sizeof(Vec3) +
          intruder_force_.capacity() * sizeof(Vec3) + list_.bytes() +
-         (pair_f_.capacity() + pair_t_.capacity()) * sizeof(Vec3);
+         (recv_f_.capacity() + recv_t_.capacity() + slot_f_.capacity() + slot_t_.capacity()) * sizeof(Vec3) +
+         plan_.bytes();
 }
 
 bool World::step(StepError& error) {
@@ -142,9 +143,19 @@ bool World::step(StepError& error) {
   if (list_.moved_too_far(moved2)) list_.build(p_, hist_, s_.domain);
   ++steps_;
   time_ += dt;
-  if (!(this->*forces_)(error)) return false;
+  if (!(this->*forces_)(error)) {
+    for (std::size_t i = 0; i < n; ++i) {  // the next attempt starts from nothing received
+      recv_f_[i].setZero();
+      recv_t_[i].setZero();
+    }
+    return false;
+  }
 #pragma omp parallel for schedule(static) if (n >= s_.parallel_min_grains)
   for (std::size_t i = 0; i < n; ++i) {
+    p_.f[i] += recv_f_[i];  // own pairs, then what the partners' lists gave (force_loop.hpp)
+    p_.t[i] += recv_t_[i];
+    recv_f_[i].setZero();
+    recv_t_[i].setZero();
     p_.v[i] += half * p_.inv_m[i] * p_.f[i];
     p_.w[i] += half * p_.inv_i[i] * p_.t[i];
   }

@@ -11,6 +11,7 @@
 #include "engine/effects.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/particles.hpp"
+#include "engine/partner_plan.hpp"
 #include "geometry/intruder_surface.hpp"
 
 namespace malt::sim {
@@ -117,7 +118,11 @@ class World {
   IntruderState intruder_;
   std::unique_ptr<IntruderSurface> surface_;
   std::vector<Vec3> intruder_force_;  ///< per particle, summed in index order (deterministic)
-  std::vector<Vec3> pair_f_, pair_t_;  ///< per neighbour entry: force on and torque of the partner
+  // What each grain receives from the pairs in other grains' lists (force,
+  // torque), added to f and t and zeroed by step(); and the slots of the
+  // entries whose partner is fed by more than one thread (partner_plan.hpp).
+  std::vector<Vec3> recv_f_, recv_t_, slot_f_, slot_t_;
+  PartnerPlan plan_;
   ForceFn forces_{nullptr};
   double time_{0};
   long steps_{0};

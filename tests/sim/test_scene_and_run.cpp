@@ -129,20 +129,24 @@ TEST(PenetrationRun, InterruptedAndResumedGivesTheSameSamplesBitForBit) {
 }
 
 TEST(PenetrationRun, TheSameSamplesForAnyNumberOfThreads) {
-  // Each grain sums its own pairs and then what its partners stored for it,
-  // in a fixed order: the thread count cannot change a single bit.
+  // Each grain sums its own pairs and then what its partners' lists gave it,
+  // in entry order, whichever thread computed them: the thread count cannot
+  // change a single bit. Three threads make a partner fed by three chunks.
   Scene scene = tiny();
   scene.world.parallel_min_grains = 0;  // a tiny bed would otherwise run on one thread
-  std::vector<Sample> by_threads[2];
-  for (int t = 1; t <= 2; ++t) {
+  std::vector<Sample> by_threads[3];
+  for (int t = 1; t <= 3; ++t) {
     omp_set_num_threads(t);
     PenetrationRun run(scene);
     run.start();
     by_threads[t - 1] = run_to_end(run);
   }
   omp_set_num_threads(omp_get_num_procs());
-  ASSERT_EQ(by_threads[0].size(), by_threads[1].size());
-  for (std::size_t k = 0; k < by_threads[0].size(); ++k) EXPECT_EQ(by_threads[0][k].force, by_threads[1][k].force);
+  for (int t = 2; t <= 3; ++t) {
+    ASSERT_EQ(by_threads[0].size(), by_threads[t - 1].size());
+    for (std::size_t k = 0; k < by_threads[0].size(); ++k)
+      EXPECT_EQ(by_threads[0][k].force, by_threads[t - 1][k].force) << t << " threads, sample " << k;
+  }
 }
 
 TEST(PenetrationRun, DamagedCheckpointsAreRefusedWithAReason) {

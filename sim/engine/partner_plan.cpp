@@ -1,0 +1,70 @@
+#include "engine/partner_plan.hpp"
+
+namespace malt::sim {
+
+std::size_t PartnerPlan::bytes() const {
+  return (chunk_.capacity() + slot_begin_.capacity() + shared_grains_.capacity() + in_begin_.capacity() +
+          in_slot_.capacity()) * sizeof(std::uint32_t) + shared_.capacity();
+}
+
+void PartnerPlan::prepare(const NeighborList& list, std::size_t grains, int threads) {
+  if (threads < 1) threads = 1;
+  if (threads == threads_ && generation_ == list.generation() && shared_.size() == grains) return;
+  threads_ = threads;
+  generation_ = list.generation();
+  const std::uint64_t entries = list.entry_count();
+  const auto n = static_cast<std::uint32_t>(grains);
+
+  // Chunks of about entries/threads entries each (grains in order).
+  chunk_.assign(static_cast<std::size_t>(threads) + 1, n);
+  chunk_[0] = 0;
+  std::uint32_t i = 0;
+  for (int t = 1; t < threads; ++t) {
+    const std::uint64_t target = entries * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(threads);
+    while (i < n && list.begin(i) < target) ++i;
+    chunk_[t] = i;
+  }
+
+  // Which chunks feed each grain.
+  shared_.assign(grains, 0);
+  std::vector<int> first_chunk(grains, -1);
+  for (int t = 0; t < threads; ++t)
+    for (std::uint32_t g = chunk_[t]; g < chunk_[t + 1]; ++g)
+      for (std::uint32_t k = list.begin(g); k < list.end(g); ++k) {
+        const std::uint32_t j = list.entry(k).j;
+        if (first_chunk[j] < 0) {
+          first_chunk[j] = t;
+        } else if (first_chunk[j] != t) {
+          shared_[j] = 1;
+        }
+      }
+
+  // Slots in entry order: chunk t's shared entries take a contiguous run.
+  std::vector<std::uint32_t> slot_of_entry(entries, 0);
+  slot_begin_.assign(static_cast<std::size_t>(threads) + 1, 0);
+  std::uint32_t slots = 0;
+  for (int t = 0; t < threads; ++t) {
+    slot_begin_[t] = slots;
+    for (std::uint32_t g = chunk_[t]; g < chunk_[t + 1]; ++g)
+      for (std::uint32_t k = list.begin(g); k < list.end(g); ++k)
+        if (shared_[list.entry(k).j]) slot_of_entry[k] = slots++;
+  }
+  slot_begin_[threads] = slots;
+  slot_count_ = slots;
+
+  // Each shared grain's slots, in increasing entry order (the serial order).
+  shared_grains_.clear();
+  in_begin_.assign(1, 0);
+  in_slot_.clear();
+  for (std::uint32_t j = 0; j < n; ++j) {
+    if (!shared_[j]) continue;
+    shared_grains_.push_back(j);
+    for (std::uint32_t q = list.incoming_begin(j); q < list.incoming_end(j); ++q)
+      in_slot_.push_back(slot_of_entry[list.incoming(q)]);
+    in_begin_.push_back(static_cast<std::uint32_t>(in_slot_.size()));
+  }
+  shared_grains_.shrink_to_fit();
+  in_slot_.shrink_to_fit();
+}
+
+}  // namespace malt::sim
