@@ -15,6 +15,7 @@
 //     until the gap reaches Δx (r_i+r_j) and the bond breaks.
 #pragma once
 #include <cmath>
+#include <cstdint>
 
 #include "engine/contact_law.hpp"
 #include "engine/effects.hpp"
@@ -26,19 +27,40 @@ namespace malt::sim {
 // effect combination compiles to one loop body (GCC otherwise keeps calls).
 #define MALT_SIM_INLINE [[gnu::always_inline]] inline
 
-/// What a contact remembers between steps (per directed pair).
+/// What a contact remembers between steps (per pair).
 struct PairHistory {
   Vec3 shear{Vec3::Zero()};  ///< tangential spring ξ [m]
   Vec3 roll{Vec3::Zero()};   ///< rolling rotation δθ_r [rad]
   double twist{0};           ///< twisting rotation δθ_s [rad]
-  bool bonded{false};        ///< Eq. 3: was in contact, the tail applies
-  bool touched{false};       ///< holds state (cheap test before clearing it)
+  std::uint8_t bonded{0};    ///< Eq. 3: was in contact, the tail applies (0/1)
+  std::uint8_t touched{0};   ///< holds state (cheap test before clearing it) (0/1)
+};
+
+/// The kernel's view of one history, wherever its parts are stored: one
+/// PairHistory (walls, tests), or the neighbour list's arrays, one per part,
+/// so that a kernel reads and writes only the parts its effects use.
+struct HistoryRef {
+  Vec3& shear;
+  Vec3& roll;
+  double& twist;
+  std::uint8_t& bonded;
+  std::uint8_t& touched;
+  HistoryRef(Vec3& s, Vec3& r, double& t, std::uint8_t& b, std::uint8_t& c)
+      : shear(s), roll(r), twist(t), bonded(b), touched(c) {}
+  HistoryRef(PairHistory& h)  // NOLINT: implicit on purpose, a wall's history is one struct
+      : shear(h.shear), roll(h.roll), twist(h.twist), bonded(h.bonded), touched(h.touched) {}
 };
 
 /// Forgets a contact that is over (most neighbour entries are not in
-/// contact: test one flag instead of rewriting 64 bytes every step).
-MALT_SIM_INLINE void forget(PairHistory& h) {
-  if (h.touched) h = PairHistory{};
+/// contact: test one flag instead of rewriting the history every step).
+MALT_SIM_INLINE void forget(HistoryRef h) {
+  if (h.touched) {
+    h.shear.setZero();
+    h.roll.setZero();
+    h.twist = 0.0;
+    h.bonded = 0;
+    h.touched = 0;
+  }
 }
 
 struct ContactResult {
@@ -59,7 +81,7 @@ MALT_SIM_INLINE void to_tangent_plane(Vec3& h, const Vec3& n) { h -= h.dot(n) * 
 template <class E>
 MALT_SIM_INLINE void hertz_mindlin(const LawConstants& law, const Vec3& n, double overlap, double r_eff, double m_eff,
                           const Vec3& v_rel, double lever_i, double lever_j, double friction, double dt,
-                          PairHistory& h,
+                          HistoryRef h,
                           ContactResult& out, double& fn_abs, double& kn, double& gn, double& kt, double& gt) {
   const double root = std::sqrt(r_eff * overlap);
   kn = 4.0 / 3.0 * law.e_star * root;
@@ -114,7 +136,7 @@ MALT_SIM_INLINE bool interacts(const GrainInteraction& g, double dist2, double r
 template <class E>
 MALT_SIM_INLINE ContactResult grain_contact(const LawConstants& law, const GrainInteraction& g, const Vec3& d, double ri,
                                    double rj, double mi, double mj, const Vec3& vi, const Vec3& vj, const Vec3& wi,
-                                   const Vec3& wj, double dt, PairHistory& h) {
+                                   const Vec3& wj, double dt, HistoryRef h) {
   ContactResult out;
   const double dist2 = d.squaredNorm();
   const double rsum = ri + rj;
@@ -122,7 +144,7 @@ MALT_SIM_INLINE ContactResult grain_contact(const LawConstants& law, const Grain
     forget(h);  // out of range: the contact and its bond are over
     return out;
   }
-  h.touched = true;
+  h.touched = 1;
   const double dist = std::sqrt(dist2);
   const Vec3 n = d * (1.0 / dist);  // one division, not three
   const double overlap = rsum - dist;
@@ -131,7 +153,7 @@ MALT_SIM_INLINE ContactResult grain_contact(const LawConstants& law, const Grain
   if constexpr (E::cohesion) {
     const double f0 = g.cohesion / g.friction * rsum * rsum;
     if (overlap > 0.0) {
-      h.bonded = true;
+      h.bonded = 1;
       out.force -= f0 * n;
     } else if (h.bonded) {
       out.force -= f0 * (1.0 + overlap / (g.cohesion_range * rsum)) * n;
@@ -189,14 +211,14 @@ MALT_SIM_INLINE ContactResult grain_contact(const LawConstants& law, const Grain
 template <class E>
 MALT_SIM_INLINE ContactResult wall_contact(const LawConstants& law, const Vec3& n, double gap, double ri, double mi,
                                   const Vec3& vi, const Vec3& wi, const Vec3& v_wall, double friction, double dt,
-                                  PairHistory& h) {
+                                  HistoryRef h) {
   ContactResult out;
   const double overlap = ri - gap;
   if (overlap <= 0.0) {
     forget(h);
     return out;
   }
-  h.touched = true;
+  h.touched = 1;
   out.overlap = overlap;
   out.active = true;
   const double li = ri - 0.5 * overlap;

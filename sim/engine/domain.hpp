@@ -29,6 +29,12 @@ struct Domain {
     }
     return d;
   }
+  /// Wraps a grain back into [0, lx) × [0, ly) after one step's drift (it
+  /// moved far less than a box): compares, no division. Anything further out
+  /// (a NaN, a blow-up) goes through wrap(), which the force loop then flags.
+  void rewrap(Vec3& x) const {
+    if (x.x() < 0.0 || x.x() >= lx || x.y() < 0.0 || x.y() >= ly) wrap(x);
+  }
   /// Wraps a position back into [0, lx) × [0, ly).
   void wrap(Vec3& x) const {
     x.x() -= lx * std::floor(x.x() / lx);

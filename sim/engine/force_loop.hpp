@@ -53,10 +53,9 @@ bool World::compute_forces(StepError& error) {
     const char* partner = nullptr;     // "floor", "intruder", ...; nullptr: the grain partner_id
     std::uint32_t partner_id = 0;      // stable id (the message is built only on failure)
     for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
-      NeighborEntry& e = list_.entry(k);
-      const std::uint32_t j = e.j;
+      const std::uint32_t j = list_.partner(k);
       const ContactResult c = grain_contact<E>(law_, s_.grains, s_.domain.image(xi - p_.x[j]), ri, p_.r[j], mi,
-                                               p_.m[j], vi, p_.v[j], wi, p_.w[j], dt, e.h);
+                                               p_.m[j], vi, p_.v[j], wi, p_.w[j], dt, list_.history(k));
       if (plan_.shared(j)) {  // summed in entry order after the pass
         slot_f_[slot] = c.force;
         slot_t_[slot] = c.torque_partner;

@@ -6,19 +6,54 @@
 namespace malt::sim {
 
 std::size_t NeighborList::bytes() const {
-  return (offset_.capacity() + in_offset_.capacity() + in_entry_.capacity()) * sizeof(std::uint32_t) +
-         entries_.capacity() * sizeof(NeighborEntry);
+  return (offset_.capacity() + in_offset_.capacity() + in_entry_.capacity() + partner_.capacity()) *
+             sizeof(std::uint32_t) +
+         (shear_.capacity() + roll_.capacity()) * sizeof(Vec3) + twist_.capacity() * sizeof(double) +
+         bonded_.capacity() + touched_.capacity();
+}
+
+std::vector<NeighborEntry> NeighborList::entries() const {
+  std::vector<NeighborEntry> all(partner_.size());
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    all[k].j = partner_[k];
+    all[k].h = PairHistory{shear_[k], roll_[k], twist_[k], bonded_[k], touched_[k]};
+  }
+  return all;
+}
+
+void NeighborList::store(const std::vector<NeighborEntry>& entries) {
+  const std::size_t m = entries.size();
+  // Fresh vectors of exact size: no slack from earlier, larger lists.
+  std::vector<std::uint32_t> partner(m);
+  std::vector<Vec3> shear(m), roll(m);
+  std::vector<double> twist(m);
+  std::vector<std::uint8_t> bonded(m), touched(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const NeighborEntry& e = entries[k];
+    partner[k] = e.j;
+    shear[k] = e.h.shear;
+    roll[k] = e.h.roll;
+    twist[k] = e.h.twist;
+    bonded[k] = e.h.bonded;
+    touched[k] = e.h.touched;
+  }
+  partner_.swap(partner);
+  shear_.swap(shear);
+  roll_.swap(roll);
+  twist_.swap(twist);
+  bonded_.swap(bonded);
+  touched_.swap(touched);
 }
 
 void NeighborList::index_incoming() {
   ++generation_;
   const std::size_t n = offset_.size() - 1;
   in_offset_.assign(n + 1, 0);
-  for (const NeighborEntry& e : entries_) ++in_offset_[e.j + 1];
+  for (std::uint32_t j : partner_) ++in_offset_[j + 1];
   for (std::size_t j = 0; j < n; ++j) in_offset_[j + 1] += in_offset_[j];
-  in_entry_.resize(entries_.size());
+  in_entry_.resize(partner_.size());
   std::vector<std::uint32_t> fill(in_offset_.begin(), in_offset_.end() - 1);
-  for (std::uint32_t k = 0; k < entries_.size(); ++k) in_entry_[fill[entries_[k].j]++] = k;  // increasing k
+  for (std::uint32_t k = 0; k < partner_.size(); ++k) in_entry_[fill[partner_[k]]++] = k;  // increasing k
 }
 
 void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& dom) {
@@ -35,8 +70,7 @@ void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& do
       old_id[i] = p.id[i];
     }
   }
-  std::vector<NeighborEntry> old_entries;
-  old_entries.swap(entries_);
+  const std::vector<NeighborEntry> old_entries = entries();
 
   // Cell grid: cells at least as large as the longest interaction + skin.
   double r_max = 0, z_min = 0, z_max = 0;
@@ -84,8 +118,8 @@ void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& do
 
   // Neighbour cells, without duplicates when a dimension has fewer than 3 cells.
   offset_.assign(n + 1, 0);
-  entries_.clear();
-  entries_.reserve(old_entries.size() + old_entries.size() / 16 + 64);  // little slack: memory per grain counts
+  std::vector<NeighborEntry> fresh;  // AoS while building, stored by part at the end
+  fresh.reserve(old_entries.size() + old_entries.size() / 16 + 64);
   std::vector<int> near;
   for (std::size_t i = 0; i < n; ++i) {
     const int c = cell_of(p.x[i]);
@@ -101,37 +135,35 @@ void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& do
           if (std::find(near.begin(), near.end(), cc) == near.end()) near.push_back(cc);
         }
     }
-    const std::size_t first = entries_.size();
+    const std::size_t first = fresh.size();
     for (int cc : near)
       for (std::uint32_t j = cell_start[cc]; j < cell_start[cc + 1]; ++j) {
         if (p.id[j] <= p.id[i]) continue;  // each pair once, under the smaller stable id (histories never flip)
         const double rsum = p.r[i] + p.r[j];
         const double lim = rsum * (1.0 + reach_) + skin_;
-        if (dom.image(p.x[i] - p.x[j]).squaredNorm() < lim * lim) entries_.push_back(NeighborEntry{j, PairHistory{}});
+        if (dom.image(p.x[i] - p.x[j]).squaredNorm() < lim * lim) fresh.push_back(NeighborEntry{j, PairHistory{}});
       }
     // Sorted by the partner's stable id: deterministic order, and the old
     // history is found by binary search.
-    std::sort(entries_.begin() + static_cast<std::ptrdiff_t>(first), entries_.end(),
+    std::sort(fresh.begin() + static_cast<std::ptrdiff_t>(first), fresh.end(),
               [&](const NeighborEntry& a, const NeighborEntry& b) { return p.id[a.j] < p.id[b.j]; });
     if (have_old) {
       const std::uint32_t me = p.id[i];
       auto lo = old_entries.begin() + old_first[me], hi = old_entries.begin() + old_last[me];
-      for (std::size_t k = first; k < entries_.size(); ++k) {
-        const std::uint32_t want = p.id[entries_[k].j];
+      for (std::size_t k = first; k < fresh.size(); ++k) {
+        const std::uint32_t want = p.id[fresh[k].j];
         auto it = std::lower_bound(lo, hi, want, [&](const NeighborEntry& e, std::uint32_t id) {
           return old_partner_id(e.j) < id;
         });
         if (it != hi && old_partner_id(it->j) == want) {
-          entries_[k].h = it->h;
+          fresh[k].h = it->h;
           lo = it + 1;
         }
       }
     }
-    offset_[i + 1] = static_cast<std::uint32_t>(entries_.size());
+    offset_[i + 1] = static_cast<std::uint32_t>(fresh.size());
   }
-  // A list that grew past its reservation doubled its capacity: give the
-  // slack back (memory per grain is a goal; this happens at rebuilds only).
-  if (entries_.capacity() > entries_.size() + entries_.size() / 8 + 64) entries_.shrink_to_fit();
+  store(fresh);
   index_incoming();
 }
 

@@ -2,8 +2,11 @@
 // y, and the contact history carried across rebuilds. Half lists: each pair
 // once, in the list of the grain with the smaller stable id (so a history
 // never changes owner or sign when grains are re-sorted), sorted by the
-// partner's stable id so that a rebuild finds an old history by binary search. A rebuild also sorts the
-// particles by cell, which keeps neighbours close in memory.
+// partner's stable id so that a rebuild finds an old history by binary
+// search. A rebuild also sorts the particles by cell, which keeps neighbours
+// close in memory. The entries are stored as one array per part (partner,
+// spring, rolling, twisting, flags): the force loop streams only the arrays
+// its effects use.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -14,6 +17,7 @@
 
 namespace malt::sim {
 
+/// One entry as a whole (for rebuilds and checkpoints).
 struct NeighborEntry {
   std::uint32_t j{0};  ///< current index of the partner
   PairHistory h;
@@ -47,9 +51,11 @@ class NeighborList {
   std::uint32_t incoming_begin(std::size_t j) const { return in_offset_[j]; }
   std::uint32_t incoming_end(std::size_t j) const { return in_offset_[j + 1]; }
   std::uint32_t incoming(std::uint32_t k) const { return in_entry_[k]; }
-  NeighborEntry& entry(std::uint32_t k) { return entries_[k]; }
-  const NeighborEntry& entry(std::uint32_t k) const { return entries_[k]; }
-  std::size_t entry_count() const { return entries_.size(); }
+  /// Current index of entry k's partner.
+  std::uint32_t partner(std::uint32_t k) const { return partner_[k]; }
+  /// Entry k's contact history, in place.
+  HistoryRef history(std::uint32_t k) { return {shear_[k], roll_[k], twist_[k], bonded_[k], touched_[k]}; }
+  std::size_t entry_count() const { return partner_.size(); }
   std::size_t bytes() const;
   long builds() const { return builds_; }
   /// Changes whenever the lists change (build or restore): plans made from
@@ -58,21 +64,26 @@ class NeighborList {
 
   // For checkpoints: the lists with histories, by stable ids.
   const std::vector<std::uint32_t>& offsets() const { return offset_; }
-  const std::vector<NeighborEntry>& entries() const { return entries_; }
-  void restore(std::vector<std::uint32_t> offsets, std::vector<NeighborEntry> entries) {
+  /// A copy of all entries, in order.
+  std::vector<NeighborEntry> entries() const;
+  void restore(std::vector<std::uint32_t> offsets, const std::vector<NeighborEntry>& entries) {
     offset_ = std::move(offsets);
-    entries_ = std::move(entries);
+    store(entries);
     index_incoming();
   }
 
  private:
   double reach_{0}, skin_{1e-4};
   std::vector<std::uint32_t> offset_{0};
-  std::vector<NeighborEntry> entries_;
+  std::vector<std::uint32_t> partner_;
+  std::vector<Vec3> shear_, roll_;
+  std::vector<double> twist_;
+  std::vector<std::uint8_t> bonded_, touched_;
   std::vector<std::uint32_t> in_offset_{0}, in_entry_;
   long builds_{0};
   long generation_{0};
   void index_incoming();
+  void store(const std::vector<NeighborEntry>& entries);  ///< replaces the arrays, exact sizes
 };
 
 }  // namespace malt::sim

@@ -31,7 +31,7 @@ void PartnerPlan::prepare(const NeighborList& list, std::size_t grains, int thre
   for (int t = 0; t < threads; ++t)
     for (std::uint32_t g = chunk_[t]; g < chunk_[t + 1]; ++g)
       for (std::uint32_t k = list.begin(g); k < list.end(g); ++k) {
-        const std::uint32_t j = list.entry(k).j;
+        const std::uint32_t j = list.partner(k);
         if (first_chunk[j] < 0) {
           first_chunk[j] = t;
         } else if (first_chunk[j] != t) {
@@ -47,7 +47,7 @@ void PartnerPlan::prepare(const NeighborList& list, std::size_t grains, int thre
     slot_begin_[t] = slots;
     for (std::uint32_t g = chunk_[t]; g < chunk_[t + 1]; ++g)
       for (std::uint32_t k = list.begin(g); k < list.end(g); ++k)
-        if (shared_[list.entry(k).j]) slot_of_entry[k] = slots++;
+        if (shared_[list.partner(k)]) slot_of_entry[k] = slots++;
   }
   slot_begin_[threads] = slots;
   slot_count_ = slots;

@@ -75,9 +75,9 @@ void World::rebuild() {
   list_.build(p_, hist_, s_.domain);
 }
 
-void World::restore_neighbors(std::vector<std::uint32_t> offsets, std::vector<NeighborEntry> entries) {
+void World::restore_neighbors(std::vector<std::uint32_t> offsets, const std::vector<NeighborEntry>& entries) {
   configure_neighbors();
-  list_.restore(std::move(offsets), std::move(entries));
+  list_.restore(std::move(offsets), entries);
 }
 
 double World::kinetic_energy() const {
@@ -100,7 +100,7 @@ double World::elastic_energy() const {
   double e = 0;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
-      const std::uint32_t j = list_.entry(k).j;  // half lists: each pair once
+      const std::uint32_t j = list_.partner(k);  // half lists: each pair once
       const double dist = s_.domain.image(p_.x[i] - p_.x[j]).norm();
       e += hertz(p_.r[i] * p_.r[j] / (p_.r[i] + p_.r[j]), p_.r[i] + p_.r[j] - dist);
     }
@@ -133,7 +133,7 @@ bool World::step(StepError& error) {
     p_.v[i] += half * p_.inv_m[i] * p_.f[i];
     p_.w[i] += half * p_.inv_i[i] * p_.t[i];
     p_.x[i] += dt * p_.v[i];
-    s_.domain.wrap(p_.x[i]);
+    s_.domain.rewrap(p_.x[i]);
     if (checked) {  // a compare, not std::fmax (a libm call); a NaN is caught by the force loop
       const double d2 = s_.domain.image(p_.x[i] - hist_.x_at_build[i]).squaredNorm();
       if (d2 > moved2) moved2 = d2;

@@ -94,7 +94,7 @@ class World {
   ParticleHistories& histories() { return hist_; }
   const ParticleHistories& histories() const { return hist_; }
   /// Puts back lists saved from this world (same particles, same order).
-  void restore_neighbors(std::vector<std::uint32_t> offsets, std::vector<NeighborEntry> entries);
+  void restore_neighbors(std::vector<std::uint32_t> offsets, const std::vector<NeighborEntry>& entries);
   void restore_clock(double time, long steps) {
     time_ = time;
     steps_ = steps;

@@ -313,7 +313,7 @@ bool load_checkpoint(const std::string& path, PenetrationRun& run, std::string& 
   h.floor = std::move(floor);
   h.intruder = std::move(intruder);
   h.x_at_build = std::move(at_build);
-  w.restore_neighbors(std::move(offsets), std::move(entries));
+  w.restore_neighbors(std::move(offsets), entries);
   w.restore_clock(time, steps);
   return true;
 }

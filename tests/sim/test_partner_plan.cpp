@@ -58,12 +58,12 @@ TEST(PartnerPlan, ExactlyThePartnersOfSeveralChunksAreSharedWithSlotsInEntryOrde
     std::vector<std::uint32_t> expected_slot(list.entry_count(), 0);
     std::uint32_t next = 0;
     for (std::uint32_t i = 0; i < n; ++i)
-      for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) feeders[list.entry(k).j].insert(chunk_of[i]);
+      for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) feeders[list.partner(k)].insert(chunk_of[i]);
     for (int t = 0; t < threads; ++t) {
       EXPECT_EQ(plan.slot_begin(t), next);
       for (std::uint32_t i = plan.chunk_begin(t); i < plan.chunk_end(t); ++i)
         for (std::uint32_t k = list.begin(i); k < list.end(i); ++k)
-          if (feeders[list.entry(k).j].size() > 1) expected_slot[k] = next++;
+          if (feeders[list.partner(k)].size() > 1) expected_slot[k] = next++;
     }
     EXPECT_EQ(plan.slot_count(), next);
     std::size_t s = 0;
