@@ -8,7 +8,15 @@ add_library(malt_sim_engine
 target_include_directories(malt_sim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_sim_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 # -fno-math-errno: sqrt becomes one instruction (nothing here reads errno).
-target_compile_options(malt_sim_engine PRIVATE -O3 -fno-math-errno)
+# -fno-trapping-math: the block kernel's branch-free selects may compute
+# both sides (nothing here reads floating-point exception flags).
+target_compile_options(malt_sim_engine PRIVATE -O3 -fno-math-errno -fno-trapping-math)
+# No fused multiply-adds (GCC contracts a*b+c by default where the CPU has
+# them: aarch64, -march=native): every build and every code path (the block
+# kernel's vector body and its scalar tail, grain_contact) then rounds the
+# same way, so results do not depend on the thread count, the build or the
+# machine. PUBLIC: the tests compare the kernels bit for bit.
+target_compile_options(malt_sim_engine PUBLIC -ffp-contract=off)
 malt_warnings(malt_sim_engine)
 
 # Scene files (TOML), shared TOML reader in common/.

@@ -1,15 +1,25 @@
 // The force loop of one effect combination (included by world.cpp only).
+//
 // Each pair is evaluated once (half lists), by the thread that owns the
 // list's grain; the partner's share is added to it directly when only one
 // thread feeds that partner, else kept in a slot and summed after the pass
 // in entry order (engine/partner_plan.hpp). No atomics, and the same numbers
-// for any number of threads. The intruder's force is summed in particle
-// order.
+// for any number of threads.
+//
+// Per thread: (1) the grain pairs. Without cohesion, the entries that touch
+// are collected into blocks and each block is evaluated without branches
+// (engine/pair_block.hpp); with cohesion (tails, bonds) each entry goes
+// through grain_contact(). Either way grain i's force is m g plus its pairs
+// in entry order. (2) Each grain's floor and intruder contacts and the
+// blow-up and NaN checks. (3) After all threads: the shared partners' slots.
+// The intruder's force is summed in particle order.
 #pragma once
 #include <omp.h>
 
 #include <cmath>
+#include <cstdint>
 
+#include "engine/pair_block.hpp"
 #include "engine/world.hpp"
 
 namespace malt::sim {
@@ -34,7 +44,18 @@ bool World::compute_forces(StepError& error) {
   {
 #pragma omp single
   {
-    plan_.prepare(list_, n, omp_get_num_threads());
+    const int threads = omp_get_num_threads();
+    if (scratch_.size() < static_cast<std::size_t>(threads)) scratch_.resize(threads);
+    if (plan_.prepare(list_, n, threads) || threads == 1) {
+      steps_since_balance_ = 0;
+      for (ThreadScratch& ts : scratch_) ts.busy = 0;
+    } else if (++steps_since_balance_ >= s_.balance_every_steps) {
+      std::vector<double> busy(threads);
+      for (int t = 0; t < threads; ++t) busy[t] = scratch_[t].busy;
+      plan_.rebalance(list_, n, busy);
+      steps_since_balance_ = 0;
+      for (ThreadScratch& ts : scratch_) ts.busy = 0;
+    }
     if (slot_f_.size() != plan_.slot_count()) {  // exact sizes: no doubling slack
       slot_f_.assign(plan_.slot_count(), Vec3::Zero());
       slot_t_.assign(plan_.slot_count(), Vec3::Zero());
@@ -43,34 +64,138 @@ bool World::compute_forces(StepError& error) {
     }
   }  // implicit barrier: every thread sees the plan
   const int thread = omp_get_thread_num();
-  std::uint32_t slot = plan_.slot_begin(thread);
-  for (std::size_t i = plan_.chunk_begin(thread); i < plan_.chunk_end(thread); ++i) {
-    Vec3 f = p_.m[i] * gravity;
-    Vec3 t = Vec3::Zero();
+  const double started = omp_get_wtime();
+  ThreadScratch& mine = scratch_[thread];
+  mine.failures.clear();
+  const std::uint32_t first = plan_.chunk_begin(thread), last = plan_.chunk_end(thread);
+  // A blow-up of pair (i, partner): the first one of each grain is kept.
+  auto pair_blew_up = [&](std::uint32_t i, std::uint32_t partner) {
+    if (mine.failures.empty() || mine.failures.back().grain != i) mine.failures.push_back({i, p_.id[partner]});
+  };
+  // Partner j's share: directly when this thread alone feeds j, else into its slot.
+  auto give = [&](std::uint32_t j, std::uint32_t slot, const Vec3& f, const Vec3& t) {
+    if (slot != kNoSlot) {
+      slot_f_[slot] = f;
+      slot_t_[slot] = t;
+    } else {
+      recv_f_[j] -= f;
+      recv_t_[j] += t;
+    }
+  };
+  std::uint32_t next_slot = plan_.slot_begin(thread);
+
+  // (1) Grain pairs.
+  if constexpr (!E::cohesion) {
+    PairBlock& block = mine.block;
+    block.count = 0;
+    auto flush = [&] {
+      evaluate_block<E>(block, law_, s_.grains, dt);
+      for (std::uint32_t q = 0; q < block.count; ++q) {
+        const std::uint32_t i = block.i[q], j = block.j[q];
+        HistoryRef h = list_.history(block.k[q]);
+        if constexpr (E::tangential) h.shear = Vec3(block.sx[q], block.sy[q], block.sz[q]);
+        if constexpr (E::rolling) h.roll = Vec3(block.hx[q], block.hy[q], block.hz[q]);
+        if constexpr (E::twisting) h.twist = block.tw[q];
+        const Vec3 f(block.fx[q], block.fy[q], block.fz[q]);
+        p_.f[i] += f;
+        p_.t[i] += Vec3(block.tx[q], block.ty[q], block.tz[q]);
+        give(j, block.slot[q], f, Vec3(block.px[q], block.py[q], block.pz[q]));
+        const double r_min = p_.r[i] < p_.r[j] ? p_.r[i] : p_.r[j];  // not std::fmin: a libm call
+        if (block.overlap[q] > blowup * r_min) pair_blew_up(i, j);
+      }
+      block.count = 0;
+    };
+    for (std::uint32_t i = first; i < last; ++i) {
+      p_.f[i] = p_.m[i] * gravity;
+      p_.t[i].setZero();
+      const Vec3 xi = p_.x[i], vi = p_.v[i], wi = p_.w[i];
+      const double ri = p_.r[i], mi = p_.m[i];
+      for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
+        const std::uint32_t j = list_.partner(k);
+        const std::uint32_t slot = plan_.shared(j) ? next_slot++ : kNoSlot;
+        const Vec3 d = s_.domain.image(xi - p_.x[j]);
+        const double dist2 = d.squaredNorm();
+        HistoryRef h = list_.history(k);
+        if (!interacts<E>(s_.grains, dist2, ri + p_.r[j])) {
+          forget(h);
+          if (slot != kNoSlot) give(j, slot, Vec3::Zero(), Vec3::Zero());
+          continue;
+        }
+        h.touched = 1;
+        const std::uint32_t q = block.count++;
+        block.k[q] = k;
+        block.i[q] = i;
+        block.j[q] = j;
+        block.slot[q] = slot;
+        block.dx[q] = d.x();
+        block.dy[q] = d.y();
+        block.dz[q] = d.z();
+        block.dist2[q] = dist2;
+        const Vec3 dv = vi - p_.v[j];
+        block.dvx[q] = dv.x();
+        block.dvy[q] = dv.y();
+        block.dvz[q] = dv.z();
+        const Vec3& wj = p_.w[j];
+        block.wix[q] = wi.x();
+        block.wiy[q] = wi.y();
+        block.wiz[q] = wi.z();
+        block.wjx[q] = wj.x();
+        block.wjy[q] = wj.y();
+        block.wjz[q] = wj.z();
+        block.ri[q] = ri;
+        block.rj[q] = p_.r[j];
+        block.mi[q] = mi;
+        block.mj[q] = p_.m[j];
+        if constexpr (E::tangential) {
+          block.sx[q] = h.shear.x();
+          block.sy[q] = h.shear.y();
+          block.sz[q] = h.shear.z();
+        }
+        if constexpr (E::rolling) {
+          block.hx[q] = h.roll.x();
+          block.hy[q] = h.roll.y();
+          block.hz[q] = h.roll.z();
+        }
+        if constexpr (E::twisting) block.tw[q] = h.twist;
+        if (block.full()) flush();
+      }
+    }
+    flush();
+  } else {
+    for (std::uint32_t i = first; i < last; ++i) {
+      Vec3 f = p_.m[i] * gravity;
+      Vec3 t = Vec3::Zero();
+      const Vec3 xi = p_.x[i], vi = p_.v[i], wi = p_.w[i];
+      const double ri = p_.r[i], mi = p_.m[i];
+      for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
+        const std::uint32_t j = list_.partner(k);
+        const std::uint32_t slot = plan_.shared(j) ? next_slot++ : kNoSlot;
+        const ContactResult c = grain_contact<E>(law_, s_.grains, s_.domain.image(xi - p_.x[j]), ri, p_.r[j], mi,
+                                                 p_.m[j], vi, p_.v[j], wi, p_.w[j], dt, list_.history(k));
+        if (slot != kNoSlot || c.active) give(j, slot, c.force, c.torque_partner);
+        if (!c.active) continue;
+        f += c.force;
+        t += c.torque;
+        if (c.overlap > blowup * (ri < p_.r[j] ? ri : p_.r[j])) pair_blew_up(i, j);
+      }
+      p_.f[i] = f;
+      p_.t[i] = t;
+    }
+  }
+
+  // (2) Floor, intruder, checks.
+  std::size_t next_failure = 0;
+  const std::size_t failures = mine.failures.size();
+  for (std::uint32_t i = first; i < last; ++i) {
+    Vec3 f = p_.f[i], t = p_.t[i];
     const Vec3 xi = p_.x[i], vi = p_.v[i], wi = p_.w[i];
     const double ri = p_.r[i], mi = p_.m[i];
-    const char* bad = nullptr;         // set on the first failure of this grain
-    const char* partner = nullptr;     // "floor", "intruder", ...; nullptr: the grain partner_id
-    std::uint32_t partner_id = 0;      // stable id (the message is built only on failure)
-    for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
-      const std::uint32_t j = list_.partner(k);
-      const ContactResult c = grain_contact<E>(law_, s_.grains, s_.domain.image(xi - p_.x[j]), ri, p_.r[j], mi,
-                                               p_.m[j], vi, p_.v[j], wi, p_.w[j], dt, list_.history(k));
-      if (plan_.shared(j)) {  // summed in entry order after the pass
-        slot_f_[slot] = c.force;
-        slot_t_[slot] = c.torque_partner;
-        ++slot;
-      } else if (c.active) {  // this thread alone feeds j, in entry order
-        recv_f_[j] -= c.force;
-        recv_t_[j] += c.torque_partner;
-      }
-      if (!c.active) continue;
-      f += c.force;
-      t += c.torque;
-      if (c.overlap > blowup * (ri < p_.r[j] ? ri : p_.r[j]) && bad == nullptr) {  // not std::fmin: a libm call
-        bad = "overlap blow-up (overlap beyond the limit of the smaller radius: time step too large or grains too soft)";
-        partner_id = p_.id[j];
-      }
+    const char* bad = nullptr;      // the first failure of this grain
+    const char* partner = nullptr;  // "floor", "intruder", ...; nullptr: the grain partner_id
+    std::uint32_t partner_id = 0;   // stable id (the message is built only on failure)
+    if (next_failure < failures && mine.failures[next_failure].grain == i) {
+      bad = "overlap blow-up (overlap beyond the limit of the smaller radius: time step too large or grains too soft)";
+      partner_id = mine.failures[next_failure++].partner_id;
     }
     // Floor at z = 0 (friction μ_gg).
     {
@@ -123,7 +248,9 @@ bool World::compute_forces(StepError& error) {
       }
     }
   }
-  // The shared partners sum their slots in entry order (the serial order).
+
+  mine.busy += omp_get_wtime() - started;
+  // (3) The shared partners sum their slots in entry order (the serial order).
 #pragma omp barrier
 #pragma omp for schedule(static)
   for (std::size_t s = 0; s < plan_.shared_count(); ++s) {

@@ -56,6 +56,11 @@ class NeighborList {
   /// Entry k's contact history, in place.
   HistoryRef history(std::uint32_t k) { return {shear_[k], roll_[k], twist_[k], bonded_[k], touched_[k]}; }
   std::size_t entry_count() const { return partner_.size(); }
+  // The history arrays as plain numbers (3 per entry for vectors), for the
+  // block kernel (pair_block.hpp).
+  double* shear_data() { return shear_.data()->data(); }
+  double* roll_data() { return roll_.data()->data(); }
+  double* twist_data() { return twist_.data(); }
   std::size_t bytes() const;
   long builds() const { return builds_; }
   /// Changes whenever the lists change (build or restore): plans made from

@@ -7,9 +7,9 @@ std::size_t PartnerPlan::bytes() const {
           in_slot_.capacity()) * sizeof(std::uint32_t) + shared_.capacity();
 }
 
-void PartnerPlan::prepare(const NeighborList& list, std::size_t grains, int threads) {
+bool PartnerPlan::prepare(const NeighborList& list, std::size_t grains, int threads) {
   if (threads < 1) threads = 1;
-  if (threads == threads_ && generation_ == list.generation() && shared_.size() == grains) return;
+  if (threads == threads_ && generation_ == list.generation() && shared_.size() == grains) return false;
   threads_ = threads;
   generation_ = list.generation();
   const std::uint64_t entries = list.entry_count();
@@ -24,6 +24,39 @@ void PartnerPlan::prepare(const NeighborList& list, std::size_t grains, int thre
     while (i < n && list.begin(i) < target) ++i;
     chunk_[t] = i;
   }
+  plan_slots(list, grains);
+  return true;
+}
+
+void PartnerPlan::rebalance(const NeighborList& list, std::size_t grains, const std::vector<double>& busy) {
+  if (threads_ < 2 || busy.size() < static_cast<std::size_t>(threads_) || shared_.size() != grains) return;
+  const auto n = static_cast<std::uint32_t>(grains);
+  // Cumulative cost over the entry positions, piecewise linear per chunk.
+  std::vector<double> pos(threads_ + 1), cost(threads_ + 1, 0.0);
+  for (int t = 0; t <= threads_; ++t) pos[t] = chunk_[t] < n ? list.begin(chunk_[t]) : list.entry_count();
+  for (int t = 0; t < threads_; ++t) cost[t + 1] = cost[t] + (busy[t] > 0 ? busy[t] : 0.0);
+  if (!(cost[threads_] > 0)) return;
+  std::vector<std::uint32_t> next(chunk_.size(), n);
+  next[0] = 0;
+  std::uint32_t i = 0;
+  int c = 0;
+  for (int t = 1; t < threads_; ++t) {
+    const double want = cost[threads_] * t / threads_;
+    while (c + 1 < threads_ && cost[c + 1] < want) ++c;
+    const double span = cost[c + 1] - cost[c];
+    const double at = pos[c] + (span > 0 ? (want - cost[c]) / span : 0.0) * (pos[c + 1] - pos[c]);
+    while (i < n && list.begin(i) < at) ++i;
+    next[t] = i;
+  }
+  if (next == chunk_) return;
+  chunk_ = next;
+  plan_slots(list, grains);
+}
+
+void PartnerPlan::plan_slots(const NeighborList& list, std::size_t grains) {
+  const int threads = threads_;
+  const std::uint64_t entries = list.entry_count();
+  const auto n = static_cast<std::uint32_t>(grains);
 
   // Which chunks feed each grain.
   shared_.assign(grains, 0);

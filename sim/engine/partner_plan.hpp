@@ -22,8 +22,14 @@ namespace malt::sim {
 
 class PartnerPlan {
  public:
-  /// Makes the plan for `threads` chunks of `list`, unless it is already.
-  void prepare(const NeighborList& list, std::size_t grains, int threads);
+  /// Makes the plan for `threads` chunks of `list`, unless it is already
+  /// (then false). New chunks hold about the same number of entries.
+  bool prepare(const NeighborList& list, std::size_t grains, int threads);
+  /// Moves the chunk bounds so that each chunk would have taken the same
+  /// time, from the time each took (any unit) since the last plan, taking a
+  /// chunk's cost as spread evenly over its entries. The chunking never
+  /// changes the results, only how long the threads wait for each other.
+  void rebalance(const NeighborList& list, std::size_t grains, const std::vector<double>& busy);
 
   std::uint32_t chunk_begin(int t) const { return chunk_[t]; }
   std::uint32_t chunk_end(int t) const { return chunk_[t + 1]; }
@@ -41,6 +47,8 @@ class PartnerPlan {
   std::size_t bytes() const;
 
  private:
+  void plan_slots(const NeighborList& list, std::size_t grains);
+
   int threads_{0};
   long generation_{-1};
   std::size_t slot_count_{0};

@@ -11,6 +11,7 @@
 #include "engine/effects.hpp"
 #include "engine/neighbor_list.hpp"
 #include "engine/particles.hpp"
+#include "engine/pair_block.hpp"
 #include "engine/partner_plan.hpp"
 #include "geometry/intruder_surface.hpp"
 
@@ -35,6 +36,10 @@ struct WorldSettings {
   /// do not thrash each other's spinning threads. The result is the same
   /// bits either way.
   std::uint32_t parallel_min_grains{1000};
+  /// Every this many steps the threads' shares of the grains are moved so
+  /// that they finish together (measured times; partner_plan.hpp). The
+  /// shares never change the results.
+  std::uint32_t balance_every_steps{200};
 };
 
 /// The intruder as the engine drives it: its apex moves at a constant velocity.
@@ -123,6 +128,18 @@ class World {
   // entries whose partner is fed by more than one thread (partner_plan.hpp).
   std::vector<Vec3> recv_f_, recv_t_, slot_f_, slot_t_;
   PartnerPlan plan_;
+  // Per thread: the block of touching pairs being collected, and the grains
+  // whose pairs blew up this step (first partner of each).
+  struct PairFailure {
+    std::uint32_t grain, partner_id;
+  };
+  struct alignas(64) ThreadScratch {  // own cache lines: no false sharing between threads
+    PairBlock block;
+    std::vector<PairFailure> failures;
+    double busy{0};  ///< seconds in the pair and grain passes since the last balancing
+  };
+  std::vector<ThreadScratch> scratch_;
+  std::uint32_t steps_since_balance_{0};
   ForceFn forces_{nullptr};
   double time_{0};
   long steps_{0};

@@ -134,6 +134,7 @@ TEST(PenetrationRun, TheSameSamplesForAnyNumberOfThreads) {
   // change a single bit. Three threads make a partner fed by three chunks.
   Scene scene = tiny();
   scene.world.parallel_min_grains = 0;  // a tiny bed would otherwise run on one thread
+  scene.world.balance_every_steps = 1;  // the threads' shares move every step: they must not matter
   std::vector<Sample> by_threads[3];
   for (int t = 1; t <= 3; ++t) {
     omp_set_num_threads(t);

@@ -1,0 +1,134 @@
+// The block kernel (engine/pair_block.hpp) is the contact law of
+// grain_contact() rewritten without branches: for every effect combination
+// it must give the same bits on random touching pairs, sliding and sticking,
+// limited and not, including the histories it hands back.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <utility>
+
+#include "engine/contact_kernel.hpp"
+#include "engine/pair_block.hpp"
+
+namespace {
+using namespace malt::sim;
+
+struct RandomPair {
+  Vec3 d, vi, vj, wi, wj;
+  double ri, rj, mi, mj;
+  PairHistory h;
+};
+
+RandomPair random_pair(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), radius(0.85e-3, 1.15e-3), overlap(1e-8, 2e-5);
+  RandomPair p;
+  p.ri = radius(rng);
+  p.rj = radius(rng);
+  p.mi = 2500 * 4.18879 * p.ri * p.ri * p.ri;
+  p.mj = 2500 * 4.18879 * p.rj * p.rj * p.rj;
+  const Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
+  p.d = dir * (p.ri + p.rj - overlap(rng));
+  p.vi = 0.05 * Vec3(u(rng), u(rng), u(rng));
+  p.vj = 0.05 * Vec3(u(rng), u(rng), u(rng));
+  p.wi = 50 * Vec3(u(rng), u(rng), u(rng));
+  p.wj = 50 * Vec3(u(rng), u(rng), u(rng));
+  // Histories from nothing to well past the limits (sliding and limited cases).
+  const double scale = std::pow(10.0, -9 + 4 * (u(rng) + 1) / 2);
+  p.h.shear = scale * Vec3(u(rng), u(rng), u(rng));
+  p.h.roll = 1e3 * scale * Vec3(u(rng), u(rng), u(rng));
+  p.h.twist = 1e3 * scale * u(rng);
+  p.h.touched = 1;
+  return p;
+}
+
+template <std::uint32_t Mask>
+void same_bits_as_grain_contact() {
+  using E = Effects<Mask>;
+  std::mt19937_64 rng(Mask + 1);
+  Material mat;
+  LawConstants law = LawConstants::of(mat);
+  if (!E::damping) law.set_damping(0.0);
+  GrainInteraction g;
+  g.friction = 0.5;
+  g.rolling_shape = 0.6;
+  const double dt = 4e-6;
+  int sliding = 0;
+  for (int round = 0; round < 20; ++round) {
+    std::vector<RandomPair> pairs;
+    PairBlock b;
+    b.count = 0;
+    for (std::uint32_t q = 0; q < PairBlock::kCapacity - (round % 7); ++q) {  // full and partial blocks
+      RandomPair p = random_pair(rng);
+      b.dx[q] = p.d.x();
+      b.dy[q] = p.d.y();
+      b.dz[q] = p.d.z();
+      b.dist2[q] = p.d.squaredNorm();
+      const Vec3 dv = p.vi - p.vj;
+      b.dvx[q] = dv.x();
+      b.dvy[q] = dv.y();
+      b.dvz[q] = dv.z();
+      b.wix[q] = p.wi.x();
+      b.wiy[q] = p.wi.y();
+      b.wiz[q] = p.wi.z();
+      b.wjx[q] = p.wj.x();
+      b.wjy[q] = p.wj.y();
+      b.wjz[q] = p.wj.z();
+      b.ri[q] = p.ri;
+      b.rj[q] = p.rj;
+      b.mi[q] = p.mi;
+      b.mj[q] = p.mj;
+      b.sx[q] = p.h.shear.x();
+      b.sy[q] = p.h.shear.y();
+      b.sz[q] = p.h.shear.z();
+      b.hx[q] = p.h.roll.x();
+      b.hy[q] = p.h.roll.y();
+      b.hz[q] = p.h.roll.z();
+      b.tw[q] = p.h.twist;
+      b.count = q + 1;
+      pairs.push_back(p);
+    }
+    evaluate_block<E>(b, law, g, dt);
+    for (std::uint32_t q = 0; q < b.count; ++q) {
+      RandomPair& p = pairs[q];
+      const Vec3 before = p.h.shear;
+      const ContactResult c =
+          grain_contact<E>(law, g, p.d, p.ri, p.rj, p.mi, p.mj, p.vi, p.vj, p.wi, p.wj, dt, p.h);
+      ASSERT_TRUE(c.active);
+      // Bit for bit (a signed zero may differ: 0 + (-0) is +0 in the kernel's sums).
+      EXPECT_EQ(b.fx[q] + 0.0, c.force.x() + 0.0) << "mask " << Mask << " pair " << q;
+      EXPECT_EQ(b.fy[q] + 0.0, c.force.y() + 0.0);
+      EXPECT_EQ(b.fz[q] + 0.0, c.force.z() + 0.0);
+      EXPECT_EQ(b.tx[q] + 0.0, c.torque.x() + 0.0);
+      EXPECT_EQ(b.ty[q] + 0.0, c.torque.y() + 0.0);
+      EXPECT_EQ(b.tz[q] + 0.0, c.torque.z() + 0.0);
+      EXPECT_EQ(b.px[q] + 0.0, c.torque_partner.x() + 0.0);
+      EXPECT_EQ(b.py[q] + 0.0, c.torque_partner.y() + 0.0);
+      EXPECT_EQ(b.pz[q] + 0.0, c.torque_partner.z() + 0.0);
+      EXPECT_EQ(b.overlap[q], c.overlap);
+      if constexpr (E::tangential) {
+        EXPECT_EQ(Vec3(b.sx[q], b.sy[q], b.sz[q]), p.h.shear) << "mask " << Mask << " pair " << q;
+        if ((p.h.shear - before).norm() > 0 && p.h.shear.norm() < before.norm()) ++sliding;
+      }
+      if constexpr (E::rolling) {
+        EXPECT_EQ(Vec3(b.hx[q], b.hy[q], b.hz[q]), p.h.roll);
+      }
+      if constexpr (E::twisting) {
+        EXPECT_EQ(b.tw[q], p.h.twist);
+      }
+    }
+  }
+  if constexpr (E::tangential) {
+    EXPECT_GT(sliding, 0) << "the random pairs must include sliding contacts";
+  }
+}
+
+template <std::size_t... M>
+void all_masks(std::index_sequence<M...>) {
+  (same_bits_as_grain_contact<static_cast<std::uint32_t>(M)>(), ...);  // the 16 masks without cohesion
+}
+
+TEST(PairBlock, GivesTheSameBitsAsGrainContactForEveryEffectCombination) {
+  all_masks(std::make_index_sequence<16>{});
+}
+
+}  // namespace
