@@ -32,8 +32,11 @@ struct PairHistory {
   Vec3 shear{Vec3::Zero()};  ///< tangential spring ξ [m]
   Vec3 roll{Vec3::Zero()};   ///< rolling rotation δθ_r [rad]
   double twist{0};           ///< twisting rotation δθ_s [rad]
-  std::uint8_t bonded{0};    ///< Eq. 3: was in contact, the tail applies (0/1)
-  std::uint8_t touched{0};   ///< holds state (cheap test before clearing it) (0/1)
+  // Flags are 16-bit on purpose: a store through a byte type may alias any
+  // object, which would make the compiler reload every array pointer of the
+  // force loop after each one.
+  std::uint16_t bonded{0};   ///< Eq. 3: was in contact, the tail applies (0/1)
+  std::uint16_t touched{0};  ///< holds state (cheap test before clearing it) (0/1)
 };
 
 /// The kernel's view of one history, wherever its parts are stored: one
@@ -43,9 +46,9 @@ struct HistoryRef {
   Vec3& shear;
   Vec3& roll;
   double& twist;
-  std::uint8_t& bonded;
-  std::uint8_t& touched;
-  HistoryRef(Vec3& s, Vec3& r, double& t, std::uint8_t& b, std::uint8_t& c)
+  std::uint16_t& bonded;
+  std::uint16_t& touched;
+  HistoryRef(Vec3& s, Vec3& r, double& t, std::uint16_t& b, std::uint16_t& c)
       : shear(s), roll(r), twist(t), bonded(b), touched(c) {}
   HistoryRef(PairHistory& h)  // NOLINT: implicit on purpose, a wall's history is one struct
       : shear(h.shear), roll(h.roll), twist(h.twist), bonded(h.bonded), touched(h.touched) {}

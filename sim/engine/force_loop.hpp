@@ -100,7 +100,7 @@ bool World::compute_forces(StepError& error) {
         p_.f[i] += f;
         p_.t[i] += Vec3(block.tx[q], block.ty[q], block.tz[q]);
         give(j, block.slot[q], f, Vec3(block.px[q], block.py[q], block.pz[q]));
-        const double r_min = p_.r[i] < p_.r[j] ? p_.r[i] : p_.r[j];  // not std::fmin: a libm call
+        const double r_min = block.ri[q] < block.rj[q] ? block.ri[q] : block.rj[q];  // not std::fmin: a libm call
         if (block.overlap[q] > blowup * r_min) pair_blew_up(i, j);
       }
       block.count = 0;

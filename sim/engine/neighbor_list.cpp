@@ -9,7 +9,7 @@ std::size_t NeighborList::bytes() const {
   return (offset_.capacity() + in_offset_.capacity() + in_entry_.capacity() + partner_.capacity()) *
              sizeof(std::uint32_t) +
          (shear_.capacity() + roll_.capacity()) * sizeof(Vec3) + twist_.capacity() * sizeof(double) +
-         bonded_.capacity() + touched_.capacity();
+         (bonded_.capacity() + touched_.capacity()) * sizeof(std::uint16_t);
 }
 
 std::vector<NeighborEntry> NeighborList::entries() const {
@@ -27,7 +27,7 @@ void NeighborList::store(const std::vector<NeighborEntry>& entries) {
   std::vector<std::uint32_t> partner(m);
   std::vector<Vec3> shear(m), roll(m);
   std::vector<double> twist(m);
-  std::vector<std::uint8_t> bonded(m), touched(m);
+  std::vector<std::uint16_t> bonded(m), touched(m);
   for (std::size_t k = 0; k < m; ++k) {
     const NeighborEntry& e = entries[k];
     partner[k] = e.j;

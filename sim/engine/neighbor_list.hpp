@@ -83,7 +83,7 @@ class NeighborList {
   std::vector<std::uint32_t> partner_;
   std::vector<Vec3> shear_, roll_;
   std::vector<double> twist_;
-  std::vector<std::uint8_t> bonded_, touched_;
+  std::vector<std::uint16_t> bonded_, touched_;
   std::vector<std::uint32_t> in_offset_{0}, in_entry_;
   long builds_{0};
   long generation_{0};
