@@ -45,9 +45,10 @@ double time_steps(PenetrationRun& run, long steps) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_sim SCENE.toml [--steps N] [--json OUT.json]\n");
-    return 2;
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    std::fprintf(stderr,
+                 "usage: bench_sim SCENE.toml [--steps N] [--json OUT.json] [--mask EFFECT_BITS] [--threads N]\n");
+    return argc < 2 ? 2 : 0;
   }
   const std::string scene_path = argv[1];
   long steps = 2000;
@@ -65,6 +66,10 @@ int main(int argc, char** argv) {
   text << in.rdbuf();
   Scene scene;
   std::string error;
+  if (!in) {  // a missing file must not benchmark a default scene
+    std::fprintf(stderr, "bench_sim: %s: cannot open the scene file\n", scene_path.c_str());
+    return 2;
+  }
   if (!parse_scene(text.str(), scene_path, scene, error)) {
     std::fprintf(stderr, "bench_sim: %s\n", error.c_str());
     return 2;
