@@ -29,7 +29,10 @@ struct PairBlock {
   // grain, partner, the partner's slot (or kNoSlot), d = x_i - x_j (minimum
   // image) and |d|², v_i - v_j, ω_i, ω_j, radii, masses, and the histories
   // (updated in place by evaluate_block, written back by the caller).
-  std::uint32_t k[kCapacity], i[kCapacity], j[kCapacity], slot[kCapacity];
+  // Each array is a whole number of cache lines and the first starts one,
+  // so every array does (vector loads never straddle two lines).
+  alignas(64) std::uint32_t k[kCapacity];
+  std::uint32_t i[kCapacity], j[kCapacity], slot[kCapacity];
   double dx[kCapacity], dy[kCapacity], dz[kCapacity], dist2[kCapacity];
   double dvx[kCapacity], dvy[kCapacity], dvz[kCapacity];
   double wix[kCapacity], wiy[kCapacity], wiz[kCapacity], wjx[kCapacity], wjy[kCapacity], wjz[kCapacity];
@@ -42,14 +45,26 @@ struct PairBlock {
   double tx[kCapacity], ty[kCapacity], tz[kCapacity];
   double px[kCapacity], py[kCapacity], pz[kCapacity];
   double overlap[kCapacity];
+  static_assert(kCapacity * sizeof(std::uint32_t) % 64 == 0, "arrays of whole cache lines");
 
   bool full() const { return count == kCapacity; }
 };
 
 /// Evaluates every pair of the block (all touch: δ > 0; no cohesion).
 /// Mirrors grain_contact<E>() and hertz_mindlin<E>() step by step.
+// A generic x86-64 build still runs this loop with the widest vectors the
+// machine has: GCC compiles it for AVX-512 and AVX2 as well and picks one
+// when the program starts (target_clones). The engine has no fused
+// multiply-adds (-ffp-contract=off), so every version gives the same bits.
+#if defined(__x86_64__) && !defined(__AVX2__) && !defined(MALT_SIM_NO_CLONES)
+#define MALT_SIM_WIDEST_VECTORS __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define MALT_SIM_WIDEST_VECTORS
+#endif
+
 template <class E>
-void evaluate_block(PairBlock& b, const LawConstants& law, const GrainInteraction& g, double dt) {
+MALT_SIM_WIDEST_VECTORS void evaluate_block(PairBlock& b, const LawConstants& law, const GrainInteraction& g,
+                                            double dt) {
   static_assert(!E::cohesion, "cohesive pairs go through grain_contact()");
   const std::uint32_t count = b.count;
 #pragma omp simd

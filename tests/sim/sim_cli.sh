@@ -21,7 +21,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 "$SIM" run "$SCENE" --out killed --quiet > killed.out 2> killed.err &
 pid=$!
 sleep 1.0
-kill -TERM "$pid"
+kill -TERM "$pid" 2>/dev/null || true  # a fast machine may have finished already: handled below
 rc=0
 wait "$pid" || rc=$?
 if [ "$rc" = 0 ]; then
