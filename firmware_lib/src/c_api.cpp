@@ -4,7 +4,7 @@
 
 #include <cstring>
 #include <limits>
-#include <new>
+#include <new>  // std::launder only: nothing here allocates
 #include <type_traits>
 
 #include "malt/model.hpp"
