@@ -92,10 +92,7 @@ bool World::compute_forces(StepError& error) {
       evaluate_block<E>(block, law_, s_.grains, dt);
       for (std::uint32_t q = 0; q < block.count; ++q) {
         const std::uint32_t i = block.i[q], j = block.j[q];
-        HistoryRef h = list_.history(block.k[q]);
-        if constexpr (E::tangential) h.shear = Vec3(block.sx[q], block.sy[q], block.sz[q]);
-        if constexpr (E::rolling) h.roll = Vec3(block.hx[q], block.hy[q], block.hz[q]);
-        if constexpr (E::twisting) h.twist = block.tw[q];
+        block.store_history<E>(q, list_.history(block.k[q]));
         const Vec3 f(block.fx[q], block.fy[q], block.fz[q]);
         p_.f[i] += f;
         p_.t[i] += Vec3(block.tx[q], block.ty[q], block.tz[q]);
@@ -122,41 +119,7 @@ bool World::compute_forces(StepError& error) {
           continue;
         }
         h.touched = 1;
-        const std::uint32_t q = block.count++;
-        block.k[q] = k;
-        block.i[q] = i;
-        block.j[q] = j;
-        block.slot[q] = slot;
-        block.dx[q] = d.x();
-        block.dy[q] = d.y();
-        block.dz[q] = d.z();
-        block.dist2[q] = dist2;
-        const Vec3 dv = vi - p_.v[j];
-        block.dvx[q] = dv.x();
-        block.dvy[q] = dv.y();
-        block.dvz[q] = dv.z();
-        const Vec3& wj = p_.w[j];
-        block.wix[q] = wi.x();
-        block.wiy[q] = wi.y();
-        block.wiz[q] = wi.z();
-        block.wjx[q] = wj.x();
-        block.wjy[q] = wj.y();
-        block.wjz[q] = wj.z();
-        block.ri[q] = ri;
-        block.rj[q] = p_.r[j];
-        block.mi[q] = mi;
-        block.mj[q] = p_.m[j];
-        if constexpr (E::tangential) {
-          block.sx[q] = h.shear.x();
-          block.sy[q] = h.shear.y();
-          block.sz[q] = h.shear.z();
-        }
-        if constexpr (E::rolling) {
-          block.hx[q] = h.roll.x();
-          block.hy[q] = h.roll.y();
-          block.hz[q] = h.roll.z();
-        }
-        if constexpr (E::twisting) block.tw[q] = h.twist;
+        block.add<E>(k, i, j, slot, d, dist2, vi, p_.v[j], wi, p_.w[j], ri, p_.r[j], mi, p_.m[j], h);
         if (block.full()) flush();
       }
     }

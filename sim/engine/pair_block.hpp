@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "engine/contact_kernel.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/effects.hpp"
 #include "engine/particles.hpp"
@@ -48,6 +49,55 @@ struct PairBlock {
   static_assert(kCapacity * sizeof(std::uint32_t) % 64 == 0, "arrays of whole cache lines");
 
   bool full() const { return count == kCapacity; }
+
+  /// Appends pair (i, j) of entry k: d = x_i - x_j (minimum image), dist2 =
+  /// |d|², and the parts of its history that E uses.
+  template <class E>
+  MALT_SIM_INLINE void add(std::uint32_t entry, std::uint32_t grain, std::uint32_t partner, std::uint32_t partner_slot,
+                           const Vec3& d, double d2, const Vec3& vi, const Vec3& vj, const Vec3& wi, const Vec3& wj,
+                           double r_i, double r_j, double m_i, double m_j, HistoryRef h) {
+    const std::uint32_t q = count++;
+    k[q] = entry;
+    i[q] = grain;
+    j[q] = partner;
+    slot[q] = partner_slot;
+    dx[q] = d.x();
+    dy[q] = d.y();
+    dz[q] = d.z();
+    dist2[q] = d2;
+    const Vec3 dv = vi - vj;
+    dvx[q] = dv.x();
+    dvy[q] = dv.y();
+    dvz[q] = dv.z();
+    wix[q] = wi.x();
+    wiy[q] = wi.y();
+    wiz[q] = wi.z();
+    wjx[q] = wj.x();
+    wjy[q] = wj.y();
+    wjz[q] = wj.z();
+    ri[q] = r_i;
+    rj[q] = r_j;
+    mi[q] = m_i;
+    mj[q] = m_j;
+    if constexpr (E::tangential) {
+      sx[q] = h.shear.x();
+      sy[q] = h.shear.y();
+      sz[q] = h.shear.z();
+    }
+    if constexpr (E::rolling) {
+      hx[q] = h.roll.x();
+      hy[q] = h.roll.y();
+      hz[q] = h.roll.z();
+    }
+    if constexpr (E::twisting) tw[q] = h.twist;
+  }
+  /// Hands pair q's updated history back to where it is kept.
+  template <class E>
+  MALT_SIM_INLINE void store_history(std::uint32_t q, HistoryRef h) const {
+    if constexpr (E::tangential) h.shear = Vec3(sx[q], sy[q], sz[q]);
+    if constexpr (E::rolling) h.roll = Vec3(hx[q], hy[q], hz[q]);
+    if constexpr (E::twisting) h.twist = tw[q];
+  }
 };
 
 /// Evaluates every pair of the block (all touch: δ > 0; no cohesion).

@@ -59,32 +59,7 @@ void same_bits_as_grain_contact() {
     b.count = 0;
     for (std::uint32_t q = 0; q < PairBlock::kCapacity - (round % 7); ++q) {  // full and partial blocks
       RandomPair p = random_pair(rng);
-      b.dx[q] = p.d.x();
-      b.dy[q] = p.d.y();
-      b.dz[q] = p.d.z();
-      b.dist2[q] = p.d.squaredNorm();
-      const Vec3 dv = p.vi - p.vj;
-      b.dvx[q] = dv.x();
-      b.dvy[q] = dv.y();
-      b.dvz[q] = dv.z();
-      b.wix[q] = p.wi.x();
-      b.wiy[q] = p.wi.y();
-      b.wiz[q] = p.wi.z();
-      b.wjx[q] = p.wj.x();
-      b.wjy[q] = p.wj.y();
-      b.wjz[q] = p.wj.z();
-      b.ri[q] = p.ri;
-      b.rj[q] = p.rj;
-      b.mi[q] = p.mi;
-      b.mj[q] = p.mj;
-      b.sx[q] = p.h.shear.x();
-      b.sy[q] = p.h.shear.y();
-      b.sz[q] = p.h.shear.z();
-      b.hx[q] = p.h.roll.x();
-      b.hy[q] = p.h.roll.y();
-      b.hz[q] = p.h.roll.z();
-      b.tw[q] = p.h.twist;
-      b.count = q + 1;
+      b.add<E>(q, 0, 1, kNoSlot, p.d, p.d.squaredNorm(), p.vi, p.vj, p.wi, p.wj, p.ri, p.rj, p.mi, p.mj, p.h);
       pairs.push_back(p);
     }
     evaluate_block<E>(b, law, g, dt);
@@ -105,15 +80,17 @@ void same_bits_as_grain_contact() {
       EXPECT_EQ(b.py[q] + 0.0, c.torque_partner.y() + 0.0);
       EXPECT_EQ(b.pz[q] + 0.0, c.torque_partner.z() + 0.0);
       EXPECT_EQ(b.overlap[q], c.overlap);
+      PairHistory out;  // receives the parts E uses
+      b.store_history<E>(q, out);
       if constexpr (E::tangential) {
-        EXPECT_EQ(Vec3(b.sx[q], b.sy[q], b.sz[q]), p.h.shear) << "mask " << Mask << " pair " << q;
+        EXPECT_EQ(out.shear, p.h.shear) << "mask " << Mask << " pair " << q;
         if ((p.h.shear - before).norm() > 0 && p.h.shear.norm() < before.norm()) ++sliding;
       }
       if constexpr (E::rolling) {
-        EXPECT_EQ(Vec3(b.hx[q], b.hy[q], b.hz[q]), p.h.roll);
+        EXPECT_EQ(out.roll, p.h.roll);
       }
       if constexpr (E::twisting) {
-        EXPECT_EQ(b.tw[q], p.h.twist);
+        EXPECT_EQ(out.twist, p.h.twist);
       }
     }
   }
