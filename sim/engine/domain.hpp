@@ -13,20 +13,16 @@ struct Domain {
 
   /// Minimum-image separation. Exactly antisymmetric: image(-d) == -image(d),
   /// which keeps the two evaluations of a pair exact negatives.
-  /// Valid for |d| < 1.5 L (positions are wrapped every step); compares
-  /// instead of dividing, as this runs once per neighbour entry per step.
+  /// Valid for |d| < 1.5 L (positions are wrapped every step). It runs once
+  /// per neighbour entry per step, so it selects the shift instead of
+  /// branching (pairs across the boundary are unpredictable) or dividing;
+  /// d - (-L) and d - 0 are bit for bit d + L and d.
   Vec3 image(Vec3 d) const {
     const double hx = 0.5 * lx, hy = 0.5 * ly;
-    if (d.x() > hx) {
-      d.x() -= lx;
-    } else if (d.x() < -hx) {
-      d.x() += lx;
-    }
-    if (d.y() > hy) {
-      d.y() -= ly;
-    } else if (d.y() < -hy) {
-      d.y() += ly;
-    }
+    const double sx = d.x() > hx ? lx : (d.x() < -hx ? -lx : 0.0);
+    const double sy = d.y() > hy ? ly : (d.y() < -hy ? -ly : 0.0);
+    d.x() -= sx;
+    d.y() -= sy;
     return d;
   }
   /// Wraps a grain back into [0, lx) × [0, ly) after one step's drift (it

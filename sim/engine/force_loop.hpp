@@ -6,12 +6,14 @@
 // in entry order (engine/partner_plan.hpp). No atomics, and the same numbers
 // for any number of threads.
 //
-// Per thread: (1) the grain pairs. Without cohesion, the entries that touch
+// (1) Per thread, the grain pairs. Without cohesion, the entries that touch
 // are collected into blocks and each block is evaluated without branches
 // (engine/pair_block.hpp); with cohesion (tails, bonds) each entry goes
 // through grain_contact(). Either way grain i's force is m g plus its pairs
-// in entry order. (2) Each grain's floor and intruder contacts and the
-// blow-up and NaN checks. (3) After all threads: the shared partners' slots.
+// in entry order. (2) After all threads: the shared partners' slots.
+// (3) Per thread, each grain's floor and intruder contacts, the blow-up and
+// NaN checks, what its partners gave it, and the step's second half kick
+// (Eq. 1), done here so that the grains are streamed once instead of twice.
 // The intruder's force is summed in particle order.
 #pragma once
 #include <omp.h>
@@ -25,10 +27,10 @@
 namespace malt::sim {
 
 template <std::uint32_t Mask>
-bool World::compute_forces(StepError& error) {
+bool World::forces_and_kick(StepError& error) {
   using E = Effects<Mask>;
   const std::size_t n = p_.size();
-  const double dt = s_.timestep;
+  const double dt = s_.timestep, half_dt = 0.5 * dt;
   const Vec3 gravity(0, 0, -s_.gravity);
   const bool with_intruder = intruder_.present && surface_;
   const Vec3 apex = intruder_.apex, v_intruder = intruder_.velocity;
@@ -146,7 +148,22 @@ bool World::compute_forces(StepError& error) {
     }
   }
 
-  // (2) Floor, intruder, checks.
+  mine.busy += omp_get_wtime() - started;
+  // (2) The shared partners sum their slots in entry order (the serial order).
+#pragma omp barrier
+#pragma omp for schedule(static)
+  for (std::size_t s = 0; s < plan_.shared_count(); ++s) {
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (std::uint32_t q = plan_.slots_begin(s); q < plan_.slots_end(s); ++q) {
+      f -= slot_f_[plan_.slot(q)];
+      t += slot_t_[plan_.slot(q)];
+    }
+    recv_f_[plan_.shared_grain(s)] = f;
+    recv_t_[plan_.shared_grain(s)] = t;
+  }  // implicit barrier: every grain's receipts are complete
+  const double resumed = omp_get_wtime();
+
+  // (3) Floor, intruder, checks, receipts, half kick.
   std::size_t next_failure = 0;
   const std::size_t failures = mine.failures.size();
   for (std::uint32_t i = first; i < last; ++i) {
@@ -192,13 +209,21 @@ bool World::compute_forces(StepError& error) {
       }
     }
     intruder_force_[i] = fi;
-    p_.f[i] = f;
-    p_.t[i] = t;
     if (bad == nullptr && !(std::isfinite(f.x()) && std::isfinite(f.y()) && std::isfinite(f.z()) &&
                             std::isfinite(t.squaredNorm()) && std::isfinite(xi.squaredNorm()))) {
       bad = "non-finite force, torque or position (NaN or Inf)";
       partner = "its contacts";
     }
+    // Own pairs, floor, intruder, then what the partners' lists gave; then
+    // the step's second half kick (Eq. 1), here while the grain is in cache.
+    f += recv_f_[i];
+    t += recv_t_[i];
+    recv_f_[i].setZero();
+    recv_t_[i].setZero();
+    p_.f[i] = f;
+    p_.t[i] = t;
+    p_.v[i] += half_dt * p_.inv_m[i] * f;
+    p_.w[i] += half_dt * p_.inv_i[i] * t;
     if (bad != nullptr) {
 #pragma omp critical(malt_sim_step_error)
       if (!failed || p_.id[i] < error.particle) {
@@ -211,20 +236,7 @@ bool World::compute_forces(StepError& error) {
       }
     }
   }
-
-  mine.busy += omp_get_wtime() - started;
-  // (3) The shared partners sum their slots in entry order (the serial order).
-#pragma omp barrier
-#pragma omp for schedule(static)
-  for (std::size_t s = 0; s < plan_.shared_count(); ++s) {
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (std::uint32_t q = plan_.slots_begin(s); q < plan_.slots_end(s); ++q) {
-      f -= slot_f_[plan_.slot(q)];
-      t += slot_t_[plan_.slot(q)];
-    }
-    recv_f_[plan_.shared_grain(s)] = f;
-    recv_t_[plan_.shared_grain(s)] = t;
-  }
+  mine.busy += omp_get_wtime() - resumed;
   }  // omp parallel
   if (with_intruder) {
     Vec3 total = Vec3::Zero();

@@ -143,23 +143,7 @@ bool World::step(StepError& error) {
   if (list_.moved_too_far(moved2)) list_.build(p_, hist_, s_.domain);
   ++steps_;
   time_ += dt;
-  if (!(this->*forces_)(error)) {
-    for (std::size_t i = 0; i < n; ++i) {  // the next attempt starts from nothing received
-      recv_f_[i].setZero();
-      recv_t_[i].setZero();
-    }
-    return false;
-  }
-#pragma omp parallel for schedule(static) if (n >= s_.parallel_min_grains)
-  for (std::size_t i = 0; i < n; ++i) {
-    p_.f[i] += recv_f_[i];  // own pairs, then what the partners' lists gave (force_loop.hpp)
-    p_.t[i] += recv_t_[i];
-    recv_f_[i].setZero();
-    recv_t_[i].setZero();
-    p_.v[i] += half * p_.inv_m[i] * p_.f[i];
-    p_.w[i] += half * p_.inv_i[i] * p_.t[i];
-  }
-  return true;
+  return (this->*forces_)(error);  // forces, then the second half kick (force_loop.hpp)
 }
 
 // ---- one force function per combination of effects ---------------------
@@ -168,7 +152,7 @@ bool World::step(StepError& error) {
 
 template <std::size_t... M>
 World::ForceFn World::pick(std::uint32_t mask, std::index_sequence<M...>) {
-  static constexpr ForceFn table[] = {&World::compute_forces<static_cast<std::uint32_t>(M)>...};
+  static constexpr ForceFn table[] = {&World::forces_and_kick<static_cast<std::uint32_t>(M)>...};
   return table[mask];
 }
 

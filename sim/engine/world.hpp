@@ -108,8 +108,9 @@ class World {
 
  private:
   void configure_neighbors();
+  /// The step's forces and its second half kick (force_loop.hpp).
   template <std::uint32_t Mask>
-  bool compute_forces(StepError& error);
+  bool forces_and_kick(StepError& error);
   using ForceFn = bool (World::*)(StepError&);
   static ForceFn force_function(std::uint32_t mask);
   template <std::size_t... M>
