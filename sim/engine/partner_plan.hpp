@@ -31,6 +31,11 @@ class PartnerPlan {
   /// changes the results, only how long the threads wait for each other.
   void rebalance(const NeighborList& list, std::size_t grains, const std::vector<double>& busy);
 
+  /// Whether the plan has chunks for `threads` threads over `grains` grains
+  /// (it may be from before the last rebuild: any chunking is valid then).
+  bool has_chunks(int threads, std::size_t grains) const {
+    return threads == threads_ && chunk_.size() == static_cast<std::size_t>(threads) + 1 && chunk_.back() == grains;
+  }
   std::uint32_t chunk_begin(int t) const { return chunk_[t]; }
   std::uint32_t chunk_end(int t) const { return chunk_[t + 1]; }
   /// Whether grain j is fed by more than one chunk.

@@ -1,5 +1,7 @@
 #include "engine/world.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -128,15 +130,27 @@ bool World::step(StepError& error) {
   // a max is exact, so the reduction order does not matter.
   const bool checked = hist_.x_at_build.size() == n;
   double moved2 = checked ? 0.0 : 1e300;
-#pragma omp parallel for schedule(static) reduction(max : moved2) if (n >= s_.parallel_min_grains)
-  for (std::size_t i = 0; i < n; ++i) {
-    p_.v[i] += half * p_.inv_m[i] * p_.f[i];
-    p_.w[i] += half * p_.inv_i[i] * p_.t[i];
-    p_.x[i] += dt * p_.v[i];
-    s_.domain.rewrap(p_.x[i]);
-    if (checked) {  // a compare, not std::fmax (a libm call); a NaN is caught by the force loop
-      const double d2 = s_.domain.image(p_.x[i] - hist_.x_at_build[i]).squaredNorm();
-      if (d2 > moved2) moved2 = d2;
+  // Each thread drifts the grains whose forces it computes (the force
+  // loop's chunks), so that a grain's data stays in one core's cache; a
+  // grain handled by one core here and the other there costs a transfer
+  // of each of its cache lines twice a step.
+#pragma omp parallel reduction(max : moved2) if (n >= s_.parallel_min_grains)
+  {
+    const int thread = omp_get_thread_num(), threads = omp_get_num_threads();
+    std::size_t first = n * thread / threads, last = n * (thread + 1) / threads;
+    if (plan_.has_chunks(threads, n)) {
+      first = plan_.chunk_begin(thread);
+      last = plan_.chunk_end(thread);
+    }
+    for (std::size_t i = first; i < last; ++i) {
+      p_.v[i] += half * p_.inv_m[i] * p_.f[i];
+      p_.w[i] += half * p_.inv_i[i] * p_.t[i];
+      p_.x[i] += dt * p_.v[i];
+      s_.domain.rewrap(p_.x[i]);
+      if (checked) {  // a compare, not std::fmax (a libm call); a NaN is caught by the force loop
+        const double d2 = s_.domain.image(p_.x[i] - hist_.x_at_build[i]).squaredNorm();
+        if (d2 > moved2) moved2 = d2;
+      }
     }
   }
   if (intruder_.present) intruder_.apex += dt * intruder_.velocity;
