@@ -127,7 +127,7 @@ endif()
 if(TARGET malt_sim_engine)
   malt_test(test_sim_unit LABEL unit
     SOURCES sim/test_contact_kernel.cpp sim/test_collisions.cpp sim/test_intruder_surface.cpp sim/test_world.cpp
-    sim/test_partner_plan.cpp sim/test_pair_block.cpp
+    sim/test_partner_plan.cpp sim/test_pair_block.cpp sim/test_neighbor_list.cpp
     LIBS malt_sim_engine)
 endif()
 if(TARGET malt_sim_run)

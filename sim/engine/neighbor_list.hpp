@@ -38,8 +38,9 @@ class NeighborList {
     reach_ = reach_fraction;
     skin_ = skin;
   }
-  /// Sorts `p` (and `hist`) by cell and rebuilds the lists.
-  void build(Particles& p, ParticleHistories& hist, const Domain& dom);
+  /// Sorts `p` (and `hist`) by cell and rebuilds the lists, on `threads`
+  /// threads (the lists are the same for any number).
+  void build(Particles& p, ParticleHistories& hist, const Domain& dom, int threads = 1);
   /// True when, from the largest squared displacement of a grain since the
   /// last build, some grain moved more than skin/2.
   bool moved_too_far(double max_displacement2) const { return max_displacement2 > 0.25 * skin_ * skin_; }
@@ -88,6 +89,7 @@ class NeighborList {
   long builds_{0};
   long generation_{0};
   void index_incoming();
+  void store_parts(const std::vector<NeighborEntry>* const* parts, std::size_t part_count);
   void store(const std::vector<NeighborEntry>& entries);  ///< replaces the arrays, exact sizes
 };
 

@@ -72,9 +72,13 @@ void World::configure_neighbors() {
   intruder_force_.assign(p_.size(), Vec3::Zero());
 }
 
+int World::build_threads() const {
+  return p_.size() >= s_.parallel_min_grains ? omp_get_max_threads() : 1;
+}
+
 void World::rebuild() {
   configure_neighbors();
-  list_.build(p_, hist_, s_.domain);
+  list_.build(p_, hist_, s_.domain, build_threads());
 }
 
 void World::restore_neighbors(std::vector<std::uint32_t> offsets, const std::vector<NeighborEntry>& entries) {
@@ -154,7 +158,7 @@ bool World::step(StepError& error) {
     }
   }
   if (intruder_.present) intruder_.apex += dt * intruder_.velocity;
-  if (list_.moved_too_far(moved2)) list_.build(p_, hist_, s_.domain);
+  if (list_.moved_too_far(moved2)) list_.build(p_, hist_, s_.domain, build_threads());
   ++steps_;
   time_ += dt;
   return (this->*forces_)(error);  // forces, then the second half kick (force_loop.hpp)

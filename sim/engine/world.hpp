@@ -108,6 +108,7 @@ class World {
 
  private:
   void configure_neighbors();
+  int build_threads() const;  ///< threads for a list rebuild (as for the force loop)
   /// The step's forces and its second half kick (force_loop.hpp).
   template <std::uint32_t Mask>
   bool forces_and_kick(StepError& error);

@@ -1,0 +1,113 @@
+// The Verlet lists (engine/neighbor_list.hpp): every pair within reach once,
+// under the smaller stable id, histories carried across a rebuild, and the
+// same lists whatever the number of threads that build them.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "engine/neighbor_list.hpp"
+
+namespace {
+using namespace malt::sim;
+
+constexpr double kSkin = 0.3e-3;
+
+// Grains of three sizes at random in a periodic 12 mm x 12 mm box, sparse
+// enough to place without overlap checks (the lists do not care).
+Particles random_grains(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> at(0.0, 12e-3), up(0.0, 20e-3);
+  const double radii[] = {0.85e-3, 1.0e-3, 1.15e-3};
+  Particles p;
+  for (std::size_t i = 0; i < n; ++i) p.add(Vec3(at(rng), at(rng), up(rng)), radii[i % 3], 2500);
+  return p;
+}
+
+Domain box() {
+  Domain d;
+  d.lx = d.ly = 12e-3;
+  return d;
+}
+
+ParticleHistories histories_for(std::size_t n) {
+  ParticleHistories h;
+  h.floor.assign(n, PairHistory{});
+  h.intruder.assign(n, PairHistory{});
+  return h;
+}
+
+TEST(NeighborList, HoldsEveryPairWithinReachOnceUnderTheSmallerId) {
+  Particles p = random_grains(600, 3);
+  ParticleHistories h = histories_for(p.size());
+  NeighborList list;
+  list.configure(0.0, kSkin);
+  list.build(p, h, box());
+  const Domain d = box();
+  std::size_t expected = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      if (p.id[j] <= p.id[i]) continue;
+      const double lim = p.r[i] + p.r[j] + kSkin;
+      if (d.image(p.x[i] - p.x[j]).squaredNorm() >= lim * lim) continue;
+      ++expected;
+      bool found = false;
+      for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) found = found || list.partner(k) == j;
+      EXPECT_TRUE(found) << "pair of ids " << p.id[i] << " and " << p.id[j];
+    }
+  EXPECT_GT(expected, p.size() / 4);  // the bed is dense enough to mean something
+  EXPECT_EQ(list.entry_count(), expected);
+}
+
+TEST(NeighborList, AnyNumberOfThreadsBuildsTheSameListsAndCarriesTheHistories) {
+  Particles p = random_grains(900, 5);
+  ParticleHistories h = histories_for(p.size());
+  NeighborList first;
+  first.configure(0.0, kSkin);
+  first.build(p, h, box());
+  // A history per entry that names its pair, then a small drift.
+  for (std::uint32_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t k = first.begin(i); k < first.end(i); ++k) {
+      HistoryRef r = first.history(k);
+      r.shear = Vec3(p.id[i], p.id[first.partner(k)], 1.0);
+      r.touched = 1;
+    }
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> jiggle(-0.05e-3, 0.05e-3);
+  for (Vec3& x : p.x) {
+    x += Vec3(jiggle(rng), jiggle(rng), jiggle(rng));
+    box().wrap(x);
+  }
+
+  std::vector<NeighborList> lists;
+  std::vector<Particles> sorted;
+  for (int threads : {1, 2, 3}) {
+    Particles q = p;
+    ParticleHistories hq = histories_for(q.size());
+    NeighborList list = first;
+    list.build(q, hq, box(), threads);
+    lists.push_back(list);
+    sorted.push_back(q);
+  }
+  const NeighborList& one = lists[0];
+  std::size_t carried = 0;
+  for (std::size_t t = 1; t < lists.size(); ++t) {
+    ASSERT_EQ(lists[t].offsets(), one.offsets()) << "threads " << t + 1;
+    ASSERT_EQ(sorted[t].id, sorted[0].id);
+    for (std::uint32_t k = 0; k < one.entry_count(); ++k) {
+      ASSERT_EQ(lists[t].partner(k), one.partner(k)) << "entry " << k;
+      EXPECT_EQ(lists[t].history(k).shear, lists[0].history(k).shear) << "entry " << k;
+    }
+  }
+  // The histories followed their pairs (by stable ids) through the re-sort.
+  for (std::uint32_t i = 0; i < sorted[0].size(); ++i)
+    for (std::uint32_t k = one.begin(i); k < one.end(i); ++k) {
+      const Vec3 s = lists[0].history(k).shear;
+      if (s.z() == 0.0) continue;  // a pair new since the first build
+      ++carried;
+      EXPECT_EQ(s.x(), sorted[0].id[i]);
+      EXPECT_EQ(s.y(), sorted[0].id[one.partner(k)]);
+    }
+  EXPECT_GT(carried, one.entry_count() / 2);
+}
+
+}  // namespace
