@@ -24,29 +24,21 @@ std::vector<NeighborEntry> NeighborList::entries() const {
 }
 
 void NeighborList::store(const std::vector<NeighborEntry>& entries) {
-  const std::vector<NeighborEntry>* one = &entries;
-  store_parts(&one, 1);
-}
-
-void NeighborList::store_parts(const std::vector<NeighborEntry>* const* parts, std::size_t part_count) {
-  std::size_t m = 0;
-  for (std::size_t q = 0; q < part_count; ++q) m += parts[q]->size();
+  const std::size_t m = entries.size();
   // Fresh vectors of exact size: no slack from earlier, larger lists.
   std::vector<std::uint32_t> partner(m);
   std::vector<Vec3> shear(m), roll(m);
   std::vector<double> twist(m);
   std::vector<std::uint16_t> bonded(m), touched(m);
-  std::size_t k = 0;
-  for (std::size_t q = 0; q < part_count; ++q)
-    for (const NeighborEntry& e : *parts[q]) {
-      partner[k] = e.j;
-      shear[k] = e.h.shear;
-      roll[k] = e.h.roll;
-      twist[k] = e.h.twist;
-      bonded[k] = e.h.bonded;
-      touched[k] = e.h.touched;
-      ++k;
-    }
+  for (std::size_t k = 0; k < m; ++k) {
+    const NeighborEntry& e = entries[k];
+    partner[k] = e.j;
+    shear[k] = e.h.shear;
+    roll[k] = e.h.roll;
+    twist[k] = e.h.twist;
+    bonded[k] = e.h.bonded;
+    touched[k] = e.h.touched;
+  }
   partner_.swap(partner);
   shear_.swap(shear);
   roll_.swap(roll);
@@ -122,14 +114,12 @@ void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& do
     hist.intruder.swap(in);
   }
   hist.x_at_build = p.x;
-  // Each cell's neighbour cells (itself included), without duplicates when
-  // a dimension has fewer than 3 cells: found once per cell, not per grain.
-  std::vector<std::uint32_t> near_begin(cells + 1, 0);
-  std::vector<int> near;
-  near.reserve(cells * 27);
-  for (std::size_t c = 0; c < cells; ++c) {
-    const int ix = static_cast<int>(c % nx), iy = static_cast<int>((c / nx) % ny), iz = static_cast<int>(c / (nx * ny));
-    const std::size_t mine = near.size();
+  // A cell's neighbour cells (itself included). Periodic x and y with fewer
+  // than 3 cells would list a cell twice: only then are duplicates removed.
+  const bool may_repeat = nx < 3 || ny < 3;
+  auto near_cells = [&](int c, int* out) {
+    const int ix = c % nx, iy = (c / nx) % ny, iz = c / (nx * ny);
+    int count = 0;
     for (int dz = -1; dz <= 1; ++dz) {
       const int z = iz + dz;
       if (z < 0 || z >= nz) continue;
@@ -137,67 +127,91 @@ void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& do
         for (int dx = -1; dx <= 1; ++dx) {
           const int x = (ix + dx + nx) % nx, y = (iy + dy + ny) % ny;
           const int cc = (z * ny + y) * nx + x;
-          if (std::find(near.begin() + static_cast<std::ptrdiff_t>(mine), near.end(), cc) == near.end())
-            near.push_back(cc);
+          if (!may_repeat || std::find(out, out + count, cc) == out + count) out[count++] = cc;
         }
     }
-    near_begin[c + 1] = static_cast<std::uint32_t>(near.size());
-  }
+    return count;
+  };
 
-  // The lists: the grains split into contiguous ranges, one per thread, each
-  // appending its grains' entries in grain order; the ranges are then joined
-  // in order, so the lists are the same for any number of threads. The old
-  // lists are only read (they are replaced at the end).
+  // The pairs within reach, each found once: grain i looks at the grains
+  // after it (in the sorted order) in its own and the neighbouring cells. A
+  // cell is a run of indices, so that is one range per cell, with no test
+  // per candidate. The grains are split into ranges, one per thread.
   if (threads < 1) threads = 1;
-  std::vector<std::vector<NeighborEntry>> parts(static_cast<std::size_t>(threads));
-  std::vector<std::uint32_t> count(n, 0);
+  struct Pair {
+    std::uint32_t i, j;
+  };
+  std::vector<std::vector<Pair>> found(static_cast<std::size_t>(threads));
   const std::size_t old_total = partner_.size();
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
     const int t = omp_get_thread_num();
     const std::size_t first_grain = n * t / threads, last_grain = n * (t + 1) / threads;
-    std::vector<NeighborEntry>& fresh = parts[t];
-    fresh.reserve(old_total / threads + old_total / (16 * threads) + 64);
+    std::vector<Pair>& mine = found[t];
+    mine.reserve(old_total / threads + old_total / (16 * threads) + 64);
+    int near[27], near_count = 0, near_of = -1;  // the neighbour cells of cell near_of
     for (std::size_t i = first_grain; i < last_grain; ++i) {
       const int c = cell[order[i]];  // cell[] is by the index before the sort
-      const std::size_t first = fresh.size();
-      for (std::uint32_t q = near_begin[c]; q < near_begin[c + 1]; ++q) {
+      if (c != near_of) {  // the grains are sorted by cell: once per cell
+        near_count = near_cells(c, near);
+        near_of = c;
+      }
+      const Vec3 xi = p.x[i];
+      const double ri = p.r[i];
+      for (int q = 0; q < near_count; ++q) {
         const int cc = near[q];
-        for (std::uint32_t j = cell_start[cc]; j < cell_start[cc + 1]; ++j) {
-          if (p.id[j] <= p.id[i]) continue;  // each pair once, under the smaller stable id (histories never flip)
-          const double rsum = p.r[i] + p.r[j];
-          const double lim = rsum * (1.0 + reach_) + skin_;
-          if (dom.image(p.x[i] - p.x[j]).squaredNorm() < lim * lim) fresh.push_back(NeighborEntry{j, PairHistory{}});
+        const std::uint32_t after = static_cast<std::uint32_t>(i) + 1;
+        for (std::uint32_t j = std::max(cell_start[cc], after); j < cell_start[cc + 1]; ++j) {
+          const double lim = (ri + p.r[j]) * (1.0 + reach_) + skin_;
+          if (dom.image(xi - p.x[j]).squaredNorm() < lim * lim) mine.push_back(Pair{static_cast<std::uint32_t>(i), j});
         }
       }
-      // Sorted by the partner's stable id: deterministic order, and the old
-      // history is found by binary search.
-      std::sort(fresh.begin() + static_cast<std::ptrdiff_t>(first), fresh.end(),
-                [&](const NeighborEntry& a, const NeighborEntry& b) { return p.id[a.j] < p.id[b.j]; });
-      if (have_old) {
-        const std::uint32_t me = p.id[i];
-        std::uint32_t lo = old_first[me];
-        const std::uint32_t hi = old_last[me];
-        for (std::size_t k = first; k < fresh.size(); ++k) {
-          const std::uint32_t want = p.id[fresh[k].j];
-          // The old entries refer to their partners by the old indices.
-          const std::uint32_t* at = std::lower_bound(partner_.data() + lo, partner_.data() + hi, want,
-                                                     [&](std::uint32_t old_j, std::uint32_t id) { return old_id[old_j] < id; });
-          const auto e = static_cast<std::uint32_t>(at - partner_.data());
-          if (e != hi && old_id[*at] == want) {
-            fresh[k].h = PairHistory{shear_[e], roll_[e], twist_[e], bonded_[e], touched_[e]};
-            lo = e + 1;
-          }
-        }
-      }
-      count[i] = static_cast<std::uint32_t>(fresh.size() - first);
     }
   }
+
+  // Each pair goes to the list of its grain with the smaller stable id (so a
+  // history never changes owner or sign).
+  std::vector<std::uint32_t> count(n, 0);
+  auto owner = [&](const Pair& e) { return p.id[e.i] < p.id[e.j] ? e.i : e.j; };
+  for (const auto& part : found)
+    for (const Pair& e : part) ++count[owner(e)];
   offset_.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) offset_[i + 1] = offset_[i] + count[i];
-  std::vector<const std::vector<NeighborEntry>*> in_order;
-  for (const auto& part : parts) in_order.push_back(&part);
-  store_parts(in_order.data(), in_order.size());
+  std::vector<NeighborEntry> fresh(offset_[n]);
+  {
+    std::vector<std::uint32_t> fill(offset_.begin(), offset_.end() - 1);
+    for (auto& part : found) {
+      for (const Pair& e : part) {
+        const std::uint32_t o = owner(e);
+        fresh[fill[o]++].j = o == e.i ? e.j : e.i;
+      }
+      std::vector<Pair>().swap(part);
+    }
+  }
+
+  // Each list sorted by the partner's stable id (a deterministic order,
+  // whatever the threads found first), with the old histories: found by
+  // binary search in the old lists, which refer to partners by old index.
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto first = fresh.begin() + offset_[i], last = fresh.begin() + offset_[i + 1];
+    std::sort(first, last, [&](const NeighborEntry& a, const NeighborEntry& b) { return p.id[a.j] < p.id[b.j]; });
+    if (!have_old) continue;
+    const std::uint32_t me = p.id[i];
+    std::uint32_t lo = old_first[me];
+    const std::uint32_t hi = old_last[me];
+    for (auto it = first; it != last; ++it) {
+      const std::uint32_t want = p.id[it->j];
+      const std::uint32_t* at = std::lower_bound(partner_.data() + lo, partner_.data() + hi, want,
+                                                 [&](std::uint32_t old_j, std::uint32_t id) { return old_id[old_j] < id; });
+      const auto e = static_cast<std::uint32_t>(at - partner_.data());
+      if (e != hi && old_id[*at] == want) {
+        it->h = PairHistory{shear_[e], roll_[e], twist_[e], bonded_[e], touched_[e]};
+        lo = e + 1;
+      }
+    }
+  }
+  store(fresh);
   index_incoming();
 }
 

@@ -89,7 +89,6 @@ class NeighborList {
   long builds_{0};
   long generation_{0};
   void index_incoming();
-  void store_parts(const std::vector<NeighborEntry>* const* parts, std::size_t part_count);
   void store(const std::vector<NeighborEntry>& entries);  ///< replaces the arrays, exact sizes
 };
 

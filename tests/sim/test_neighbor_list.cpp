@@ -14,18 +14,18 @@ constexpr double kSkin = 0.3e-3;
 
 // Grains of three sizes at random in a periodic 12 mm x 12 mm box, sparse
 // enough to place without overlap checks (the lists do not care).
-Particles random_grains(std::size_t n, unsigned seed) {
+Particles random_grains(std::size_t n, unsigned seed, double side = 12e-3) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> at(0.0, 12e-3), up(0.0, 20e-3);
+  std::uniform_real_distribution<double> at(0.0, side), up(0.0, 20e-3);
   const double radii[] = {0.85e-3, 1.0e-3, 1.15e-3};
   Particles p;
   for (std::size_t i = 0; i < n; ++i) p.add(Vec3(at(rng), at(rng), up(rng)), radii[i % 3], 2500);
   return p;
 }
 
-Domain box() {
+Domain box(double side = 12e-3) {
   Domain d;
-  d.lx = d.ly = 12e-3;
+  d.lx = d.ly = side;
   return d;
 }
 
@@ -36,26 +36,30 @@ ParticleHistories histories_for(std::size_t n) {
   return h;
 }
 
+// Boxes of 4 cells across, and of 2 and 1 (where a periodic neighbour cell
+// would be met twice).
 TEST(NeighborList, HoldsEveryPairWithinReachOnceUnderTheSmallerId) {
-  Particles p = random_grains(600, 3);
-  ParticleHistories h = histories_for(p.size());
-  NeighborList list;
-  list.configure(0.0, kSkin);
-  list.build(p, h, box());
-  const Domain d = box();
-  std::size_t expected = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::size_t j = 0; j < p.size(); ++j) {
-      if (p.id[j] <= p.id[i]) continue;
-      const double lim = p.r[i] + p.r[j] + kSkin;
-      if (d.image(p.x[i] - p.x[j]).squaredNorm() >= lim * lim) continue;
-      ++expected;
-      bool found = false;
-      for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) found = found || list.partner(k) == j;
-      EXPECT_TRUE(found) << "pair of ids " << p.id[i] << " and " << p.id[j];
-    }
-  EXPECT_GT(expected, p.size() / 4);  // the bed is dense enough to mean something
-  EXPECT_EQ(list.entry_count(), expected);
+  for (const double side : {12e-3, 6e-3, 3e-3}) {
+    Particles p = random_grains(static_cast<std::size_t>(600 * side * side / 144e-6), 3, side);
+    ParticleHistories h = histories_for(p.size());
+    NeighborList list;
+    list.configure(0.0, kSkin);
+    const Domain d = box(side);
+    list.build(p, h, d, 2);
+    std::size_t expected = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = 0; j < p.size(); ++j) {
+        if (p.id[j] <= p.id[i]) continue;
+        const double lim = p.r[i] + p.r[j] + kSkin;
+        if (d.image(p.x[i] - p.x[j]).squaredNorm() >= lim * lim) continue;
+        ++expected;
+        bool found = false;
+        for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) found = found || list.partner(k) == j;
+        EXPECT_TRUE(found) << "box " << side << ": pair of ids " << p.id[i] << " and " << p.id[j];
+      }
+    EXPECT_GT(expected, p.size() / 4) << "box " << side;  // dense enough to mean something
+    EXPECT_EQ(list.entry_count(), expected) << "box " << side;
+  }
 }
 
 TEST(NeighborList, AnyNumberOfThreadsBuildsTheSameListsAndCarriesTheHistories) {
