@@ -24,7 +24,7 @@ struct WorldSettings {
   std::uint32_t effects{kAllEffects};
   double timestep{4e-6};         ///< Δt [s]
   double gravity{9.81};          ///< [m/s²], acting along -z
-  double skin_fraction{0.15};    ///< Verlet skin as a fraction of the largest diameter [-]
+  double skin_fraction{0.08};    ///< Verlet skin as a fraction of the largest diameter [-] (docs/sim-performance.md)
   double blowup_overlap{0.25};   ///< an overlap beyond this fraction of the smaller radius is a blow-up [-]
   /// Δt must not exceed this fraction of the Rayleigh time [-]; the paper's
   /// 4e-6 s for 1.7 mm grains is 0.55 of it.
