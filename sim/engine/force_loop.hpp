@@ -177,8 +177,10 @@ bool World::forces_and_kick(StepError& error) {
       bad = "overlap blow-up (overlap beyond the limit of the smaller radius: time step too large or grains too soft)";
       partner_id = mine.failures[next_failure++].partner_id;
     }
-    // Floor at z = 0 (friction μ_gg).
-    {
+    // Floor at z = 0 (friction μ_gg); most grains are far above it.
+    if (xi.z() >= ri) {
+      forget(hist_.floor[i]);
+    } else {
       const ContactResult c = wall_contact<E>(law_, Vec3::UnitZ(), xi.z(), ri, mi, vi, wi, Vec3::Zero(),
                                               s_.grains.friction, dt, hist_.floor[i]);
       f += c.force;
