@@ -42,11 +42,13 @@ bool World::forces_and_kick(StepError& error) {
     recv_f_.assign(n, Vec3::Zero());
     recv_t_.assign(n, Vec3::Zero());
   }
+  int pass_threads = 1;
 #pragma omp parallel if (n >= s_.parallel_min_grains)
   {
 #pragma omp single
   {
     const int threads = omp_get_num_threads();
+    pass_threads = threads;
     if (scratch_.size() < static_cast<std::size_t>(threads)) scratch_.resize(threads);
     if (plan_.prepare(list_, n, threads) || threads == 1) {
       steps_since_balance_ = 0;
@@ -69,6 +71,7 @@ bool World::forces_and_kick(StepError& error) {
   const double started = omp_get_wtime();
   ThreadScratch& mine = scratch_[thread];
   mine.failures.clear();
+  mine.intruder_forces.clear();
   const std::uint32_t first = plan_.chunk_begin(thread), last = plan_.chunk_end(thread);
   // A blow-up of pair (i, partner): the first one of each grain is kept.
   auto pair_blew_up = [&](std::uint32_t i, std::uint32_t partner) {
@@ -190,7 +193,6 @@ bool World::forces_and_kick(StepError& error) {
         partner = "floor";
       }
     }
-    Vec3 fi = Vec3::Zero();
     if (with_intruder) {
       const Vec3 rel = s_.domain.image(xi - apex);
       if (std::fabs(rel.x()) < box.x() + ri && std::fabs(rel.y()) < box.y() + ri && rel.z() > -ri &&
@@ -201,7 +203,7 @@ bool World::forces_and_kick(StepError& error) {
             law_, q.normal, q.gap, ri, mi, vi, wi, v_intruder, s_.grains.intruder_friction, dt, hist_.intruder[i]);
         f += c.force;
         t += c.torque;
-        fi = -c.force;
+        if (c.active) mine.intruder_forces.push_back(-c.force);
         if (c.active && c.overlap > blowup * ri && bad == nullptr) {
           bad = "overlap blow-up against the intruder";
           partner = "intruder";
@@ -210,7 +212,6 @@ bool World::forces_and_kick(StepError& error) {
         forget(hist_.intruder[i]);
       }
     }
-    intruder_force_[i] = fi;
     if (bad == nullptr && !(std::isfinite(f.x()) && std::isfinite(f.y()) && std::isfinite(f.z()) &&
                             std::isfinite(t.squaredNorm()) && std::isfinite(xi.squaredNorm()))) {
       bad = "non-finite force, torque or position (NaN or Inf)";
@@ -241,8 +242,13 @@ bool World::forces_and_kick(StepError& error) {
   mine.busy += omp_get_wtime() - resumed;
   }  // omp parallel
   if (with_intruder) {
+    // In particle order whatever the thread count (the grains not touching
+    // it gave +0, which changes no sum that starts at +0). Kept per thread
+    // instead of per grain: a per-grain array written by every thread and
+    // read here moved a cache line between the cores for every 3 grains.
     Vec3 total = Vec3::Zero();
-    for (std::size_t i = 0; i < n; ++i) total += intruder_force_[i];
+    for (int t = 0; t < pass_threads; ++t)
+      for (const Vec3& f : scratch_[t].intruder_forces) total += f;
     intruder_.force = total;
   }
   return !failed;

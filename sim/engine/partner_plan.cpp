@@ -10,10 +10,20 @@ std::size_t PartnerPlan::bytes() const {
 bool PartnerPlan::prepare(const NeighborList& list, std::size_t grains, int threads) {
   if (threads < 1) threads = 1;
   if (threads == threads_ && generation_ == list.generation() && shared_.size() == grains) return false;
+  const auto n = static_cast<std::uint32_t>(grains);
+  // After a rebuild with the same threads and grains, the chunks stay where
+  // the balancing put them: the grains are re-sorted by cell, so an index
+  // still stands for about the same place, and the bounds measured to
+  // balance the work (the intruder's side costs more) stay good.
+  const bool keep = threads == threads_ && chunk_.size() == static_cast<std::size_t>(threads) + 1 &&
+                    chunk_.back() == n && threads > 1;
   threads_ = threads;
   generation_ = list.generation();
+  if (keep) {
+    plan_slots(list, grains);
+    return true;
+  }
   const std::uint64_t entries = list.entry_count();
-  const auto n = static_cast<std::uint32_t>(grains);
 
   // Chunks of about entries/threads entries each (grains in order).
   chunk_.assign(static_cast<std::size_t>(threads) + 1, n);

@@ -23,7 +23,9 @@ namespace malt::sim {
 class PartnerPlan {
  public:
   /// Makes the plan for `threads` chunks of `list`, unless it is already
-  /// (then false). New chunks hold about the same number of entries.
+  /// (then false). New chunks hold about the same number of entries; for a
+  /// rebuilt list of the same grains and threads the chunks stay as they
+  /// were (as balanced by rebalance()) and only the slots are planned anew.
   bool prepare(const NeighborList& list, std::size_t grains, int threads);
   /// Moves the chunk bounds so that each chunk would have taken the same
   /// time, from the time each took (any unit) since the last plan, taking a

@@ -69,7 +69,6 @@ void World::configure_neighbors() {
   for (double r : p_.r) r_max = std::fmax(r_max, r);
   const double reach = (s_.effects & kCohesion) ? s_.grains.cohesion_range : 0.0;
   list_.configure(reach, s_.skin_fraction * 2.0 * r_max);
-  intruder_force_.assign(p_.size(), Vec3::Zero());
 }
 
 int World::build_threads() const {
@@ -121,7 +120,7 @@ std::size_t World::memory_bytes() const {
   const std::size_t n = p_.size();
   return n * (5 * sizeof(Vec3) + 4 * sizeof(double) + sizeof(std::uint32_t)) +
          hist_.floor.capacity() * sizeof(PairHistory) * 2 + hist_.x_at_build.capacity() * sizeof(Vec3) +
-         intruder_force_.capacity() * sizeof(Vec3) + list_.bytes() +
+         list_.bytes() +
          (recv_f_.capacity() + recv_t_.capacity() + slot_f_.capacity() + slot_t_.capacity()) * sizeof(Vec3) +
          plan_.bytes();
 }

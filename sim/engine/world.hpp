@@ -124,7 +124,6 @@ class World {
   NeighborList list_;
   IntruderState intruder_;
   std::unique_ptr<IntruderSurface> surface_;
-  std::vector<Vec3> intruder_force_;  ///< per particle, summed in index order (deterministic)
   // What each grain receives from the pairs in other grains' lists (force,
   // torque), added to f and t and zeroed by step(); and the slots of the
   // entries whose partner is fed by more than one thread (partner_plan.hpp).
@@ -138,6 +137,9 @@ class World {
   struct alignas(64) ThreadScratch {  // own cache lines: no false sharing between threads
     PairBlock block;
     std::vector<PairFailure> failures;
+    /// The intruder's force from each grain of the chunk touching it, in
+    /// grain order: joined in chunk order they are in particle order.
+    std::vector<Vec3> intruder_forces;
     double busy{0};  ///< seconds in the pair and grain passes since the last balancing
   };
   std::vector<ThreadScratch> scratch_;

@@ -83,4 +83,28 @@ TEST(PartnerPlan, ExactlyThePartnersOfSeveralChunksAreSharedWithSlotsInEntryOrde
   }
 }
 
+TEST(PartnerPlan, ARebuiltListKeepsTheBalancedChunksAndPlansItsSlotsAnew) {
+  World w = lattice(6);
+  const std::size_t n = w.particles().size();
+  PartnerPlan plan;
+  ASSERT_TRUE(plan.prepare(w.neighbors(), n, 2));
+  const std::uint32_t even = plan.chunk_end(0);
+  plan.rebalance(w.neighbors(), n, {1.0, 3.0});  // the second chunk took three times longer
+  const std::uint32_t balanced = plan.chunk_end(0);
+  EXPECT_GT(balanced, even);
+  w.rebuild();
+  EXPECT_TRUE(plan.prepare(w.neighbors(), n, 2));  // a new list: planned again
+  EXPECT_EQ(plan.chunk_end(0), balanced);
+  EXPECT_FALSE(plan.prepare(w.neighbors(), n, 2));  // the same list: nothing to do
+  // The slots match the kept chunks: shared = fed from both sides.
+  const NeighborList& list = w.neighbors();
+  std::vector<std::set<int>> feeders(n);
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) feeders[list.partner(k)].insert(i < balanced ? 0 : 1);
+  for (std::uint32_t j = 0; j < n; ++j) EXPECT_EQ(plan.shared(j), feeders[j].size() > 1) << "grain " << j;
+  // Another thread count starts again from chunks of equal entries.
+  ASSERT_TRUE(plan.prepare(w.neighbors(), n, 3));
+  EXPECT_EQ(plan.chunk_end(2), n);
+}
+
 }  // namespace
