@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
   std::size_t bytes = 0;
   for (std::uint32_t mask : masks) {
     if (only_mask >= 0 && mask != static_cast<std::uint32_t>(only_mask)) continue;
-    for (int threads : {1, cores}) {
+    for (int threads : cores > 1 ? std::vector<int>{1, cores} : std::vector<int>{1}) {
       if (only_threads > 0 && threads != only_threads) continue;
       PenetrationRun run(scene);
       if (!load_checkpoint(bed, run, error)) {
