@@ -132,7 +132,7 @@ if(TARGET malt_sim_engine)
 endif()
 if(TARGET malt_sim_run)
   malt_test(test_sim_run LABEL unit SOURCES sim/test_scene_and_run.cpp LIBS malt_sim_run)
-  # A whole DEM run (~7 s): label dem, run by the ci preset, not under sanitizers.
+  # A whole DEM run (~9 s): label dem, run by the ci preset, not under sanitizers.
   # Whole runs use every core (OpenMP): PROCESSORS keeps ctest -j from
   # running anything beside them, since two OpenMP jobs on two cores spin
   # against each other (measured: 12 s + 14 s alone, 237 s each together).
