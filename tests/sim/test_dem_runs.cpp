@@ -1,4 +1,4 @@
-// A whole DEM penetration (sim/scenes/slope_cone.toml, ~30 s on 2 cores):
+// A whole DEM penetration (sim/scenes/slope_cone.toml, ~9 s on 2 cores):
 // the settled bed is near the paper's packing of 0.6, and once the tip is a
 // few grains deep F_p grows with depth as Eq. 4-5 say for a cone in the tip
 // regime, F ∝ z³ (log-log slope near 3). The scene is sized for this: grains
