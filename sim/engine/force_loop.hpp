@@ -38,7 +38,7 @@ bool World::forces_and_kick(StepError& error) {
   if (with_intruder) box = surface_->half_extent();
   const double blowup = s_.blowup_overlap;
   bool failed = false;
-  if (recv_f_.size() != n) {  // what each grain receives from other grains' lists (zeroed by step())
+  if (recv_f_.size() != n) {  // what each grain receives from other grains' lists (zeroed again by pass 3)
     recv_f_.assign(n, Vec3::Zero());
     recv_t_.assign(n, Vec3::Zero());
   }

@@ -125,8 +125,9 @@ class World {
   IntruderState intruder_;
   std::unique_ptr<IntruderSurface> surface_;
   // What each grain receives from the pairs in other grains' lists (force,
-  // torque), added to f and t and zeroed by step(); and the slots of the
-  // entries whose partner is fed by more than one thread (partner_plan.hpp).
+  // torque), added to f and t and zeroed in the force loop's last pass; and
+  // the slots of the entries whose partner is fed by more than one thread
+  // (partner_plan.hpp).
   std::vector<Vec3> recv_f_, recv_t_, slot_f_, slot_t_;
   PartnerPlan plan_;
   // Per thread: the block of touching pairs being collected, and the grains
