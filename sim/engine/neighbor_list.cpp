@@ -61,8 +61,9 @@ void NeighborList::index_incoming() {
 void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& dom, int threads) {
   const std::size_t n = p.size();
   ++builds_;
-  // Old histories by stable id: old_of[id] = [first, last) in the old entries,
-  // whose partners are referred to by the old indices (old_id maps them).
+  // Old histories by stable id: [old_first[id], old_last[id]) in the old
+  // entries, whose partners are referred to by the old indices (old_id maps
+  // them).
   std::vector<std::uint32_t> old_first(n + 1, 0), old_last(n + 1, 0), old_id(n, 0);
   const bool have_old = offset_.size() == n + 1;
   if (have_old) {
@@ -158,9 +159,9 @@ void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& do
       }
       const Vec3 xi = p.x[i];
       const double ri = p.r[i];
+      const auto after = static_cast<std::uint32_t>(i) + 1;
       for (int q = 0; q < near_count; ++q) {
         const int cc = near[q];
-        const std::uint32_t after = static_cast<std::uint32_t>(i) + 1;
         for (std::uint32_t j = std::max(cell_start[cc], after); j < cell_start[cc + 1]; ++j) {
           const double lim = (ri + p.r[j]) * (1.0 + reach_) + skin_;
           if (dom.image(xi - p.x[j]).squaredNorm() < lim * lim) mine.push_back(Pair{static_cast<std::uint32_t>(i), j});
