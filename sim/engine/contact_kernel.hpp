@@ -65,6 +65,18 @@ MALT_SIM_INLINE void forget(HistoryRef h) {
     h.touched = 0;
   }
 }
+/// The same for a combination of effects: only the parts E uses can hold
+/// anything (the others are never written), so only those are cleared.
+template <class E>
+MALT_SIM_INLINE void forget(HistoryRef h) {
+  if (h.touched) {
+    if constexpr (E::tangential) h.shear.setZero();
+    if constexpr (E::rolling) h.roll.setZero();
+    if constexpr (E::twisting) h.twist = 0.0;
+    if constexpr (E::cohesion) h.bonded = 0;
+    h.touched = 0;
+  }
+}
 
 struct ContactResult {
   Vec3 force{Vec3::Zero()};

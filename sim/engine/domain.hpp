@@ -19,8 +19,10 @@ struct Domain {
   /// d - (-L) and d - 0 are bit for bit d + L and d.
   Vec3 image(Vec3 d) const {
     const double hx = 0.5 * lx, hy = 0.5 * ly;
-    const double sx = d.x() > hx ? lx : (d.x() < -hx ? -lx : 0.0);
-    const double sy = d.y() > hy ? ly : (d.y() < -hy ? -ly : 0.0);
+    // Two independent selects each (a compare and a mask), not a chain:
+    // GCC turns a nested ?: into branches. L - 0, 0 - L and 0 - 0 are exact.
+    const double sx = (d.x() > hx ? lx : 0.0) - (d.x() < -hx ? lx : 0.0);
+    const double sy = (d.y() > hy ? ly : 0.0) - (d.y() < -hy ? ly : 0.0);
     d.x() -= sx;
     d.y() -= sy;
     return d;

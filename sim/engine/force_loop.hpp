@@ -88,6 +88,7 @@ bool World::forces_and_kick(StepError& error) {
     }
   };
   std::uint32_t next_slot = plan_.slot_begin(thread);
+  const bool any_shared = plan_.shared_count() > 0;  // none with one thread: skip the per-entry lookup
 
   // (1) Grain pairs.
   if constexpr (!E::cohesion) {
@@ -114,17 +115,17 @@ bool World::forces_and_kick(StepError& error) {
       const double ri = p_.r[i], mi = p_.m[i];
       for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
         const std::uint32_t j = list_.partner(k);
-        const std::uint32_t slot = plan_.shared(j) ? next_slot++ : kNoSlot;
+        const std::uint32_t slot = any_shared && plan_.shared(j) ? next_slot++ : kNoSlot;
         const Vec3 d = s_.domain.image(xi - p_.x[j]);
         const double dist2 = d.squaredNorm();
-        HistoryRef h = list_.history(k);
+        std::uint16_t& touched = list_.touched(k);
         if (!interacts<E>(s_.grains, dist2, ri + p_.r[j])) {
-          forget(h);
+          if (touched) forget<E>(list_.history(k));
           if (slot != kNoSlot) give(j, slot, Vec3::Zero(), Vec3::Zero());
           continue;
         }
-        h.touched = 1;
-        block.add<E>(k, i, j, slot, d, dist2, vi, p_.v[j], wi, p_.w[j], ri, p_.r[j], mi, p_.m[j], h);
+        touched = 1;
+        block.add<E>(k, i, j, slot, d, dist2, vi, p_.v[j], wi, p_.w[j], ri, p_.r[j], mi, p_.m[j], list_.history(k));
         if (block.full()) flush();
       }
     }

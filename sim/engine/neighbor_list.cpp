@@ -23,6 +23,13 @@ std::vector<NeighborEntry> NeighborList::entries() const {
   return all;
 }
 
+void NeighborList::clear_unused_parts(std::uint32_t mask) {
+  if (!(mask & kTangential)) std::fill(shear_.begin(), shear_.end(), Vec3::Zero());
+  if (!(mask & kRolling)) std::fill(roll_.begin(), roll_.end(), Vec3::Zero());
+  if (!(mask & kTwisting)) std::fill(twist_.begin(), twist_.end(), 0.0);
+  if (!(mask & kCohesion)) std::fill(bonded_.begin(), bonded_.end(), std::uint16_t{0});
+}
+
 void NeighborList::store(const std::vector<NeighborEntry>& entries) {
   const std::size_t m = entries.size();
   // Fresh vectors of exact size: no slack from earlier, larger lists.

@@ -56,7 +56,14 @@ class NeighborList {
   std::uint32_t partner(std::uint32_t k) const { return partner_[k]; }
   /// Entry k's contact history, in place.
   HistoryRef history(std::uint32_t k) { return {shear_[k], roll_[k], twist_[k], bonded_[k], touched_[k]}; }
+  /// Entry k's "holds state" flag alone (the force loop tests it per entry).
+  std::uint16_t& touched(std::uint32_t k) { return touched_[k]; }
   std::size_t entry_count() const { return partner_.size(); }
+  /// Clears the history parts that the effects of `mask` do not use. The
+  /// force loop forgets an ended contact by clearing only the parts its
+  /// effects use (forget<E>), so the others must hold zero: World calls this
+  /// when effects are switched off.
+  void clear_unused_parts(std::uint32_t mask);
   // The history arrays as plain numbers (3 per entry for vectors), for the
   // block kernel (pair_block.hpp).
   double* shear_data() { return shear_.data()->data(); }

@@ -42,7 +42,9 @@ std::string World::check(const WorldSettings& s, double min_radius) {
 World::World(const WorldSettings& s) : s_(s), law_(LawConstants::of(s.material)) { set_effects(s.effects); }
 
 void World::set_effects(std::uint32_t mask) {
+  const std::uint32_t dropped = s_.effects & ~mask;
   s_.effects = mask & kAllEffects;
+  if (dropped != 0) list_.clear_unused_parts(s_.effects);  // an effect switched off forgets its history
   law_ = LawConstants::of(s_.material);
   if (!(s_.effects & kDamping)) law_.set_damping(0.0);
   forces_ = force_function(s_.effects);

@@ -115,3 +115,35 @@ TEST(NeighborList, AnyNumberOfThreadsBuildsTheSameListsAndCarriesTheHistories) {
 }
 
 }  // namespace
+
+namespace {
+
+// The force loop forgets an ended contact by clearing only the parts its
+// effects use, so switching an effect off must clear that part everywhere.
+TEST(NeighborList, ClearsTheHistoryPartsOfEffectsSwitchedOff) {
+  Particles p = random_grains(300, 7);
+  ParticleHistories h = histories_for(p.size());
+  NeighborList list;
+  list.configure(0.0, kSkin);
+  list.build(p, h, box());
+  ASSERT_GT(list.entry_count(), 0u);
+  for (std::uint32_t k = 0; k < list.entry_count(); ++k) {
+    HistoryRef r = list.history(k);
+    r.shear = Vec3(1, 2, 3);
+    r.roll = Vec3(4, 5, 6);
+    r.twist = 7;
+    r.bonded = 1;
+    r.touched = 1;
+  }
+  list.clear_unused_parts(kDamping | kTangential | kTwisting);
+  for (std::uint32_t k = 0; k < list.entry_count(); ++k) {
+    HistoryRef r = list.history(k);
+    EXPECT_EQ(r.shear, Vec3(1, 2, 3)) << "entry " << k;
+    EXPECT_EQ(r.roll, Vec3::Zero()) << "entry " << k;
+    EXPECT_EQ(r.twist, 7.0) << "entry " << k;
+    EXPECT_EQ(r.bonded, 0) << "entry " << k;
+    EXPECT_EQ(r.touched, 1) << "entry " << k;
+  }
+}
+
+}  // namespace
