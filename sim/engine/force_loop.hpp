@@ -68,6 +68,12 @@ bool World::forces_and_kick(StepError& error) {
     }
   }  // implicit barrier: every thread sees the plan
   const int thread = omp_get_thread_num();
+  // Private copies: the loops store doubles, which the compiler must
+  // otherwise assume may change the box size or a law constant, and reload
+  // them for every entry.
+  const LawConstants law = law_;
+  const Domain domain = s_.domain;
+  const GrainInteraction grains = s_.grains;
   const double started = omp_get_wtime();
   ThreadScratch& mine = scratch_[thread];
   mine.failures.clear();
@@ -95,7 +101,7 @@ bool World::forces_and_kick(StepError& error) {
     PairBlock& block = mine.block;
     block.count = 0;
     auto flush = [&] {
-      evaluate_block<E>(block, law_, s_.grains, dt);
+      evaluate_block<E>(block, law, grains, dt);
       for (std::uint32_t q = 0; q < block.count; ++q) {
         const std::uint32_t i = block.i[q], j = block.j[q];
         block.store_history<E>(q, list_.history(block.k[q]));
@@ -116,10 +122,10 @@ bool World::forces_and_kick(StepError& error) {
       for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
         const std::uint32_t j = list_.partner(k);
         const std::uint32_t slot = any_shared && plan_.shared(j) ? next_slot++ : kNoSlot;
-        const Vec3 d = s_.domain.image(xi - p_.x[j]);
+        const Vec3 d = domain.image(xi - p_.x[j]);
         const double dist2 = d.squaredNorm();
         std::uint16_t& touched = list_.touched(k);
-        if (!interacts<E>(s_.grains, dist2, ri + p_.r[j])) {
+        if (!interacts<E>(grains, dist2, ri + p_.r[j])) {
           if (touched) forget<E>(list_.history(k));
           if (slot != kNoSlot) give(j, slot, Vec3::Zero(), Vec3::Zero());
           continue;
@@ -138,8 +144,8 @@ bool World::forces_and_kick(StepError& error) {
       const double ri = p_.r[i], mi = p_.m[i];
       for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
         const std::uint32_t j = list_.partner(k);
-        const std::uint32_t slot = plan_.shared(j) ? next_slot++ : kNoSlot;
-        const ContactResult c = grain_contact<E>(law_, s_.grains, s_.domain.image(xi - p_.x[j]), ri, p_.r[j], mi,
+        const std::uint32_t slot = any_shared && plan_.shared(j) ? next_slot++ : kNoSlot;
+        const ContactResult c = grain_contact<E>(law, grains, domain.image(xi - p_.x[j]), ri, p_.r[j], mi,
                                                  p_.m[j], vi, p_.v[j], wi, p_.w[j], dt, list_.history(k));
         if (slot != kNoSlot || c.active) give(j, slot, c.force, c.torque_partner);
         if (!c.active) continue;
@@ -185,8 +191,8 @@ bool World::forces_and_kick(StepError& error) {
     if (xi.z() >= ri) {
       forget(hist_.floor[i]);
     } else {
-      const ContactResult c = wall_contact<E>(law_, Vec3::UnitZ(), xi.z(), ri, mi, vi, wi, Vec3::Zero(),
-                                              s_.grains.friction, dt, hist_.floor[i]);
+      const ContactResult c = wall_contact<E>(law, Vec3::UnitZ(), xi.z(), ri, mi, vi, wi, Vec3::Zero(),
+                                              grains.friction, dt, hist_.floor[i]);
       f += c.force;
       t += c.torque;
       if (c.active && c.overlap > blowup * ri && bad == nullptr) {
@@ -195,13 +201,13 @@ bool World::forces_and_kick(StepError& error) {
       }
     }
     if (with_intruder) {
-      const Vec3 rel = s_.domain.image(xi - apex);
+      const Vec3 rel = domain.image(xi - apex);
       if (std::fabs(rel.x()) < box.x() + ri && std::fabs(rel.y()) < box.y() + ri && rel.z() > -ri &&
           rel.z() < box.z() + ri) {
         const SurfaceQuery q = surface_->query(rel);
         // Intruder contacts: Hertz-Mindlin with μ_og, no rolling, twisting or cohesion.
         const ContactResult c = wall_contact<Effects<Mask & (kDamping | kTangential)>>(
-            law_, q.normal, q.gap, ri, mi, vi, wi, v_intruder, s_.grains.intruder_friction, dt, hist_.intruder[i]);
+            law, q.normal, q.gap, ri, mi, vi, wi, v_intruder, grains.intruder_friction, dt, hist_.intruder[i]);
         f += c.force;
         t += c.torque;
         if (c.active) mine.intruder_forces.push_back(-c.force);
