@@ -144,7 +144,8 @@ template <class E>
 MALT_SIM_INLINE bool interacts(const GrainInteraction& g, double dist2, double rsum) {
   double reach = rsum;
   if constexpr (E::cohesion) reach = rsum * (1.0 + g.cohesion_range);
-  return dist2 < reach * reach && dist2 != 0.0;
+  // dist2 is a sum of squares: != 0 is > 0. One branch, not two (&).
+  return (dist2 < reach * reach) & (dist2 > 0.0);
 }
 
 /// Grain i against grain j. `d` = x_i - x_j (minimum image).
