@@ -124,7 +124,7 @@ MALT_SIM_INLINE void hertz_mindlin(const LawConstants& law, const Vec3& n, doubl
       const double f_el = std::sqrt(f_el2);
       if (f_el > 0.0) {
         ft *= f_max / f_el;
-        h.shear = -ft / kt;
+        h.shear = ft * (-1.0 / kt);  // one division (the block kernel does the same)
       } else {
         ft.setZero();
       }

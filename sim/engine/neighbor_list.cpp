@@ -198,26 +198,26 @@ void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& do
   }
 
   // Each list sorted by the partner's stable id (a deterministic order,
-  // whatever the threads found first), with the old histories: found by
-  // binary search in the old lists, which refer to partners by old index.
+  // whatever the threads found first), with the old histories: found by the
+  // partner's id in the grain's old list (which refers to partners by old
+  // index; in no particular order, and short). Then the pairs in contact go
+  // first, each part still by id.
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (std::size_t i = 0; i < n; ++i) {
     const auto first = fresh.begin() + offset_[i], last = fresh.begin() + offset_[i + 1];
     std::sort(first, last, [&](const NeighborEntry& a, const NeighborEntry& b) { return p.id[a.j] < p.id[b.j]; });
     if (!have_old) continue;
     const std::uint32_t me = p.id[i];
-    std::uint32_t lo = old_first[me];
-    const std::uint32_t hi = old_last[me];
+    const std::uint32_t lo = old_first[me], hi = old_last[me];
     for (auto it = first; it != last; ++it) {
       const std::uint32_t want = p.id[it->j];
-      const std::uint32_t* at = std::lower_bound(partner_.data() + lo, partner_.data() + hi, want,
-                                                 [&](std::uint32_t old_j, std::uint32_t id) { return old_id[old_j] < id; });
-      const auto e = static_cast<std::uint32_t>(at - partner_.data());
-      if (e != hi && old_id[*at] == want) {
-        it->h = PairHistory{shear_[e], roll_[e], twist_[e], bonded_[e], touched_[e]};
-        lo = e + 1;
-      }
+      for (std::uint32_t e = lo; e < hi; ++e)
+        if (old_id[partner_[e]] == want) {
+          it->h = PairHistory{shear_[e], roll_[e], twist_[e], bonded_[e], touched_[e]};
+          break;
+        }
     }
+    std::stable_partition(first, last, [](const NeighborEntry& e) { return e.h.touched != 0; });
   }
   store(fresh);
   index_incoming();

@@ -1,9 +1,13 @@
 // Verlet neighbour lists built from a cell grid, with periodic wrap in x and
 // y, and the contact history carried across rebuilds. Half lists: each pair
 // once, in the list of the grain with the smaller stable id (so a history
-// never changes owner or sign when grains are re-sorted), sorted by the
-// partner's stable id so that a rebuild finds an old history by binary
-// search. A rebuild also sorts the particles by cell, which keeps neighbours
+// never changes owner or sign when grains are re-sorted). Each list holds
+// first the pairs that were in contact at the rebuild, then the others, each
+// part by the partner's stable id: a deterministic order whatever the thread
+// count, in which the force loop's touch test mostly goes the way it went
+// for the entry before (a branch it predicts). A rebuild finds an old
+// history by its partner's id in the grain's old list (a few entries). A
+// rebuild also sorts the particles by cell, which keeps neighbours
 // close in memory. The entries are stored as one array per part (partner,
 // spring, rolling, twisting, flags): the force loop streams only the arrays
 // its effects use.

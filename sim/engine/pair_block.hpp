@@ -168,7 +168,8 @@ MALT_SIM_WIDEST_VECTORS void evaluate_block(PairBlock& b, const LawConstants& la
       const double scale = f_max / std::sqrt(f_el2);
       const double slx = ftx * scale, sly = fty * scale, slz = ftz * scale;
       const double stx = ftx - gt * vtx, sty = fty - gt * vty, stz = ftz - gt * vtz;
-      const double held_x = -slx / kt, held_y = -sly / kt, held_z = -slz / kt;  // unconditional: no branch
+      const double inv_kt = -1.0 / kt;  // one division for the three components
+      const double held_x = slx * inv_kt, held_y = sly * inv_kt, held_z = slz * inv_kt;  // unconditional: no branch
       ftx = sliding ? slx : stx;
       fty = sliding ? sly : sty;
       ftz = sliding ? slz : stz;

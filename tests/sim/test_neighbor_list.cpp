@@ -118,6 +118,49 @@ TEST(NeighborList, AnyNumberOfThreadsBuildsTheSameListsAndCarriesTheHistories) {
 
 namespace {
 
+// After a rebuild each list holds the pairs in contact first, then the
+// others, each part by the partner's id, and the contact flags followed
+// their pairs.
+TEST(NeighborList, PutsThePairsInContactFirstEachPartByPartnerId) {
+  Particles p = random_grains(900, 11);
+  ParticleHistories h = histories_for(p.size());
+  NeighborList list;
+  list.configure(0.0, kSkin);
+  list.build(p, h, box());
+  auto in_contact = [&](std::uint32_t a, std::uint32_t b) { return (p.id[a] + p.id[b]) % 3 == 0; };
+  std::size_t marked = 0;
+  for (std::uint32_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t k = list.begin(i); k < list.end(i); ++k)
+      if (in_contact(i, list.partner(k))) {
+        list.history(k).touched = 1;
+        ++marked;
+      }
+  ASSERT_GT(marked, list.entry_count() / 5);
+  // Every grain moves the same (the pairs stay the same), then a rebuild.
+  for (Vec3& x : p.x) {
+    x += Vec3(0.01e-3, -0.02e-3, 0.0);
+    box().wrap(x);
+  }
+  list.build(p, h, box());
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    bool seen_free = false;
+    for (std::uint32_t k = list.begin(i); k < list.end(i); ++k) {
+      const bool touched = list.history(k).touched != 0;
+      EXPECT_EQ(touched, in_contact(i, list.partner(k))) << "the flag did not follow its pair";
+      EXPECT_FALSE(touched && seen_free) << "grain id " << p.id[i] << ": a pair in contact after a free one";
+      const bool same_part = k > list.begin(i) && touched == (list.history(k - 1).touched != 0);
+      if (same_part) {
+        EXPECT_LT(p.id[list.partner(k - 1)], p.id[list.partner(k)]) << "grain id " << p.id[i];
+      }
+      seen_free = seen_free || !touched;
+    }
+  }
+}
+
+}  // namespace
+
+namespace {
+
 // The force loop forgets an ended contact by clearing only the parts its
 // effects use, so switching an effect off must clear that part everywhere.
 TEST(NeighborList, ClearsTheHistoryPartsOfEffectsSwitchedOff) {
