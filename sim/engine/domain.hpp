@@ -19,10 +19,10 @@ struct Domain {
   /// d - (-L) and d - 0 are bit for bit d + L and d.
   Vec3 image(Vec3 d) const {
     const double hx = 0.5 * lx, hy = 0.5 * ly;
-    // Two independent selects each (a compare and a mask), not a chain:
-    // GCC turns a nested ?: into branches. L - 0, 0 - L and 0 - 0 are exact.
-    const double sx = (d.x() > hx ? lx : 0.0) - (d.x() < -hx ? lx : 0.0);
-    const double sy = (d.y() > hy ? ly : 0.0) - (d.y() < -hy ? ly : 0.0);
+    // One compare and one select per axis (a mask: GCC makes branches of
+    // two): the shift is ±L with the sign of d beyond half a box, else 0.
+    const double sx = std::fabs(d.x()) > hx ? std::copysign(lx, d.x()) : 0.0;
+    const double sy = std::fabs(d.y()) > hy ? std::copysign(ly, d.y()) : 0.0;
     d.x() -= sx;
     d.y() -= sy;
     return d;

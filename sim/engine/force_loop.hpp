@@ -202,8 +202,9 @@ bool World::forces_and_kick(StepError& error) {
     }
     if (with_intruder) {
       const Vec3 rel = domain.image(xi - apex);
-      if (std::fabs(rel.x()) < box.x() + ri && std::fabs(rel.y()) < box.y() + ri && rel.z() > -ri &&
-          rel.z() < box.z() + ri) {
+      // One branch for the four compares (&, not &&): each alone is unpredictable.
+      if ((std::fabs(rel.x()) < box.x() + ri) & (std::fabs(rel.y()) < box.y() + ri) & (rel.z() > -ri) &
+          (rel.z() < box.z() + ri)) {
         const SurfaceQuery q = surface_->query(rel);
         // Intruder contacts: Hertz-Mindlin with μ_og, no rolling, twisting or cohesion.
         const ContactResult c = wall_contact<Effects<Mask & (kDamping | kTangential)>>(
@@ -219,8 +220,9 @@ bool World::forces_and_kick(StepError& error) {
         forget(hist_.intruder[i]);
       }
     }
-    if (bad == nullptr && !(std::isfinite(f.x()) && std::isfinite(f.y()) && std::isfinite(f.z()) &&
-                            std::isfinite(t.squaredNorm()) && std::isfinite(xi.squaredNorm()))) {
+    const bool finite = std::isfinite(f.x()) & std::isfinite(f.y()) & std::isfinite(f.z()) &
+                        std::isfinite(t.squaredNorm()) & std::isfinite(xi.squaredNorm());  // one branch
+    if (!finite && bad == nullptr) {
       bad = "non-finite force, torque or position (NaN or Inf)";
       partner = "its contacts";
     }
