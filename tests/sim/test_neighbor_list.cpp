@@ -36,6 +36,14 @@ ParticleHistories histories_for(std::size_t n) {
   return h;
 }
 
+// Lists over p, built once (no reach beyond contact, the test's skin).
+NeighborList built_list(Particles& p, ParticleHistories& h) {
+  NeighborList list;
+  list.configure(0.0, kSkin);
+  list.build(p, h, box());
+  return list;
+}
+
 // Boxes of 4 cells across, and of 2 and 1 (where a periodic neighbour cell
 // would be met twice).
 TEST(NeighborList, HoldsEveryPairWithinReachOnceUnderTheSmallerId) {
@@ -114,9 +122,6 @@ TEST(NeighborList, AnyNumberOfThreadsBuildsTheSameListsAndCarriesTheHistories) {
   EXPECT_GT(carried, one.entry_count() / 2);
 }
 
-}  // namespace
-
-namespace {
 
 // After a rebuild each list holds the pairs in contact first, then the
 // others, each part by the partner's id, and the contact flags followed
@@ -124,9 +129,7 @@ namespace {
 TEST(NeighborList, PutsThePairsInContactFirstEachPartByPartnerId) {
   Particles p = random_grains(900, 11);
   ParticleHistories h = histories_for(p.size());
-  NeighborList list;
-  list.configure(0.0, kSkin);
-  list.build(p, h, box());
+  NeighborList list = built_list(p, h);
   auto in_contact = [&](std::uint32_t a, std::uint32_t b) { return (p.id[a] + p.id[b]) % 3 == 0; };
   std::size_t marked = 0;
   for (std::uint32_t i = 0; i < p.size(); ++i)
@@ -157,18 +160,13 @@ TEST(NeighborList, PutsThePairsInContactFirstEachPartByPartnerId) {
   }
 }
 
-}  // namespace
-
-namespace {
 
 // The force loop forgets an ended contact by clearing only the parts its
 // effects use, so switching an effect off must clear that part everywhere.
 TEST(NeighborList, ClearsTheHistoryPartsOfEffectsSwitchedOff) {
   Particles p = random_grains(300, 7);
   ParticleHistories h = histories_for(p.size());
-  NeighborList list;
-  list.configure(0.0, kSkin);
-  list.build(p, h, box());
+  NeighborList list = built_list(p, h);
   ASSERT_GT(list.entry_count(), 0u);
   for (std::uint32_t k = 0; k < list.entry_count(); ++k) {
     HistoryRef r = list.history(k);
