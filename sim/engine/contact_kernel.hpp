@@ -56,17 +56,9 @@ struct HistoryRef {
 
 /// Forgets a contact that is over (most neighbour entries are not in
 /// contact: test one flag instead of rewriting the history every step).
-MALT_SIM_INLINE void forget(HistoryRef h) {
-  if (h.touched) {
-    h.shear.setZero();
-    h.roll.setZero();
-    h.twist = 0.0;
-    h.bonded = 0;
-    h.touched = 0;
-  }
-}
-/// The same for a combination of effects: only the parts E uses can hold
-/// anything (the others are never written), so only those are cleared.
+/// With a combination of effects E only the parts E uses are cleared: the
+/// others are never written (World clears a part when its effect is
+/// switched off); without, every part.
 template <class E>
 MALT_SIM_INLINE void forget(HistoryRef h) {
   if (h.touched) {
@@ -77,6 +69,7 @@ MALT_SIM_INLINE void forget(HistoryRef h) {
     h.touched = 0;
   }
 }
+MALT_SIM_INLINE void forget(HistoryRef h) { forget<Effects<kAllEffects>>(h); }
 
 struct ContactResult {
   Vec3 force{Vec3::Zero()};
