@@ -12,8 +12,9 @@
 // through grain_contact(). Either way grain i's force is m g plus its pairs
 // in entry order. (2) After all threads: the shared partners' slots.
 // (3) Per thread, each grain's floor and intruder contacts, the blow-up and
-// NaN checks, what its partners gave it, and the step's second half kick
-// (Eq. 1), done here so that the grains are streamed once instead of twice.
+// NaN checks, what its partners gave it, the step's second half kick (Eq. 1)
+// and the next step's first (World::v_half_), done here so that the grains
+// are streamed once instead of three times.
 // The intruder's force is summed in particle order.
 #pragma once
 #include <omp.h>
@@ -117,7 +118,7 @@ bool World::forces_and_kick(StepError& error) {
     for (std::uint32_t i = first; i < last; ++i) {
       p_.f[i] = p_.m[i] * gravity;
       p_.t[i].setZero();
-      const Vec3 xi = p_.x[i], vi = p_.v[i], wi = p_.w[i];
+      const Vec3 xi = p_.x[i], vi = v_half_[i], wi = w_half_[i];
       const double ri = p_.r[i], mi = p_.m[i];
       for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
         const std::uint32_t j = list_.partner(k);
@@ -131,7 +132,7 @@ bool World::forces_and_kick(StepError& error) {
           continue;
         }
         touched = 1;
-        block.add<E>(k, i, j, slot, d, dist2, vi, p_.v[j], wi, p_.w[j], ri, p_.r[j], mi, p_.m[j], list_.history(k));
+        block.add<E>(k, i, j, slot, d, dist2, vi, v_half_[j], wi, w_half_[j], ri, p_.r[j], mi, p_.m[j], list_.history(k));
         if (block.full()) flush();
       }
     }
@@ -140,13 +141,13 @@ bool World::forces_and_kick(StepError& error) {
     for (std::uint32_t i = first; i < last; ++i) {
       Vec3 f = p_.m[i] * gravity;
       Vec3 t = Vec3::Zero();
-      const Vec3 xi = p_.x[i], vi = p_.v[i], wi = p_.w[i];
+      const Vec3 xi = p_.x[i], vi = v_half_[i], wi = w_half_[i];
       const double ri = p_.r[i], mi = p_.m[i];
       for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
         const std::uint32_t j = list_.partner(k);
         const std::uint32_t slot = any_shared && plan_.shared(j) ? next_slot++ : kNoSlot;
         const ContactResult c = grain_contact<E>(law, grains, domain.image(xi - p_.x[j]), ri, p_.r[j], mi,
-                                                 p_.m[j], vi, p_.v[j], wi, p_.w[j], dt, list_.history(k));
+                                                 p_.m[j], vi, v_half_[j], wi, w_half_[j], dt, list_.history(k));
         if (slot != kNoSlot || c.active) give(j, slot, c.force, c.torque_partner);
         if (!c.active) continue;
         f += c.force;
@@ -178,7 +179,7 @@ bool World::forces_and_kick(StepError& error) {
   const std::size_t failures = mine.failures.size();
   for (std::uint32_t i = first; i < last; ++i) {
     Vec3 f = p_.f[i], t = p_.t[i];
-    const Vec3 xi = p_.x[i], vi = p_.v[i], wi = p_.w[i];
+    const Vec3 xi = p_.x[i], vi = v_half_[i], wi = w_half_[i];
     const double ri = p_.r[i], mi = p_.m[i];
     const char* bad = nullptr;      // the first failure of this grain
     const char* partner = nullptr;  // "floor", "intruder", ...; nullptr: the grain partner_id
@@ -234,8 +235,13 @@ bool World::forces_and_kick(StepError& error) {
     recv_t_[i].setZero();
     p_.f[i] = f;
     p_.t[i] = t;
-    p_.v[i] += half_dt * p_.inv_m[i] * f;
-    p_.w[i] += half_dt * p_.inv_i[i] * t;
+    // The step's velocities, and the next step's half-step ones (the same
+    // expression as make_half_step_velocities()).
+    const Vec3 v_step = vi + half_dt * p_.inv_m[i] * f, w_step = wi + half_dt * p_.inv_i[i] * t;
+    p_.v[i] = v_step;
+    p_.w[i] = w_step;
+    v_half_[i] = v_step + half_dt * p_.inv_m[i] * f;
+    w_half_[i] = w_step + half_dt * p_.inv_i[i] * t;
     if (bad != nullptr) {
 #pragma omp critical(malt_sim_step_error)
       if (!failed || p_.id[i] < error.particle) {

@@ -64,6 +64,7 @@ void World::add_particle(const Vec3& x, double radius) {
   p_.add(pos, radius, s_.material.density);
   hist_.floor.emplace_back();
   hist_.intruder.emplace_back();
+  half_ready_ = false;
 }
 
 void World::configure_neighbors() {
@@ -80,11 +81,13 @@ int World::build_threads() const {
 void World::rebuild() {
   configure_neighbors();
   list_.build(p_, hist_, s_.domain, build_threads());
+  half_ready_ = false;  // the particles were re-sorted
 }
 
 void World::restore_neighbors(std::vector<std::uint32_t> offsets, const std::vector<NeighborEntry>& entries) {
   configure_neighbors();
   list_.restore(std::move(offsets), entries);
+  half_ready_ = false;
 }
 
 double World::kinetic_energy() const {
@@ -123,14 +126,29 @@ std::size_t World::memory_bytes() const {
   return n * (5 * sizeof(Vec3) + 4 * sizeof(double) + sizeof(std::uint32_t)) +
          hist_.floor.capacity() * sizeof(PairHistory) * 2 + hist_.x_at_build.capacity() * sizeof(Vec3) +
          list_.bytes() +
-         (recv_f_.capacity() + recv_t_.capacity() + slot_f_.capacity() + slot_t_.capacity()) * sizeof(Vec3) +
+         (recv_f_.capacity() + recv_t_.capacity() + slot_f_.capacity() + slot_t_.capacity() + v_half_.capacity() +
+          w_half_.capacity()) * sizeof(Vec3) +
          plan_.bytes();
 }
 
-bool World::step(StepError& error) {
-  const double dt = s_.timestep, half = 0.5 * dt;
+void World::make_half_step_velocities() {
+  const double half = 0.5 * s_.timestep;
   const std::size_t n = p_.size();
-  // Velocity Verlet (Eq. 1): half kick, drift, forces, half kick.
+  v_half_.resize(n);
+  w_half_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    v_half_[i] = p_.v[i] + half * p_.inv_m[i] * p_.f[i];
+    w_half_[i] = p_.w[i] + half * p_.inv_i[i] * p_.t[i];
+  }
+  half_ready_ = true;
+}
+
+bool World::step(StepError& error) {
+  const double dt = s_.timestep;
+  const std::size_t n = p_.size();
+  // Velocity Verlet (Eq. 1): half kick, drift, forces, half kick. The first
+  // half kick was made by the last step's force pass (v_half_).
+  if (!half_ready_ || v_half_.size() != n) make_half_step_velocities();
   // The skin check rides along with the drift (one pass over the grains);
   // a max is exact, so the reduction order does not matter.
   const bool checked = hist_.x_at_build.size() == n;
@@ -148,9 +166,7 @@ bool World::step(StepError& error) {
       last = plan_.chunk_end(thread);
     }
     for (std::size_t i = first; i < last; ++i) {
-      p_.v[i] += half * p_.inv_m[i] * p_.f[i];
-      p_.w[i] += half * p_.inv_i[i] * p_.t[i];
-      p_.x[i] += dt * p_.v[i];
+      p_.x[i] += dt * v_half_[i];
       s_.domain.rewrap(p_.x[i]);
       if (checked) {  // a compare, not std::fmax (a libm call); a NaN is caught by the force loop
         const double d2 = s_.domain.image(p_.x[i] - hist_.x_at_build[i]).squaredNorm();
@@ -159,7 +175,10 @@ bool World::step(StepError& error) {
     }
   }
   if (intruder_.present) intruder_.apex += dt * intruder_.velocity;
-  if (list_.moved_too_far(moved2)) list_.build(p_, hist_, s_.domain, build_threads());
+  if (list_.moved_too_far(moved2)) {
+    list_.build(p_, hist_, s_.domain, build_threads());
+    make_half_step_velocities();  // the particles were re-sorted: in their new order
+  }
   ++steps_;
   time_ += dt;
   return (this->*forces_)(error);  // forces, then the second half kick (force_loop.hpp)

@@ -72,7 +72,14 @@ class World {
   void set_grains(const GrainInteraction& g) { s_.grains = g; }
   void set_effects(std::uint32_t mask);
 
-  Particles& particles() { return p_; }
+  /// The particles, to change by hand: the next step then takes its
+  /// half-step velocities from them again (see v_half_). Call it again
+  /// after each step that follows: a reference kept across steps does not
+  /// tell the world that they changed.
+  Particles& particles() {
+    half_ready_ = false;
+    return p_;
+  }
   const Particles& particles() const { return p_; }
   void add_particle(const Vec3& x, double radius);
   /// Must be called after particles were added or moved by hand.
@@ -129,6 +136,16 @@ class World {
   // the slots of the entries whose partner is fed by more than one thread
   // (partner_plan.hpp).
   std::vector<Vec3> recv_f_, recv_t_, slot_f_, slot_t_;
+  // The half-step velocities v + Δt/2 F/m and ω + Δt/2 T/I (Eq. 1) that the
+  // next drift and force pass use, made by the force loop's last pass while
+  // it has F and T at hand: the drift then streams neither F, T nor the
+  // masses. p_.v and p_.w stay the velocities at the step (what observers
+  // and checkpoints see). Made again from p_ when the particles were
+  // changed by hand (half_ready_ false) or re-sorted: the same expression,
+  // so the same bits either way.
+  std::vector<Vec3> v_half_, w_half_;
+  bool half_ready_{false};
+  void make_half_step_velocities();
   PartnerPlan plan_;
   // Per thread: the block of touching pairs being collected, and the grains
   // whose pairs blew up this step (first partner of each).

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "engine/world.hpp"
 
@@ -56,6 +57,58 @@ TEST(World, NonFiniteStateIsDetected) {
   StepError err;
   EXPECT_FALSE(w.step(err));
   EXPECT_NE(err.cause.find("non-finite"), std::string::npos) << err.message();
+}
+
+// The force pass makes the next step's half-step velocities; a velocity
+// set by hand between steps must still be the one the next step uses.
+TEST(World, AVelocitySetByHandBetweenStepsIsTheOneTheNextStepUses) {
+  WorldSettings s;
+  s.timestep = 1e-6;
+  World w(s);
+  w.add_particle(Vec3(0.02, 0.02, 0.02), 1e-3);  // free flight, far above the floor
+  w.rebuild();
+  StepError err;
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(w.step(err));
+  w.particles().v[0] = Vec3(0.5, 0, 0);
+  const double x0 = w.particles().x[0].x();
+  ASSERT_TRUE(w.step(err));
+  EXPECT_NEAR(w.particles().x[0].x() - x0, 0.5 * s.timestep, 1e-15);
+  EXPECT_DOUBLE_EQ(w.particles().v[0].x(), 0.5);  // no force along x
+  // Its z velocity was set to 0 as well: one step of free fall since.
+  EXPECT_NEAR(w.particles().v[0].z(), -s.gravity * s.timestep, 1e-15);
+}
+
+// A rebuild by hand re-sorts the particles; the next step must find the
+// half-step velocities of each particle, not those of the one that was at
+// its index before.
+TEST(World, ARebuildByHandKeepsEachParticlesVelocity) {
+  auto flying = [] {
+    WorldSettings s;
+    s.timestep = 1e-6;
+    s.gravity = 0;
+    s.skin_fraction = 2.0;  // few rebuilds on their own: the one by hand finds grains in new cells
+    auto w = std::make_unique<World>(s);
+    for (int k = 0; k < 60; ++k)
+      w->add_particle(Vec3(0.002 + 0.0017 * (k % 12), 0.003 + 0.0031 * (k / 12), 0.01 + 0.0007 * (k % 5)), 0.4e-3);
+    w->rebuild();
+    Particles& p = w->particles();
+    for (std::size_t i = 0; i < p.size(); ++i) p.v[i] = Vec3(0.7 * std::sin(1.0 + p.id[i]), 0.9 * std::cos(p.id[i]), 0);
+    return w;
+  };
+  std::unique_ptr<World> a = flying(), b = flying();
+  StepError err;
+  for (int k = 0; k < 3000; ++k) ASSERT_TRUE(a->step(err) && b->step(err));
+  const std::vector<std::uint32_t> before = static_cast<const World&>(*a).particles().id;
+  a->rebuild();
+  b->particles();  // b also takes its velocities from the particles again
+  b->rebuild();
+  ASSERT_NE(static_cast<const World&>(*a).particles().id, before) << "the rebuild should re-sort the grains";
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(a->step(err) && b->step(err));
+  EXPECT_EQ(static_cast<const World&>(*a).particles().x, static_cast<const World&>(*b).particles().x);
+  // And against the velocities: each grain moved along its own.
+  const Particles& p = static_cast<const World&>(*a).particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    EXPECT_NEAR(p.v[i].x(), 0.7 * std::sin(1.0 + p.id[i]), 1e-9) << "grain id " << p.id[i];
 }
 
 TEST(World, CohesionActsOnlyWhenTheSceneAsksForIt) {
