@@ -16,8 +16,11 @@ Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
   return a + s * ab;
 }
 
-IntruderSurface::IntruderSurface(const IntruderGeometry& g) : g_(g) {
-  const double l = g.base_half_width, h = g.tip_height(), top = g.height();
+IntruderSurface::IntruderSurface(const IntruderGeometry& g)
+    : g_(g),
+      tip_height_(g.tip_height()),
+      height_(g.height()) {
+  const double l = g.base_half_width, h = tip_height_, top = height_;
   if (g.shape == IntruderShape::square_pyramid) {
     const Vec3 apex = Vec3::Zero();
     const Vec3 c[4] = {{l, l, h}, {-l, l, h}, {-l, -l, h}, {l, -l, h}};  // counter-clockwise from +z
@@ -46,9 +49,9 @@ IntruderSurface::IntruderSurface(const IntruderGeometry& g) : g_(g) {
 void IntruderSurface::add_face(std::vector<Vec3> v) {
   // Orient the face outwards whatever order it was listed in: a point of the
   // body (convex solid) must lie behind its plane.
-  const Vec3 interior(0, 0, 0.5 * g_.height());
+  const Vec3 interior(0, 0, 0.5 * height_);
   const Vec3 c = (v[1] - v[0]).cross(v[2] - v[0]);
-  if (c.norm() <= 1e-12 * g_.height() * g_.height()) return;  // zero area (no body): not a face
+  if (c.norm() <= 1e-12 * height_ * height_) return;  // zero area (no body): not a face
   Vec3 n = c.normalized();
   if (n.dot(v[0] - interior) < 0.0) {
     std::reverse(v.begin(), v.end());
@@ -64,7 +67,7 @@ void IntruderSurface::add_face(std::vector<Vec3> v) {
 Vec3 IntruderSurface::half_extent() const {
   const double l = g_.base_half_width;
   const double y = g_.shape == IntruderShape::triangular_prism ? 0.5 * g_.prism_length : l;
-  return Vec3(l, y, g_.height());
+  return Vec3(l, y, height_);
 }
 
 SurfaceQuery IntruderSurface::query(const Vec3& p) const {
@@ -74,7 +77,7 @@ SurfaceQuery IntruderSurface::query(const Vec3& p) const {
 // Solid of revolution: work in the (ρ, ζ) half plane, where the profile is
 // the polygon apex (0,0) - (R,h) - (R,h+L) - (0,h+L).
 SurfaceQuery IntruderSurface::query_cone(const Vec3& p) const {
-  const double R = g_.base_half_width, h = g_.tip_height(), top = g_.height();
+  const double R = g_.base_half_width, h = tip_height_, top = height_;
   const double rho = std::hypot(p.x(), p.y());
   const Vec3 q(rho, 0.0, p.z());  // the point in the half plane (x = ρ, z = ζ)
   const Vec3 a(0, 0, 0), b(R, 0, h), c(R, 0, top), d(0, 0, top);

@@ -51,6 +51,7 @@ class IntruderSurface {
   void add_face(std::vector<Vec3> v);
 
   IntruderGeometry g_;
+  double tip_height_, height_;  ///< g_.tip_height() and g_.height(), once (each takes a tangent)
   std::vector<Face> faces_;  ///< SP and TP
 };
 
