@@ -25,4 +25,8 @@ if(TARGET malt_sim_run)
   add_executable(bench_sim bench_sim.cpp)
   target_link_libraries(bench_sim PRIVATE malt_sim_run)
   malt_warnings(bench_sim)
+  if(MALT_BUILD_TESTS)  # a few steps of a tiny bed: the program works, no time is asserted
+    add_test(NAME bench_sim_smoke COMMAND bash ${PROJECT_SOURCE_DIR}/tests/sim/bench_sim_smoke.sh $<TARGET_FILE:bench_sim>)
+    set_tests_properties(bench_sim_smoke PROPERTIES LABELS dem PROCESSORS 2 TIMEOUT 300)
+  endif()
 endif()
