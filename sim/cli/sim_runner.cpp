@@ -54,11 +54,13 @@ int run_scene(const RunnerOptions& opt) {
   if (opt.threads >= 0) scene.threads = opt.threads;
   if (scene.threads > 0) omp_set_num_threads(scene.threads);
   // A scene that does not fit this machine is LIGGGHTS's (MPI, many nodes):
-  // say so before allocating. ~1.2 KB per grain measured (docs/sim-performance.md).
+  // say so before allocating. At most ~750 bytes per grain measured, plus
+  // ~630 while a list rebuild holds the old and the new lists
+  // (docs/sim-performance.md): 1.4 KB per grain at the peak.
   {
     long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
     const double ram = static_cast<double>(pages) * static_cast<double>(page);
-    const double need = 1300.0 * static_cast<double>(scene.bed.particles);
+    const double need = 1400.0 * static_cast<double>(scene.bed.particles);
     if (ram > 0 && need > 0.7 * ram) {
       std::fprintf(stderr, "malt-sim: %ld grains need about %.1f GB, more than 70%% of this machine's %.1f GB: run "
                    "this scene with LIGGGHTS instead:\n  malt-sim-deck %s DECK && cd DECK && mpirun -np N liggghts "

@@ -57,3 +57,18 @@ echo "ok: one bed, two intruders; a mismatched bed refused by name"
 "$MALT" validate --log straight/run.lcm --out validation > validation.out || fail "malt validate failed"
 grep -q "tiny-seed3" validation.out || fail "validator did not report the run"
 echo "ok: validated"
+
+# 5. A bed too big for this machine is handed to LIGGGHTS before anything is
+# allocated (50 million grains need about 70 GB at a rebuild's peak).
+ram_kb=$(awk '/^MemTotal:/ { print $2 }' /proc/meminfo)
+if [ "$ram_kb" -lt 90000000 ]; then
+  sed 's/^particles = .*/particles = 50000000/' "$SCENE" > huge.toml
+  rc=0
+  "$SIM" run huge.toml --out huge --quiet > huge.out 2> huge.err || rc=$?
+  [ "$rc" = 2 ] || fail "a bed of 50 million grains was not refused (rc $rc)"
+  grep -q "run this scene with LIGGGHTS instead" huge.err || { cat huge.err; fail "the refusal does not name LIGGGHTS"; }
+  grep -q "malt-sim-deck" huge.err || fail "the refusal does not give the deck command"
+  echo "ok: a bed too big for this machine is handed to LIGGGHTS"
+else
+  echo "note: this machine has more than 90 GB: the too-big check is not exercised"
+fi
