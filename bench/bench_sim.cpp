@@ -176,7 +176,7 @@ int main(int argc, char** argv) {
                     static_cast<double>(run.world().memory_bytes()) / static_cast<double>(grains));
         std::fflush(stdout);
       }
-  }
+    }
   }
   if (rounds > 1) {
     std::printf("fastest of %ld rounds:\n", rounds);
