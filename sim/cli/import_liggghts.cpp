@@ -7,26 +7,27 @@
 #include <vector>
 
 #include "io/run_log.hpp"
+#include "io/run_messages.hpp"
 #include "liggghts/deck_writer.hpp"
 #include "protocols/penetration_run.hpp"
 
 namespace malt::sim {
 
-int import_liggghts(const ImportOptions& o) {
+ExitCode import_liggghts(const ImportOptions& o) {
   Scene scene;
   std::string error;
   if (!load_scene(o.scene_path, scene, error)) {
     std::fprintf(stderr, "malt-sim import-liggghts: %s\n", error.c_str());
-    return 2;
+    return ExitCode::bad_input;
   }
   std::vector<std::array<double, 2>> depth_force;
   if (!read_liggghts_forces(o.forces_path, depth_force, error)) {
     std::fprintf(stderr, "malt-sim import-liggghts: %s\n", error.c_str());
-    return 2;
+    return ExitCode::bad_input;
   }
   if (!(o.packing > 0 && o.packing < 1)) {
     std::fprintf(stderr, "malt-sim import-liggghts: --packing must be in (0, 1) (the bed's psi, from the LIGGGHTS log)\n");
-    return 2;
+    return ExitCode::bad_input;
   }
   PenetrationRun run(scene);  // no grains: a carrier for the header and the samples
   RunState& st = run.state();
@@ -43,13 +44,14 @@ int import_liggghts(const ImportOptions& o) {
   }
   const std::string dir = o.out_dir.empty() ? scene.output.directory + "-liggghts" : o.out_dir;
   ::mkdir(dir.c_str(), 0755);
-  if (!write_results(run, dir, 0, 0.0, "imported from LIGGGHTS: " + o.forces_path, error, "liggghts")) {
+  if (!write_results(run, dir, run_end_status::complete, 0.0, "imported from LIGGGHTS: " + o.forces_path, error,
+                     "liggghts")) {
     std::fprintf(stderr, "malt-sim import-liggghts: %s\n", error.c_str());
-    return 1;
+    return ExitCode::failed;
   }
   std::printf("imported %zu LIGGGHTS samples into %s/run.lcm and %s/samples.csv\n", depth_force.size(), dir.c_str(),
               dir.c_str());
-  return 0;
+  return ExitCode::done;
 }
 
 }  // namespace malt::sim

@@ -4,6 +4,8 @@
 #pragma once
 #include <string>
 
+#include "cli/exit_codes.hpp"
+
 namespace malt::sim {
 
 struct ImportOptions {
@@ -14,6 +16,7 @@ struct ImportOptions {
   double surface{0};        ///< surface height that defines depth 0 [m]
 };
 
-int import_liggghts(const ImportOptions& options);
+/// bad_input for a bad scene, force file or --packing; failed if the outputs cannot be written.
+ExitCode import_liggghts(const ImportOptions& options);
 
 }  // namespace malt::sim

@@ -5,8 +5,11 @@
 //   malt-sim import-liggghts SCENE.toml force.dat --packing P --surface H   (a LIGGGHTS run, same outputs)
 #include <CLI/CLI.hpp>
 
+#include "cli/exit_codes.hpp"
 #include "cli/import_liggghts.hpp"
 #include "cli/sim_runner.hpp"
+
+using malt::sim::ExitCode;
 
 int main(int argc, char** argv) {
   CLI::App app{"malt-sim: DEM penetration runs (Iikawa & Katsuragi 2025) for the MALT-RT validator"};
@@ -21,11 +24,11 @@ int main(int argc, char** argv) {
   run->add_option("--threads", opt.threads, "OpenMP threads (default: the scene's, 0 = all cores)");
   run->add_flag("--quiet", opt.quiet, "No progress line");
   run->add_option("--stop-after-steps", opt.stop_after_steps, "Act as if interrupted after N steps (tests)");
-  int rc = 0;
+  ExitCode rc = ExitCode::done;
   run->callback([&] {
     if (opt.scene_path.empty() == opt.resume_path.empty()) {
       std::fprintf(stderr, "malt-sim run: give a scene file or --resume CHECKPOINT (one of them)\n");
-      rc = 2;
+      rc = ExitCode::bad_input;
       return;
     }
     rc = malt::sim::run_scene(opt);
@@ -49,6 +52,6 @@ int main(int argc, char** argv) {
   import->add_option("--surface", imp.surface, "Surface height of that bed [m] (its log prints it)")->required();
   import->add_option("--out", imp.out_dir, "Output folder (default: output.directory + -liggghts)");
   import->callback([&] { rc = malt::sim::import_liggghts(imp); });
-  CLI11_PARSE(app, argc, argv);
-  return rc;
+  CLI11_PARSE(app, argc, argv);  // a bad command line: CLI11's own status and message
+  return malt::sim::exit_status(rc);
 }

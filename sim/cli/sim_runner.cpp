@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -17,135 +18,324 @@
 #include "io/run_log.hpp"
 #include "io/run_messages.hpp"
 #include "io/vtk_writer.hpp"
-#include "lcmlog/event_log.hpp"
 #include "protocols/bed_reuse.hpp"
+#include "protocols/penetration_run.hpp"
+#include "scene/scene.hpp"
 
 namespace malt::sim {
 namespace {
+
+// Peak memory of a run per grain: at most ~750 bytes measured, plus ~630
+// while a neighbour-list rebuild holds the old and the new lists
+// (docs/sim-performance.md, "Memory").
+constexpr double kPeakBytesPerGrain = 1400.0;
+// The share of this machine's memory a scene may need; the rest is for the
+// system, other jobs and the error of the estimate above (a margin chosen,
+// not measured).
+constexpr double kMaxMemoryShare = 0.7;
+// The last good state is kept in memory as a checkpoint's bytes (280 per
+// grain for the 250 grains of tests/sim/data/tiny.toml, scene included);
+// above this many grains (about 0.5 GB) the copy is not kept.
+constexpr std::size_t kMaxGrainsForLastGood = 2000000;
+// The progress line at most once per this wall time [s].
+constexpr double kProgressEverySeconds = 2.0;
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
 
 using Clock = std::chrono::steady_clock;
 
-}  // namespace
+double seconds_between(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double>(to - from).count();
+}
 
-int run_scene(const RunnerOptions& opt) {
-  std::string error, scene_text, source;
-  if (!opt.resume_path.empty()) {
-    if (!read_checkpoint_scene(opt.resume_path, scene_text, error)) {
-      std::fprintf(stderr, "malt-sim: %s\n", error.c_str());
-      return 2;
-    }
-    source = opt.resume_path + " (scene)";
-  } else if (!read_scene_text(opt.scene_path, scene_text, error)) {
-    std::fprintf(stderr, "malt-sim: %s\n", error.c_str());
-    return 2;
-  } else {
-    source = opt.scene_path;
-  }
+void report(const std::string& message) { std::fprintf(stderr, "malt-sim: %s\n", message.c_str()); }
+
+/// The run's scene as text (what checkpoints carry), where it came from, and parsed.
+struct SceneOfRun {
+  std::string text;
+  std::string source;  ///< for messages: the scene file, or "<checkpoint> (scene)"
   Scene scene;
-  if (!parse_scene(scene_text, source, scene, error)) {
-    std::fprintf(stderr, "malt-sim: %s\n", error.c_str());
-    return 2;
+};
+
+// Pass 1: the scene from the checkpoint being resumed or from the scene file,
+// with the command line's overrides applied.
+bool load_scene_of_run(const RunnerOptions& opt, SceneOfRun& out, std::string& error) {
+  if (!opt.resume_path.empty()) {
+    if (!read_checkpoint_scene(opt.resume_path, out.text, error)) return false;
+    out.source = opt.resume_path + " (scene)";
+  } else {
+    if (!read_scene_text(opt.scene_path, out.text, error)) return false;
+    out.source = opt.scene_path;
   }
+  if (!parse_scene(out.text, out.source, out.scene, error)) return false;
+  Scene& scene = out.scene;
   if (!opt.out_dir.empty()) scene.output.directory = opt.out_dir;
   if (!opt.lcm_url.empty()) scene.output.lcm_url = opt.lcm_url;
   if (opt.threads >= 0) scene.threads = opt.threads;
   if (scene.threads > 0) omp_set_num_threads(scene.threads);
-  // A scene that does not fit this machine is LIGGGHTS's (MPI, many nodes):
-  // say so before allocating. At most ~750 bytes per grain measured, plus
-  // ~630 while a list rebuild holds the old and the new lists
-  // (docs/sim-performance.md): 1.4 KB per grain at the peak.
-  {
-    long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-    const double ram = static_cast<double>(pages) * static_cast<double>(page);
-    const double need = 1400.0 * static_cast<double>(scene.bed.particles);
-    if (ram > 0 && need > 0.7 * ram) {
-      std::fprintf(stderr, "malt-sim: %ld grains need about %.1f GB, more than 70%% of this machine's %.1f GB: run "
-                   "this scene with LIGGGHTS instead:\n  malt-sim-deck %s DECK && cd DECK && mpirun -np N liggghts "
-                   "-in in.penetration\n  then: malt-sim import-liggghts %s DECK/force.dat --packing P --surface H\n",
-                   scene.bed.particles, need / 1e9, ram / 1e9, source.c_str(), source.c_str());
-      return 2;
-    }
+  return true;
+}
+
+// Pass 2: a scene that does not fit this machine is LIGGGHTS's (MPI, many
+// nodes). Says so, with the commands, before anything is allocated.
+bool fits_this_machine(const SceneOfRun& s) {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  const double ram = static_cast<double>(pages) * static_cast<double>(page);
+  const double need = kPeakBytesPerGrain * static_cast<double>(s.scene.bed.particles);
+  if (!(ram > 0 && need > kMaxMemoryShare * ram)) return true;
+  std::fprintf(stderr, "malt-sim: %ld grains need about %.1f GB, more than %.0f%% of this machine's %.1f GB: run "
+               "this scene with LIGGGHTS instead:\n  malt-sim-deck %s DECK && cd DECK && mpirun -np N liggghts "
+               "-in in.penetration\n  then: malt-sim import-liggghts %s DECK/force.dat --packing P --surface H\n",
+               s.scene.bed.particles, need / 1e9, kMaxMemoryShare * 100.0, ram / 1e9, s.source.c_str(),
+               s.source.c_str());
+  return false;
+}
+
+// Pass 3 (prepared bed): the grains and preparation of the bed, the scene's
+// intruder, the penetration from its start.
+bool open_on_bed(const std::string& bed_path, const Scene& scene, PenetrationRun& run, bool quiet) {
+  std::string bed_text, error;
+  Scene bed_scene;
+  if (!read_checkpoint_scene(bed_path, bed_text, error) ||
+      !parse_scene(bed_text, bed_path + " (scene)", bed_scene, error) ||
+      !(error = bed_mismatch(bed_scene, scene)).empty() || !load_checkpoint(bed_path, run, error)) {
+    std::fprintf(stderr, "malt-sim: bed %s cannot be used for %s: %s\n", bed_path.c_str(), scene.name.c_str(),
+                 error.c_str());
+    return false;
   }
+  if (run.state().phase != Phase::penetrate || !run.state().samples.empty()) {
+    std::fprintf(stderr, "malt-sim: %s is not a prepared bed (phase %s, %zu samples); make one with "
+                 "malt-sim prepare\n", bed_path.c_str(), phase_name(run.state().phase),
+                 run.state().samples.size());
+    return false;
+  }
+  run.restart_penetration();
+  if (!quiet)
+    std::fprintf(stderr, "malt-sim: penetrating the prepared bed %s (packing %.3f)\n", bed_path.c_str(),
+                 run.state().bed.packing_fraction);
+  return true;
+}
+
+// Pass 3: the run's starting state: resumed, on a prepared bed, or new.
+bool open_run(const RunnerOptions& opt, const Scene& scene, PenetrationRun& run) {
+  if (!opt.resume_path.empty()) {
+    std::string error;
+    if (!load_checkpoint(opt.resume_path, run, error)) {
+      report(error);
+      return false;
+    }
+    if (!opt.quiet)
+      std::fprintf(stderr, "malt-sim: resumed '%s' at t = %.6f s, step %ld, phase %s\n", scene.name.c_str(),
+                   run.world().time(), run.world().steps(), phase_name(run.state().phase));
+    return true;
+  }
+  if (!opt.bed_path.empty()) return open_on_bed(opt.bed_path, scene, run, opt.quiet);
+  run.start();
+  return true;
+}
+
+/// The live LCM stream (output.lcm_url): the header once, before the first
+/// sample or the run end, whichever comes first. Without a URL it sends nothing.
+class LiveStream {
+ public:
+  bool open(const std::string& url) {
+    if (url.empty()) return true;
+    bus_ = std::make_unique<lcm::LCM>(url);
+    return bus_->good();
+  }
+  void sample(const PenetrationRun& run, const Sample& s) {
+    if (!bus_) return;
+    header(run);
+    const auto m = run_sample(run, s, static_cast<int>(run.state().samples.size()) - 1);
+    bus_->publish(channels::dem_sample, &m);
+  }
+  void end(const PenetrationRun& run, int status, double wall, const std::string& message) {
+    if (!bus_) return;
+    header(run);
+    const auto e = run_end(run, status, wall, message);
+    bus_->publish(channels::dem_end, &e);
+  }
+
+ private:
+  void header(const PenetrationRun& run) {
+    if (header_sent_) return;
+    const auto h = run_header(run);
+    bus_->publish(channels::dem_header, &h);
+    header_sent_ = true;
+  }
+  std::unique_ptr<lcm::LCM> bus_;
+  bool header_sent_{false};
+};
+
+/// The last good state, in memory: a checkpoint's bytes at every progress
+/// call (every 1000 steps), written out if the engine fails (blow-up or
+/// NaN) so that the run can be inspected, or resumed with a smaller time
+/// step from just before the failure.
+struct LastGood {
+  bool keep{false};
+  std::string bytes;
+  long step{-1};
+};
+
+/// The progress line: phase, time, speed and, while penetrating, depth and ETA.
+class ProgressLine {
+ public:
+  ProgressLine(const PenetrationRun& run, Clock::time_point start)
+      : start_(start), last_print_(start), step0_(run.world().steps()), sim0_(run.world().time()),
+        grains_(run.world().particles().size()), cores_(omp_get_max_threads()) {}
+
+  void print_if_due(const World& w, const RunState& st, const PenetrationRun& run, const PenetrationSpec& pen,
+                    Clock::time_point now) {
+    if (seconds_between(last_print_, now) < kProgressEverySeconds) return;
+    last_print_ = now;
+    const double wall = seconds_between(start_, now);
+    const double steps_per_s = static_cast<double>(w.steps() - step0_) / wall;
+    const double ns = 1e9 / (steps_per_s * static_cast<double>(grains_)) * cores_;
+    char eta[64] = "";
+    if (st.phase == Phase::penetrate) {
+      const double left_sim = (pen.target_depth - run.depth()) / pen.velocity;
+      const double sim_per_wall = (w.time() - sim0_) / wall;
+      std::snprintf(eta, sizeof eta, ", depth %.2f/%.2f mm, ETA %.0f s", run.depth() * 1e3, pen.target_depth * 1e3,
+                    left_sim / sim_per_wall);
+    }
+    std::fprintf(stderr, "[%s] t = %.4f s, step %ld, %.0f steps/s, %.0f ns per particle-step per core%s\n",
+                 phase_name(st.phase), w.time(), w.steps(), steps_per_s, ns, eta);
+  }
+
+ private:
+  Clock::time_point start_, last_print_;
+  long step0_;
+  double sim0_;
+  std::size_t grains_;
+  int cores_;
+};
+
+/// Where the run writes.
+struct Outputs {
+  std::string dir;         ///< output.directory
+  std::string checkpoint;  ///< dir/checkpoint.bin: periodic, and on an interruption
+};
+
+/// What the passes after the run need.
+struct RunEnding {
+  const SceneOfRun& scene;
+  const Outputs& out;
+  PenetrationRun& run;
+  LiveStream& stream;
+  std::size_t grains;  ///< when the run started
+  double wall;         ///< [s] of this process's run
+};
+
+// Pass 5: interrupted. Checkpoint and results, the stream's end, how to resume.
+ExitCode finish_interrupted(const RunEnding& r) {
+  std::string error;
+  if (!save_checkpoint(r.out.checkpoint, r.scene.text, r.run, error) ||
+      !write_results(r.run, r.out.dir, run_end_status::interrupted, r.wall,
+                     "interrupted; resume from " + r.out.checkpoint, error)) {
+    report(error);
+    return ExitCode::failed;
+  }
+  r.stream.end(r.run, run_end_status::interrupted, r.wall, "interrupted");
+  std::fprintf(stderr, "malt-sim: interrupted at t = %.6f s (step %ld); checkpoint %s; resume with "
+               "malt-sim run --resume %s\n", r.run.world().time(), r.run.world().steps(), r.out.checkpoint.c_str(),
+               r.out.checkpoint.c_str());
+  return ExitCode::interrupted;
+}
+
+// Pass 5: engine failure. The failed state for inspection, and the last
+// good one to resume from; nothing more can be promised, so their own
+// write errors are not reported.
+ExitCode finish_failed(const RunEnding& r, const std::string& failure, const LastGood& last_good) {
+  const std::string& dir = r.out.dir;
+  std::string e;
+  save_checkpoint(dir + "/failed_state.bin", r.scene.text, r.run, e);
+  write_results(r.run, dir, run_end_status::failed, r.wall, failure, e);
+  std::fprintf(stderr, "malt-sim: engine failure: %s\n", failure.c_str());
+  const std::string good = dir + "/last_good.bin";
+  if (!last_good.bytes.empty() && write_checkpoint_bytes(good, last_good.bytes, e))
+    std::fprintf(stderr, "  last good state (step %ld): %s (malt-sim run --resume %s)\n", last_good.step,
+                 good.c_str(), good.c_str());
+  std::fprintf(stderr, "  failed state: %s/failed_state.bin\n", dir.c_str());
+  return ExitCode::failed;
+}
+
+// Pass 5: malt-sim prepare. The bed as bed.bin, and how to use it.
+ExitCode finish_prepared(const RunEnding& r) {
+  const std::string bed = r.out.dir + "/bed.bin";
+  std::string error;
+  if (!save_checkpoint(bed, r.scene.text, r.run, error)) {
+    report(error);
+    return ExitCode::failed;
+  }
+  const RunState& st = r.run.state();
+  std::printf("bed of %zu grains ready: packing %.3f (%s), surface at %.2f mm; wrote %s\n"
+              "penetrate it with: malt-sim run SCENE --bed %s\n", r.grains,
+              st.bed.packing_fraction, st.settled ? "settled" : "NOT settled", st.bed.surface_height * 1e3,
+              bed.c_str(), bed.c_str());
+  return ExitCode::done;
+}
+
+// Pass 5: the whole run done. Results, the stream's end, a summary line.
+ExitCode finish_done(const RunEnding& r) {
+  std::string error;
+  if (!write_results(r.run, r.out.dir, run_end_status::complete, r.wall, "", error)) {
+    report(error);
+    return ExitCode::failed;
+  }
+  r.stream.end(r.run, run_end_status::complete, r.wall, "");
+  const Scene& scene = r.scene.scene;
+  const RunState& st = r.run.state();
+  const std::string& dir = r.out.dir;
+  std::printf("run %s: %zu grains, packing %.3f (%s), surface at %.2f mm, %zu samples to %.1f mm, "
+              "%ld steps in %.1f s wall\nwrote %s/run.lcm and %s/samples.csv\n",
+              run_id_of(scene).c_str(), r.grains, st.bed.packing_fraction,
+              st.settled ? "settled" : "NOT settled", st.bed.surface_height * 1e3, st.samples.size(),
+              scene.penetration.target_depth * 1e3, r.run.world().steps(), r.wall, dir.c_str(), dir.c_str());
+  return ExitCode::done;
+}
+
+}  // namespace
+
+ExitCode run_scene(const RunnerOptions& opt) {
+  SceneOfRun s;
+  std::string error;
+  if (!load_scene_of_run(opt, s, error)) {
+    report(error);
+    return ExitCode::bad_input;
+  }
+  const Scene& scene = s.scene;
+  if (!fits_this_machine(s)) return ExitCode::bad_input;
   const std::string dir = scene.output.directory;
   for (std::size_t at = dir.find('/', 1); ; at = dir.find('/', at + 1)) {  // mkdir -p
     ::mkdir(dir.substr(0, at).c_str(), 0755);
     if (at == std::string::npos) break;
   }
-  const std::string checkpoint = dir + "/checkpoint.bin";
+  const Outputs out{dir, dir + "/checkpoint.bin"};
 
   PenetrationRun run(scene);
-  if (!opt.resume_path.empty()) {
-    if (!load_checkpoint(opt.resume_path, run, error)) {
-      std::fprintf(stderr, "malt-sim: %s\n", error.c_str());
-      return 2;
-    }
-    if (!opt.quiet)
-      std::fprintf(stderr, "malt-sim: resumed '%s' at t = %.6f s, step %ld, phase %s\n", scene.name.c_str(),
-                   run.world().time(), run.world().steps(), phase_name(run.state().phase));
-  } else if (!opt.bed_path.empty()) {
-    // Reuse a prepared bed: same grains and preparation, this scene's intruder.
-    std::string bed_text;
-    Scene bed_scene;
-    if (!read_checkpoint_scene(opt.bed_path, bed_text, error) ||
-        !parse_scene(bed_text, opt.bed_path + " (scene)", bed_scene, error) ||
-        !(error = bed_mismatch(bed_scene, scene)).empty() || !load_checkpoint(opt.bed_path, run, error)) {
-      std::fprintf(stderr, "malt-sim: bed %s cannot be used for %s: %s\n", opt.bed_path.c_str(),
-                   scene.name.c_str(), error.c_str());
-      return 2;
-    }
-    if (run.state().phase != Phase::penetrate || !run.state().samples.empty()) {
-      std::fprintf(stderr, "malt-sim: %s is not a prepared bed (phase %s, %zu samples); make one with "
-                   "malt-sim prepare\n", opt.bed_path.c_str(), phase_name(run.state().phase),
-                   run.state().samples.size());
-      return 2;
-    }
-    run.restart_penetration();
-    if (!opt.quiet)
-      std::fprintf(stderr, "malt-sim: penetrating the prepared bed %s (packing %.3f)\n", opt.bed_path.c_str(),
-                   run.state().bed.packing_fraction);
-  } else {
-    run.start();
+  if (!open_run(opt, scene, run)) return ExitCode::bad_input;
+  LiveStream stream;
+  if (!stream.open(scene.output.lcm_url)) {
+    std::fprintf(stderr, "malt-sim: cannot open LCM URL '%s'\n", scene.output.lcm_url.c_str());
+    return ExitCode::bad_input;
   }
 
-  std::unique_ptr<lcm::LCM> bus;
-  if (!scene.output.lcm_url.empty()) {
-    bus = std::make_unique<lcm::LCM>(scene.output.lcm_url);
-    if (!bus->good()) {
-      std::fprintf(stderr, "malt-sim: cannot open LCM URL '%s'\n", scene.output.lcm_url.c_str());
-      return 2;
-    }
-  }
-  bool header_sent = false;
-  int published = 0;
-  auto publish_header = [&] {
-    if (bus && !header_sent) {
-      const auto h = run_header(run);
-      bus->publish(channels::dem_header, &h);
-      header_sent = true;
-    }
-  };
-
+  // Pass 4: the run, with its hooks: live samples, VTK snapshots, the last
+  // good state, stop requests, periodic checkpoints and the progress line.
   g_stop.store(false);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const auto wall0 = Clock::now();
-  auto last_print = wall0, last_checkpoint = wall0;
-  const long step0 = run.world().steps();
-  const double sim0 = run.world().time();
+  auto last_checkpoint = wall0;
+  ProgressLine progress(run, wall0);
   const std::size_t grains = run.world().particles().size();
-  const int cores = omp_get_max_threads();
+  LastGood last_good;
+  last_good.keep = grains <= kMaxGrainsForLastGood;
+  std::atomic<bool> stop{false};
 
   RunHooks hooks;
-  hooks.on_sample = [&](const Sample& s) {
-    if (!bus) return;
-    publish_header();
-    const auto m = run_sample(run, s, static_cast<int>(run.state().samples.size()) - 1);
-    bus->publish(channels::dem_sample, &m);
-    ++published;
-  };
+  hooks.on_sample = [&](const Sample& sample) { stream.sample(run, sample); };
   // VTK snapshots for ParaView: grains and the intruder, every vtk_every_depth.
   const TriangleMesh mesh = intruder_mesh(scene.penetration.intruder);
   int snapshot = 0;
@@ -155,107 +345,33 @@ int run_scene(const RunnerOptions& opt) {
     std::string e;
     if (!write_particles_vtk(w.particles(), dir + name + "_grains.vtk", e) ||
         !write_mesh_vtk(mesh, w.intruder().apex, dir + name + "_intruder.vtk", e))
-      std::fprintf(stderr, "malt-sim: %s\n", e.c_str());
+      report(e);
   };
-  std::atomic<bool> stop{false};
-  // The last good state, in memory: a snapshot every 1000 steps, written out
-  // if the engine fails (blow-up or NaN) so the run can be inspected or
-  // resumed with a smaller time step from just before the failure.
-  std::string last_good;
-  long last_good_step = -1;
-  const bool keep_snapshots = grains <= 2000000;  // the copy costs memory: ~250 bytes per grain
   hooks.on_progress = [&](const World& w, const RunState& st) {
-    if (keep_snapshots) {
-      last_good = checkpoint_bytes(scene_text, run);
-      last_good_step = w.steps();
+    if (last_good.keep) {
+      last_good.bytes = checkpoint_bytes(s.text, run);
+      last_good.step = w.steps();
     }
     if (opt.stop_after_steps > 0 && w.steps() >= opt.stop_after_steps) stop.store(true);
     if (g_stop.load()) stop.store(true);
     const auto now = Clock::now();
-    if (std::chrono::duration<double>(now - last_checkpoint).count() >= scene.output.checkpoint_every_s) {
+    if (seconds_between(last_checkpoint, now) >= scene.output.checkpoint_every_s) {
       std::string e;
-      if (!save_checkpoint(checkpoint, scene_text, run, e)) std::fprintf(stderr, "malt-sim: %s\n", e.c_str());
+      if (!save_checkpoint(out.checkpoint, s.text, run, e)) report(e);
       last_checkpoint = now;
     }
-    if (opt.quiet || std::chrono::duration<double>(now - last_print).count() < 2.0) return;
-    last_print = now;
-    const double wall = std::chrono::duration<double>(now - wall0).count();
-    const double steps_per_s = static_cast<double>(w.steps() - step0) / wall;
-    const double ns = 1e9 / (steps_per_s * static_cast<double>(grains)) * cores;
-    char eta[64] = "";
-    if (st.phase == Phase::penetrate) {
-      const double left_sim = (scene.penetration.target_depth - run.depth()) / scene.penetration.velocity;
-      const double sim_per_wall = (w.time() - sim0) / wall;
-      std::snprintf(eta, sizeof eta, ", depth %.2f/%.2f mm, ETA %.0f s", run.depth() * 1e3,
-                    scene.penetration.target_depth * 1e3, left_sim / sim_per_wall);
-    }
-    std::fprintf(stderr, "[%s] t = %.4f s, step %ld, %.0f steps/s, %.0f ns per particle-step per core%s\n",
-                 phase_name(st.phase), w.time(), w.steps(), steps_per_s, ns, eta);
+    if (!opt.quiet) progress.print_if_due(w, st, run, scene.penetration, now);
   };
 
   const RunStatus status = run.run(stop, hooks, error, opt.prepare_only ? Phase::penetrate : Phase::done);
-  const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+  const RunEnding ending{s, out, run, stream, grains, seconds_between(wall0, Clock::now())};
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 
-  std::string io_error;
-  if (status == RunStatus::interrupted) {
-    if (!save_checkpoint(checkpoint, scene_text, run, io_error) ||
-        !write_results(run, dir, 1, wall, "interrupted; resume from " + checkpoint, io_error)) {
-      std::fprintf(stderr, "malt-sim: %s\n", io_error.c_str());
-      return 1;
-    }
-    if (bus) {
-      publish_header();
-      const auto e = run_end(run, 1, wall, "interrupted");
-      bus->publish(channels::dem_end, &e);
-    }
-    std::fprintf(stderr, "malt-sim: interrupted at t = %.6f s (step %ld); checkpoint %s; resume with "
-                 "malt-sim run --resume %s\n", run.world().time(), run.world().steps(), checkpoint.c_str(),
-                 checkpoint.c_str());
-    return 3;
-  }
-  if (status == RunStatus::failed) {
-    // The failed state for inspection, and the last good one to resume from.
-    std::string e;
-    save_checkpoint(dir + "/failed_state.bin", scene_text, run, e);
-    write_results(run, dir, 2, wall, error, e);
-    std::fprintf(stderr, "malt-sim: engine failure: %s\n", error.c_str());
-    const std::string good = dir + "/last_good.bin";
-    if (!last_good.empty() && write_checkpoint_bytes(good, last_good, e))
-      std::fprintf(stderr, "  last good state (step %ld): %s (malt-sim run --resume %s)\n", last_good_step,
-                   good.c_str(), good.c_str());
-    std::fprintf(stderr, "  failed state: %s/failed_state.bin\n", dir.c_str());
-    return 1;
-  }
-  if (opt.prepare_only) {
-    const std::string bed = dir + "/bed.bin";
-    if (!save_checkpoint(bed, scene_text, run, io_error)) {
-      std::fprintf(stderr, "malt-sim: %s\n", io_error.c_str());
-      return 1;
-    }
-    std::printf("bed of %zu grains ready: packing %.3f (%s), surface at %.2f mm; wrote %s\n"
-                "penetrate it with: malt-sim run SCENE --bed %s\n", grains, run.state().bed.packing_fraction,
-                run.state().settled ? "settled" : "NOT settled", run.state().bed.surface_height * 1e3, bed.c_str(),
-                bed.c_str());
-    return 0;
-  }
-  if (!write_results(run, dir, 0, wall, "", io_error)) {
-    std::fprintf(stderr, "malt-sim: %s\n", io_error.c_str());
-    return 1;
-  }
-  if (bus) {
-    publish_header();
-    const auto e = run_end(run, 0, wall, "");
-    bus->publish(channels::dem_end, &e);
-  }
-  const RunState& st = run.state();
-  std::printf("run %s: %zu grains, packing %.3f (%s), surface at %.2f mm, %zu samples to %.1f mm, "
-              "%ld steps in %.1f s wall\nwrote %s/run.lcm and %s/samples.csv\n",
-              run_id_of(scene).c_str(), grains, st.bed.packing_fraction, st.settled ? "settled" : "NOT settled",
-              st.bed.surface_height * 1e3, st.samples.size(), scene.penetration.target_depth * 1e3,
-              run.world().steps(), wall, dir.c_str(), dir.c_str());
-  return 0;
+  if (status == RunStatus::interrupted) return finish_interrupted(ending);
+  if (status == RunStatus::failed) return finish_failed(ending, error, last_good);
+  if (opt.prepare_only) return finish_prepared(ending);
+  return finish_done(ending);
 }
 
 }  // namespace malt::sim

@@ -4,6 +4,8 @@
 #pragma once
 #include <string>
 
+#include "cli/exit_codes.hpp"
+
 namespace malt::sim {
 
 struct RunnerOptions {
@@ -18,8 +20,10 @@ struct RunnerOptions {
   long stop_after_steps{0};  ///< tests: behave as if interrupted after this many steps (0: never)
 };
 
-/// Exit status: 0 done, 1 failed (engine or I/O error), 2 bad scene or
-/// checkpoint, 3 interrupted (checkpoint written; resume with --resume).
-int run_scene(const RunnerOptions& options);
+/// Runs to the end (or, prepare_only, until the bed is ready). Gives
+/// bad_input for a bad scene, checkpoint or bed and for a scene too big for
+/// this machine, failed for an engine or I/O error, interrupted once a
+/// checkpoint is written after SIGINT/SIGTERM.
+ExitCode run_scene(const RunnerOptions& options);
 
 }  // namespace malt::sim

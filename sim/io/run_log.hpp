@@ -7,7 +7,7 @@
 
 namespace malt::sim {
 
-/// status: 0 complete, 1 interrupted, 2 failed (dem_run_end_t); `engine`
+/// status: one of run_end_status (io/run_messages.hpp); `engine`
 /// goes into the header ("malt-sim", or "liggghts" for imported runs).
 bool write_results(const PenetrationRun& run, const std::string& dir, int status, double wall,
                    const std::string& message, std::string& error, const std::string& engine = "malt-sim");
