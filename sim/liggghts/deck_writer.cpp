@@ -99,7 +99,8 @@ LiggghtsDeckPlan plan_of(const Scene& s, const Sizes& z) {
   // At least 1.5 free-fall times of the column's top, as penetration_run.cpp.
   const double fall = w.gravity > 0 ? 1.5 * std::sqrt(2.0 * z.rain_top / w.gravity) : 0.0;
   p.settle_min_chunks = static_cast<long>(std::ceil(fall / chunk_t));
-  p.settle_max_chunks = std::max(p.settle_min_chunks, static_cast<long>(std::ceil(s.preparation.settle_time_max / chunk_t)));
+  p.settle_max_chunks =
+      std::max(p.settle_min_chunks, static_cast<long>(std::ceil(s.preparation.settle_time_max / chunk_t)));
   p.relax_steps = std::lround(s.preparation.relax_time / dt);
   const PenetrationSpec& pen = s.penetration;
   p.penetration_steps = static_cast<long>(std::ceil((pen.start_gap + pen.target_depth) / (pen.velocity * dt)));
@@ -113,40 +114,59 @@ std::string pair_table(double grain_grain, double grain_intruder) {
   return "2 " + num(grain_grain) + " " + num(grain_intruder) + " " + num(grain_intruder) + " " + num(grain_intruder);
 }
 
-void write_deck(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsDeckPlan& p) {
+// What the scene's contact law becomes in LIGGGHTS's terms, computed once
+// for the sections that name it.
+struct DeckLaw {
+  bool damping{false}, tangential{false}, rolling{false}, twisting{false};
+  bool cohesion_effect{false};  ///< the scene names cohesion (said in the header)
+  bool cohesion{false};         ///< ... with C > 0: the deck has sjkr
+  double restitution{1};
+  double roll_mu{0}, rain_roll_mu{0};  ///< epsd2's mu_r: bed type, rain
+  double friction{0}, rain_friction{0}, intruder_friction{0};
+  double k_cohesion{0}, f_c{0}, delta_c{0};  ///< sjkr k [J/m³]; Eq. 3's F_c [N]; its Hertz overlap [m]
+  std::string models;       ///< the walls' model keywords
+  std::string pair_models;  ///< the grains' (with cohesion and rolling)
+};
+
+DeckLaw law_of(const Scene& s, const Sizes& z) {
   const WorldSettings& w = s.world;
   const Material& mat = w.material;
   const GrainInteraction& gi = w.grains;
-  const PenetrationSpec& pen = s.penetration;
-  const IntruderGeometry& g = pen.intruder;
-  const bool damping = (w.effects & kDamping) != 0, tangential = (w.effects & kTangential) != 0;
-  const bool rolling = (w.effects & kRolling) != 0, twisting = (w.effects & kTwisting) != 0;
-  const bool cohesion = (w.effects & kCohesion) != 0 && gi.cohesion > 0;
-  const double area = s.bed.size_x * s.bed.size_y;
-  const double restitution = damping ? mat.restitution : 1.0;
+  DeckLaw l;
+  l.damping = (w.effects & kDamping) != 0;
+  l.tangential = (w.effects & kTangential) != 0;
+  l.rolling = (w.effects & kRolling) != 0;
+  l.twisting = (w.effects & kTwisting) != 0;
+  l.cohesion_effect = (w.effects & kCohesion) != 0;
+  l.cohesion = l.cohesion_effect && gi.cohesion > 0;
+  l.restitution = l.damping ? mat.restitution : 1.0;
   // Eq. 2 caps M_r at 0.525 |F_n| χ r*; epsd2 caps it at μ_r |F_n| r*.
-  const double roll_mu = 0.525 * gi.rolling_shape, rain_roll_mu = 0.525 * s.preparation.rain_rolling_shape;
-  const double friction = tangential ? gi.friction : 0.0, rain_friction = tangential ? s.preparation.rain_friction : 0.0;
-  const double intruder_friction = tangential ? gi.intruder_friction : 0.0;
+  l.roll_mu = 0.525 * gi.rolling_shape;
+  l.rain_roll_mu = 0.525 * s.preparation.rain_rolling_shape;
+  l.friction = l.tangential ? gi.friction : 0.0;
+  l.rain_friction = l.tangential ? s.preparation.rain_friction : 0.0;
+  l.intruder_friction = l.tangential ? gi.intruder_friction : 0.0;
   // SJKR: F = k A, A the area of the spheres' intersection circle. Eq. 3 is a
   // constant (C/μ)(r_i+r_j)² in contact. k is set so that the two agree for
   // two mean-size grains held together by the cohesive force alone: the Hertz
   // overlap δ_c where (4/3) E* √R* δ_c^{3/2} = F_c, A(δ_c) = π (r δ_c - δ_c²/4).
-  double k_cohesion = 0, f_c = 0, delta_c = 0;
-  if (cohesion) {
+  if (l.cohesion) {
     const double r = z.r_mean, r_star = 0.5 * r;
     const double e_star = LawConstants::of(mat).e_star;
-    f_c = gi.cohesion / gi.friction * 4.0 * r * r;
-    delta_c = std::pow(f_c / (4.0 / 3.0 * e_star * std::sqrt(r_star)), 2.0 / 3.0);
-    k_cohesion = f_c / (M_PI * (r * delta_c - 0.25 * delta_c * delta_c));
+    l.f_c = gi.cohesion / gi.friction * 4.0 * r * r;
+    l.delta_c = std::pow(l.f_c / (4.0 / 3.0 * e_star * std::sqrt(r_star)), 2.0 / 3.0);
+    l.k_cohesion = l.f_c / (M_PI * (r * l.delta_c - 0.25 * l.delta_c * l.delta_c));
   }
-  const std::string models = std::string("model hertz tangential ") + (tangential ? "history" : "no_history");
+  l.models = std::string("model hertz tangential ") + (l.tangential ? "history" : "no_history");
   // LIGGGHTS parses the model keywords in a fixed order: cohesion before rolling_friction.
-  const std::string pair_models =
-      models + (cohesion ? " cohesion sjkr" : "") + (rolling ? " rolling_friction epsd2" : "");
-  const double hi = 0.7 * z.nominal_height, lo = 3.0 * z.r_max;
-  const double v = pen.velocity, dt = w.timestep;
+  l.pair_models = l.models + (l.cohesion ? " cohesion sjkr" : "") + (l.rolling ? " rolling_friction epsd2" : "");
+  return l;
+}
 
+// The deck's sections, in the order LIGGGHTS runs them.
+
+// What the deck is, how to run it, and where it is not our engine.
+void write_header(std::ostream& o, const Scene& s, const DeckLaw& l) {
   o << "# LIGGGHTS 3.8 (PUBLIC) deck for MALT-RT scene \"" << s.name << "\"";
   if (!s.source.empty()) o << " (" << s.source << ")";
   o << "\n# written by malt-sim-deck (sim/liggghts/deck_writer.cpp); run from this directory:\n"
@@ -164,29 +184,33 @@ void write_deck(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsD
        "#  - Hertz-Mindlin: the same k_n, k_t, gamma_n, gamma_t (sim/engine/contact_law.hpp follows\n"
        "#    LIGGGHTS); how the tangential spring is turned into the new tangent plane and truncated\n"
        "#    at Coulomb differs in detail.\n";
-  if (!damping) o << "#  - damping is off in the scene: restitution 1 here (LIGGGHTS hertz always has the dashpot).\n";
-  if (!tangential)
+  if (!l.damping)
+    o << "#  - damping is off in the scene: restitution 1 here (LIGGGHTS hertz always has the dashpot).\n";
+  if (!l.tangential)
     o << "#  - tangential is off in the scene: tangential no_history with friction 0 (no tangential force).\n";
-  if (rolling)
+  if (l.rolling)
     o << "#  - rolling: LIGGGHTS's rolling models are NOT Eq. 2. epsd2 is an elastic-plastic spring with\n"
          "#    the same kind of cap (mu_r = 0.525 chi gives Eq. 2's 0.525 |F_n| chi r*), but its stiffness\n"
          "#    is k_t r*^2, not 0.25 (chi r*)^2 k_n, and it has no viscous term (Eq. 2 has gamma_n omega_r).\n";
-  if (twisting)
+  if (l.twisting)
     o << "#  - twisting (M_s of Eq. 2): no LIGGGHTS 3.8 PUBLIC model; LEFT OUT.\n";
-  if ((w.effects & kCohesion) != 0)
+  if (l.cohesion_effect)
     o << "#  - cohesion: LIGGGHTS 3.8 has sjkr (F = k A, A the overlap circle's area), NOT Eq. 3 (a constant\n"
          "#    (C/mu_gg)(r_i+r_j)^2 in contact plus a tail of length 0.1 (r_i+r_j) after separation). k is\n"
          "#    set to match Eq. 3 for two mean-size grains held by cohesion alone (Hertz overlap "
-      << num(delta_c) << " m,\n#    F_c = " << num(f_c)
+      << num(l.delta_c) << " m,\n#    F_c = " << num(l.f_c)
       << " N); sjkr is stronger at larger overlaps, weaker at smaller ones and has no tail.\n";
-  o << "#  - the intruder: a triangle mesh (" << (g.shape == IntruderShape::cone ? "64-facet inscribed cone, volume -0.16 %"
-                                                                                    : "exact faces")
+  o << "#  - the intruder: a triangle mesh ("
+    << (s.penetration.intruder.shape == IntruderShape::cone ? "64-facet inscribed cone, volume -0.16 %" : "exact faces")
     << ") instead of our exact analytic surface.\n"
        "#  - the floor and the intruder: Hertz-Mindlin only (as ours: no rolling, twisting or cohesion).\n"
        "#  - settling is checked every settle_chunk steps (ours: every 200 steps).\n"
        "# The same: surface height from the packing of a slab (sim/protocols/bed_analysis.cpp), depth\n"
        "# zero there, force samples as window means, periodic x y, fixed floor at z = 0.\n\n";
+}
 
+// The plan's step counts as index variables, so that -var can override them.
+void write_step_counts(std::ostream& o, const Scene& s, const LiggghtsDeckPlan& p) {
   o << "# Step counts; any can be overridden with -var NAME VALUE (index variables).\n"
     << "variable settle_chunk index " << p.settle_chunk_steps << "   # steps between settle checks\n"
     << "variable settle_min index " << p.settle_min_chunks << "   # chunks at least (1.5 fall times)\n"
@@ -197,7 +221,12 @@ void write_deck(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsD
     << " s\n"
     << "variable pen_steps index " << p.penetration_steps << "   # (start_gap + target_depth) / (v dt)\n"
     << "variable sample_every index " << p.sample_every << "   # sample_dz / (v dt)\n\n";
+}
 
+// Units, the periodic box and the neighbour skin.
+void write_box(std::ostream& o, const Scene& s, const Sizes& z) {
+  const WorldSettings& w = s.world;
+  const Material& mat = w.material;
   o << "atom_style granular\natom_modify map array\nboundary p p f\nnewton off\ncommunicate single vel yes\n"
        "units si\n";
   if (mat.youngs_modulus > 1e9) o << "hard_particles yes   # LIGGGHTS refuses E > 1e9 Pa otherwise\n";
@@ -209,35 +238,44 @@ void write_deck(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsD
     << "create_box 2 box   # type 1: grains and floor, type 2: intruder\n"
     << "neighbor " << num(w.skin_fraction * 2.0 * z.r_max) << " bin   # skin_fraction x largest diameter\n"
     << "neigh_modify delay 0\n\n";
+}
 
+// The materials with the rain's values, the pair style, gravity and the floor.
+void write_contact_model(std::ostream& o, const Scene& s, const DeckLaw& l) {
+  const WorldSettings& w = s.world;
+  const Material& mat = w.material;
   o << "# Materials (rain values first; the bed type's values are set after settling).\n"
     << "fix m1 all property/global youngsModulus peratomtype " << num(mat.youngs_modulus) << " "
     << num(mat.youngs_modulus) << "\n"
     << "fix m2 all property/global poissonsRatio peratomtype " << num(mat.poisson_ratio) << " "
     << num(mat.poisson_ratio) << "\n"
-    << "fix m3 all property/global coefficientRestitution peratomtypepair " << pair_table(restitution, restitution)
+    << "fix m3 all property/global coefficientRestitution peratomtypepair " << pair_table(l.restitution, l.restitution)
     << "\n"
-    << "fix m4 all property/global coefficientFriction peratomtypepair " << pair_table(rain_friction, intruder_friction)
-    << "   # mu_gg (rain), mu_og\n";
-  if (rolling)
-    o << "fix m5 all property/global coefficientRollingFriction peratomtypepair " << pair_table(rain_roll_mu, 0.0)
+    << "fix m4 all property/global coefficientFriction peratomtypepair "
+    << pair_table(l.rain_friction, l.intruder_friction) << "   # mu_gg (rain), mu_og\n";
+  if (l.rolling)
+    o << "fix m5 all property/global coefficientRollingFriction peratomtypepair " << pair_table(l.rain_roll_mu, 0.0)
       << "   # 0.525 chi (rain)\n";
-  if (cohesion)
+  if (l.cohesion)
     o << "fix m6 all property/global cohesionEnergyDensity peratomtypepair " << pair_table(0.0, 0.0)
       << "   # no cohesion while raining, as ours\n";
-  o << "\npair_style gran " << pair_models << "\npair_coeff * *\n"
-    << "timestep " << num(dt) << "\n"
+  o << "\npair_style gran " << l.pair_models << "\npair_coeff * *\n"
+    << "timestep " << num(w.timestep) << "\n"
     << "fix gravi all gravity " << num(w.gravity) << " vector 0.0 0.0 -1.0\n"
-    << "fix floor all wall/gran " << models << " primitive type 1 zplane 0.0\n\n";
+    << "fix floor all wall/gran " << l.models << " primitive type 1 zplane 0.0\n\n";
+}
 
-  o << "# Rain: a loose cloud of the scene's grains, number ratio " ;
+// The grains: one template per size class, inserted once into a loose cloud.
+void write_rain(std::ostream& o, const Scene& s, const Sizes& z) {
+  o << "# Rain: a loose cloud of the scene's grains, number ratio ";
   for (std::size_t k = 0; k < z.weight.size(); ++k) o << (k ? ":" : "") << num(s.bed.number_ratio[k]);
   o << " (numberbased).\n";
   std::string dist;
   for (std::size_t k = 0; k < z.radius.size(); ++k) {
     const std::string id = "pts" + std::to_string(k + 1);
     o << "fix " << id << " all particletemplate/sphere " << prime_seed(s.seed, static_cast<int>(k) + 3)
-      << " atom_type 1 density constant " << num(mat.density) << " radius constant " << num(z.radius[k]) << "\n";
+      << " atom_type 1 density constant " << num(s.world.material.density) << " radius constant "
+      << num(z.radius[k]) << "\n";
     dist += " " + id + " " + num(z.weight[k]);
   }
   o << "fix pdd all particledistribution/discrete/numberbased " << prime_seed(s.seed, 1) << " " << z.radius.size()
@@ -249,13 +287,19 @@ void write_deck(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsD
        " vel constant 0.0 0.0 0.0 region rain particles_in_region "
     << s.bed.particles << "\n"
     << "fix integr all nve/sphere\n\n";
+}
 
+// The bed's packing and surface height, and the fastest grain, as thermo output.
+void write_bed_measures(std::ostream& o, const Scene& s, const Sizes& z) {
+  const double density = s.world.material.density;
+  const double area = s.bed.size_x * s.bed.size_y;
+  const double hi = 0.7 * z.nominal_height, lo = 3.0 * z.r_max;
   o << "# Bed measures, as sim/protocols/bed_analysis.cpp: psi in the slab [3 r_max, 0.7 nominal height),\n"
        "# surface where a flat bed of the same grain volume at that psi would end.\n"
     << "region slab block 0 " << num(s.bed.size_x) << " 0 " << num(s.bed.size_y) << " " << num(lo) << " "
     << num(std::max(hi, lo)) << " units box\n"
-    << "variable vgrain atom mass/" << num(mat.density) << "\n"
-    << "variable vslab atom rmask(slab)*mass/" << num(mat.density) << "\n"
+    << "variable vgrain atom mass/" << num(density) << "\n"
+    << "variable vslab atom rmask(slab)*mass/" << num(density) << "\n"
     << "variable speed atom sqrt(vx*vx+vy*vy+vz*vz)\n"
     << "compute vtot all reduce sum v_vgrain\n"
     << "compute vslab all reduce sum v_vslab\n"
@@ -267,7 +311,10 @@ void write_deck(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsD
     << "# The measures are in thermo so that they are current at the end of every run.\n"
        "thermo_style custom step atoms ke c_vmax c_vtot c_vslab\n"
        "thermo 1000\nthermo_modify lost ignore norm no\n\n";
+}
 
+// Phase settle: run in chunks until the fastest grain is slow enough.
+void write_settle(std::ostream& o) {
   o << "print \"MALT phase settle\"\n"
        "# insert/pack inserts on the step after it is defined; drop it then: left defined it slows\n"
        "# every later step (on 2 ranks the settle ran 1.8x slower than the same bed without it).\n"
@@ -283,18 +330,27 @@ void write_deck(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsD
        "# (Not ${chunk} here: the loop variable is gone once the loop ran out.)\n"
        "variable settle_end equal step\n"
        "print \"MALT settle ended at step ${settle_end}: vmax = ${vmax} m/s (settled if below ${settle_speed})\"\n\n";
+}
 
+// Phase relax: the bed type's friction, rolling and cohesion.
+void write_relax(std::ostream& o, const Scene& s, const DeckLaw& l) {
   o << "print \"MALT phase relax\"\n"
-    << "fix m4 all property/global coefficientFriction peratomtypepair " << pair_table(friction, intruder_friction)
+    << "fix m4 all property/global coefficientFriction peratomtypepair " << pair_table(l.friction, l.intruder_friction)
     << "   # mu_gg of the bed type\n";
-  if (rolling)
-    o << "fix m5 all property/global coefficientRollingFriction peratomtypepair " << pair_table(roll_mu, 0.0)
+  if (l.rolling)
+    o << "fix m5 all property/global coefficientRollingFriction peratomtypepair " << pair_table(l.roll_mu, 0.0)
       << "   # 0.525 chi\n";
-  if (cohesion)
-    o << "fix m6 all property/global cohesionEnergyDensity peratomtypepair " << pair_table(k_cohesion, 0.0)
-      << "   # sjkr k [J/m^3] for C = " << num(gi.cohesion) << " Pa\n";
+  if (l.cohesion)
+    o << "fix m6 all property/global cohesionEnergyDensity peratomtypepair " << pair_table(l.k_cohesion, 0.0)
+      << "   # sjkr k [J/m^3] for C = " << num(s.world.grains.cohesion) << " Pa\n";
   o << "run ${relax_steps}\n\n";
+}
 
+// Phase penetrate: the intruder mesh lifted to the start, driven down at
+// constant speed, its force averaged per sample into force.dat.
+void write_penetration(std::ostream& o, const Scene& s, const Sizes& z, const DeckLaw& l) {
+  const PenetrationSpec& pen = s.penetration;
+  const double v = pen.velocity, dt = s.world.timestep;
   o << "print \"MALT phase penetrate\"\n"
        "# Freeze the measures now (immediate substitution), then count steps from 0.\n"
        "variable psi0 equal ${psi}\n"
@@ -307,7 +363,7 @@ void write_deck(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsD
        "# reference point (the apex; given in the moved frame) are the stress module's global vector.\n"
     << "fix cad all mesh/surface/stress file intruder.stl type 2 move 0.0 0.0 ${ztip0} stress on reference_point "
     << num(z.cx) << " " << num(z.cy) << " ${ztip0}\n"
-    << "fix intruder_wall all wall/gran " << models << " mesh n_meshes 1 meshes cad\n"
+    << "fix intruder_wall all wall/gran " << l.models << " mesh n_meshes 1 meshes cad\n"
     << "fix drive all move/mesh mesh cad linear 0.0 0.0 " << num(-v) << "\n"
     << "# Depth of the tip from the time (the drive is exact): -start_gap + v dt step.\n"
     << "variable depth equal " << num(-pen.start_gap) << "+" << num(v * dt) << "*step\n"
@@ -321,6 +377,19 @@ void write_deck(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsD
        "thermo_modify lost ignore norm no\n"
        "run ${pen_steps}\n"
        "print \"MALT done\"\n";
+}
+
+void write_deck(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsDeckPlan& p) {
+  const DeckLaw l = law_of(s, z);
+  write_header(o, s, l);
+  write_step_counts(o, s, p);
+  write_box(o, s, z);
+  write_contact_model(o, s, l);
+  write_rain(o, s, z);
+  write_bed_measures(o, s, z);
+  write_settle(o);
+  write_relax(o, s, l);
+  write_penetration(o, s, z, l);
 }
 
 }  // namespace
