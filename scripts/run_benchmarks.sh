@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Builds bench_accuracy, runs it and regenerates the accuracy report:
-#   docs/bench/accuracy.json     raw Google Benchmark output (every repetition)
-#   docs/bench/accuracy.txt      the console table of the same run
-#   docs/bench/lscpu.txt         the machine it ran on
-#   docs/bench/run_info.json     command line, preset, wall time, load average
-#   docs/accuracy.md, docs/accuracy_vs_time.png   (scripts/accuracy_report.py)
+# Builds bench_accuracy, runs it and regenerates the accuracy report.
+# The raw output goes to out/bench/accuracy/ (out/ is not committed):
+#   accuracy.json     Google Benchmark's JSON (every repetition, ~1.4 MB)
+#   accuracy.txt      the console table of the same run
+#   lscpu.txt         the machine it ran on
+#   run_info.json     command line, preset, wall time, load average
+# and from it scripts/accuracy_report.py writes what is committed:
+#   docs/accuracy.md, docs/accuracy_vs_time.png
 #
 # Environment (all optional):
 #   MALT_PRESET             CMake preset to build with (default: ci)
@@ -31,21 +33,22 @@ if [ ! -x "$bin" ]; then
   exit 1
 fi
 
-mkdir -p docs/bench
-lscpu > docs/bench/lscpu.txt
+raw=out/bench/accuracy
+mkdir -p "$raw"
+lscpu > "$raw/lscpu.txt"
 
-args=(--benchmark_out=docs/bench/accuracy.json --benchmark_out_format=json
+args=("--benchmark_out=$raw/accuracy.json" --benchmark_out_format=json
       "--benchmark_min_time=$min_time" "--benchmark_repetitions=$reps"
       --benchmark_report_aggregates_only=false "$@")
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 start=$(date +%s.%N)
-"$bin" "${args[@]}" | tee docs/bench/accuracy.txt
+"$bin" "${args[@]}" | tee "$raw/accuracy.txt"
 end=$(date +%s.%N)
 load_after=$(cut -d' ' -f1-3 /proc/loadavg)
 
-"$python" - "$preset" "$start" "$end" "$load_before" "$load_after" "$bin" "${args[@]}" <<'EOF'
+"$python" - "$raw/run_info.json" "$preset" "$start" "$end" "$load_before" "$load_after" "$bin" "${args[@]}" <<'EOF'
 import json, sys
-preset, start, end, before, after, binary, *args = sys.argv[1:]
+path, preset, start, end, before, after, binary, *args = sys.argv[1:]
 info = {
     "preset": preset,
     "command": " ".join([binary] + args),
@@ -53,10 +56,10 @@ info = {
     "load_average_before": before,
     "load_average_after": after,
 }
-with open("docs/bench/run_info.json", "w") as f:
+with open(path, "w") as f:
     json.dump(info, f, indent=2)
     f.write("\n")
 EOF
 
-"$python" scripts/accuracy_report.py --json docs/bench/accuracy.json \
+"$python" scripts/accuracy_report.py --json "$raw/accuracy.json" \
   --markdown docs/accuracy.md --png docs/accuracy_vs_time.png
