@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # malt-sim end to end on a tiny scene: a prepared bed reused by two intruders,
 # a bed that does not match is refused by name, SIGTERM writes a checkpoint
-# and the resumed run ends with the same samples as an uninterrupted one, and
-# the validator reads the run's LCM log.
+# and the resumed run ends with the same samples as an uninterrupted one, the
+# validator reads the run's LCM log, a bed too big for the machine is handed
+# to LIGGGHTS, an engine failure leaves a last good state that resumes, and
+# the exit statuses are sim/cli/exit_codes.hpp's.
 #   sim_cli.sh PATH/TO/malt-sim PATH/TO/malt
 set -euo pipefail
 SIM=$(realpath "$1")
@@ -72,3 +74,27 @@ if [ "$ram_kb" -lt 90000000 ]; then
 else
   echo "note: this machine has more than 90 GB: the too-big check is not exercised"
 fi
+
+# 6. An engine failure (the intruder driven at 100 m/s into the bed): exit 1,
+# the step named, the failed and the last good state written; the last good
+# state resumes and fails at the same step.
+sed 's/^velocity = .*/velocity = 100/' "$SCENE" > blow.toml
+rc=0
+"$SIM" run blow.toml --out blow --quiet 2> blow.err || rc=$?
+[ "$rc" = 1 ] || { cat blow.err; fail "an engine failure exited $rc, expected 1"; }
+step=$(sed -n 's/^malt-sim: engine failure: step \([0-9]*\):.*/\1/p' blow.err)
+[ -n "$step" ] || { cat blow.err; fail "the engine failure does not name its step"; }
+[ -s blow/failed_state.bin ] && [ -s blow/last_good.bin ] || fail "no failed_state.bin or last_good.bin"
+grep -q "last good state (step [0-9]*): blow/last_good.bin" blow.err || { cat blow.err; fail "the last good state is not named"; }
+rc=0
+"$SIM" run --resume blow/last_good.bin --out blow_again --quiet 2> again.err || rc=$?
+[ "$rc" = 1 ] && grep -q "engine failure: step $step:" again.err ||
+  { cat again.err; fail "the last good state did not resume to the same failure (rc $rc)"; }
+echo "ok: an engine failure exits 1 and its last good state resumes to the same step"
+
+# 7. A command line without a scene or --resume: exit 2, saying so.
+rc=0
+"$SIM" run --quiet 2> usage.err || rc=$?
+[ "$rc" = 2 ] || fail "a run without a scene exited $rc, expected 2"
+grep -q "give a scene file or --resume" usage.err || { cat usage.err; fail "the usage error does not say what is missing"; }
+echo "ok: a run without a scene exits 2"
