@@ -31,6 +31,7 @@ add_subdirectory(firmware_lib)
 
 if(NOT MALT_FIRMWARE_ONLY)
   if(MALT_BUILD_TOOLS)
+    add_subdirectory(common)
     add_subdirectory(msgs)
     add_subdirectory(estimator)
     add_subdirectory(sim)

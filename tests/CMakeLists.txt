@@ -60,6 +60,11 @@ add_test(NAME c_api COMMAND test_c_api)
 set_tests_properties(c_api PROPERTIES LABELS "unit;c_api")
 
 
+# Helpers shared by the programs (common/): atomic file writes.
+if(TARGET malt_files)
+  malt_test(test_common LABEL unit SOURCES common/test_atomic_file.cpp LIBS malt_files)
+endif()
+
 # CAN node: codec, DBC agreement, core behaviour, configuration.
 if(TARGET malt_node_config)
   malt_test(test_can_node LABEL unit
