@@ -33,6 +33,7 @@ bool sync_directory(const std::string& dir, std::string& error) {
 }  // namespace
 
 bool ensure_directory(const std::string& dir, std::string& error) {
+  if (dir.empty()) return true;  // the current directory
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) {

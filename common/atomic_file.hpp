@@ -15,7 +15,8 @@
 namespace malt {
 
 /// Creates `dir` and every missing parent (mkdir -p); an existing directory
-/// is fine. False, with `error` naming the directory, otherwise.
+/// is fine, and "" is the current directory. False, with `error` naming the
+/// directory and the reason, otherwise.
 bool ensure_directory(const std::string& dir, std::string& error);
 
 /// A file written by streaming (logs, meshes): open(), write to out(), then

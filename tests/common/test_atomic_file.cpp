@@ -171,6 +171,7 @@ TEST(EnsureDirectory, CreatesEveryMissingParentAndAcceptsAnExistingOne) {
   EXPECT_TRUE(fs::is_directory(deep));
   EXPECT_TRUE(malt::ensure_directory(deep, error)) << error;
   EXPECT_TRUE(malt::ensure_directory(deep + "/", error)) << error;
+  EXPECT_TRUE(malt::ensure_directory("", error)) << error;  // the current directory
   ASSERT_TRUE(malt::write_file_atomically(deep + "/f.txt", std::string_view("ok"), error)) << error;
   EXPECT_EQ(slurp(deep + "/f.txt"), "ok");
   fs::remove_all(dir);
