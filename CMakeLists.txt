@@ -26,6 +26,7 @@ set(CMAKE_C_STANDARD 11)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 include(cmake/warnings.cmake)
+include(cmake/link_closure.cmake)
 
 add_subdirectory(firmware_lib)
 

@@ -8,23 +8,20 @@ target_include_directories(malt_paper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_paper PUBLIC malt)
 malt_warnings(malt_paper)
 
-# Own reader/writer of LCM event logs (diagnoses damage precisely).
-add_library(malt_lcmlog lcmlog/event_log.cpp)
-target_include_directories(malt_lcmlog PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-malt_warnings(malt_lcmlog)
-
 # The validation pipeline: runs from LCM in, k and R² out.
 add_library(malt_validate
   validate/run_collector.cpp validate/regression.cpp validate/validator.cpp
   validate/report.cpp validate/synthetic.cpp validate/sources.cpp)
 target_include_directories(malt_validate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(malt_validate PUBLIC malt_paper malt_msgs malt_lcmlog Eigen3::Eigen)
+target_link_libraries(malt_validate PUBLIC malt_paper malt_msgs malt_lcmlog malt_run_header Eigen3::Eigen)
 malt_warnings(malt_validate)
 
 # The CAN node: codec (scaling from the signal table that mirrors
-# msgs/can/malt_node.dbc) and the pure node core.
+# msgs/can/malt_node.dbc), the SocketCAN socket (Linux) and the pure node
+# core. The real-time node links this, its configuration and LCM only
+# (checked below).
 add_library(malt_can can/signals.cpp can/codec.cpp can/ids.cpp can/dbc.cpp can/candump.cpp can/param_sequence.cpp
-  node/node_core.cpp)
+  can/socketcan.cpp node/node_core.cpp)
 target_include_directories(malt_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_can PUBLIC malt)
 malt_warnings(malt_can)
@@ -40,15 +37,14 @@ malt_warnings(malt_node_config)
 
 find_package(nlohmann_json REQUIRED)
 # Replay: recorded logs through the same node core, with a report.
-add_library(malt_replay replay/replay_input.cpp replay/replay_engine.cpp replay/replay_report.cpp replay/hil.cpp replay/latency.cpp
-  can/socketcan.cpp)
+add_library(malt_replay replay/replay_input.cpp replay/replay_engine.cpp replay/replay_report.cpp replay/hil.cpp replay/latency.cpp)
 target_include_directories(malt_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(malt_replay PUBLIC malt_can malt_validate nlohmann_json::nlohmann_json)
+target_link_libraries(malt_replay PUBLIC malt_can malt_validate malt_lcmlog malt_run_header nlohmann_json::nlohmann_json)
 malt_warnings(malt_replay)
 
 add_library(malt_commands cli/predict.cpp cli/validate_command.cpp cli/replay_command.cpp)
 target_include_directories(malt_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(malt_commands PUBLIC malt_validate malt_replay malt_node_config CLI11::CLI11)
+target_link_libraries(malt_commands PUBLIC malt_validate malt_replay malt_node_config malt_files CLI11::CLI11)
 target_compile_definitions(malt_commands PRIVATE MALT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 malt_warnings(malt_commands)
 
@@ -60,8 +56,13 @@ malt_warnings(malt_cli)
 # The live node: SocketCAN driver around the core (Linux).
 add_executable(malt_can_node node/node_main.cpp)
 set_target_properties(malt_can_node PROPERTIES OUTPUT_NAME malt-can-node)
-target_link_libraries(malt_can_node PRIVATE malt_node_config malt_replay malt_msgs pthread)
+target_link_libraries(malt_can_node PRIVATE malt_node_config malt_msgs pthread)
 malt_warnings(malt_can_node)
+# It stays small and predictable: a link to any of these, direct or through
+# another library, fails the configure step (tests/cmake checks the check).
+malt_forbid_links(malt_can_node
+  REASON "the real-time node is the CAN core, its configuration, SocketCAN and LCM: replay, validation, Eigen and JSON are the malt tool's"
+  LIBRARIES malt_replay malt_validate malt_commands Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 # A test peer measuring DEPTH-in to FORCE-out latency over SocketCAN.
 add_executable(malt_can_latency node/latency_probe.cpp)

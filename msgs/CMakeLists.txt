@@ -23,3 +23,15 @@ add_library(malt_msgs INTERFACE)
 add_dependencies(malt_msgs malt_msgs_gen)
 target_include_directories(malt_msgs INTERFACE ${gen_dir} ${CMAKE_CURRENT_SOURCE_DIR} ${LCM_INCLUDE_DIR})
 target_link_libraries(malt_msgs INTERFACE ${LCM_LIBRARY})
+
+# Our own reader/writer of LCM event log files (diagnoses damage precisely;
+# commits atomically). Used by the simulator and the estimator alike.
+add_library(malt_lcmlog lcmlog/event_log.cpp)
+target_include_directories(malt_lcmlog PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(malt_lcmlog PUBLIC malt_files)
+malt_warnings(malt_lcmlog)
+
+# A DEM run header read as the model's inputs (firmware_lib types).
+add_library(malt_run_header run_header_model.cpp)
+target_link_libraries(malt_run_header PUBLIC malt_msgs malt)
+malt_warnings(malt_run_header)

@@ -65,6 +65,14 @@ if(TARGET malt_files)
   malt_test(test_common LABEL unit SOURCES common/test_atomic_file.cpp LIBS malt_files)
 endif()
 
+# The guard that keeps the CAN node's links small (cmake/link_closure.cmake)
+# passes a clean link closure and refuses each way of reaching a forbidden one.
+add_test(NAME link_guard_refuses_forbidden_links
+         COMMAND ${CMAKE_COMMAND} -DMALT_CMAKE_DIR=${PROJECT_SOURCE_DIR}/cmake
+                 -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/link_guard "-DGENERATOR=${CMAKE_GENERATOR}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_link_guard.cmake)
+set_tests_properties(link_guard_refuses_forbidden_links PROPERTIES LABELS unit TIMEOUT 120)
+
 # CAN node: codec, DBC agreement, core behaviour, configuration.
 if(TARGET malt_node_config)
   malt_test(test_can_node LABEL unit

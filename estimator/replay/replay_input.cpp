@@ -9,7 +9,7 @@
 #include "lcmlog/event_log.hpp"
 #include "malt_rt/dem_run_header_t.hpp"
 #include "malt_rt/penetration_sample_t.hpp"
-#include "validate/validator.hpp"
+#include "run_header_model.hpp"
 
 namespace malt::replay {
 
@@ -100,8 +100,8 @@ bool read_dem_lcm(const std::string& path, const can::IdConfig& ids, const std::
       run = h.run_id;
       out.dem.present = true;
       out.dem.run_id = h.run_id;
-      validate::model_inputs(h, out.dem.soil, out.dem.intruder);
-      out.dem.options = Options::modified(validate::failure_mode_of(h));
+      model_inputs(h, out.dem.soil, out.dem.intruder);
+      out.dem.options = Options::modified(failure_mode_of(h));
       continue;
     }
     if (ev.channel != channels::dem_sample) continue;  // run ends, others: not bus traffic

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "paper/conditions.hpp"
+#include "run_header_model.hpp"
 
 namespace malt::validate {
 namespace {

@@ -7,6 +7,7 @@
 #include "malt_rt/dem_run_end_t.hpp"
 #include "malt_rt/dem_run_header_t.hpp"
 #include "malt_rt/penetration_sample_t.hpp"
+#include "run_header_model.hpp"
 #include "validate/validator.hpp"
 
 namespace malt::validate {

@@ -28,14 +28,6 @@ struct RunResult {
   std::string message;  ///< why it was rejected, when !ok
 };
 
-/// The failure mode for the modified model: the header's, or, when it says
-/// -1 (unknown), punching below φ = 30° and general failure above (an
-/// automatic choice between the paper's 25.0° punching and 35.6° general beds).
-FailureMode failure_mode_of(const malt_rt::dem_run_header_t& h);
-
-/// Soil and intruder of a run header, as firmware_lib types.
-void model_inputs(const malt_rt::dem_run_header_t& h, Soil& soil, Intruder& tool);
-
 /// Both variants for one run. Samples at depth <= 0 are not used (no force
 /// is predicted above the surface). Rejections are noted in `diagnostics`.
 std::vector<RunResult> validate_run(const Run& run, Diagnostics& diagnostics);

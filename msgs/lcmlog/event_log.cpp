@@ -95,50 +95,27 @@ bool EventLogReader::next(Event& out) {
   }
 }
 
-EventLogWriter::~EventLogWriter() {
-  if (file_ != nullptr) {
-    std::fclose(file_);
-    std::remove((path_ + ".tmp").c_str());  // never leave a half log under the real name
-  }
-}
-
-bool EventLogWriter::open(const std::string& path) {
-  path_ = path;
-  file_ = std::fopen((path + ".tmp").c_str(), "wb");
-  if (file_ == nullptr) {
-    error_ = "cannot create " + path + ".tmp: " + std::strerror(errno);
-    return false;
-  }
-  return true;
-}
+bool EventLogWriter::open(const std::string& path) { return file_.open(path, error_); }
 
 bool EventLogWriter::write(std::int64_t utime, const std::string& channel, const void* data, std::size_t size) {
-  if (file_ == nullptr) return false;
+  if (!file_.is_open()) return false;
   std::uint8_t h[kHeaderSize];
   store_be(h, kSyncWord, 4);
   store_be(h + 4, static_cast<std::uint64_t>(number_++), 8);
   store_be(h + 12, static_cast<std::uint64_t>(utime), 8);
   store_be(h + 20, channel.size(), 4);
   store_be(h + 24, size, 4);
-  if (std::fwrite(h, 1, kHeaderSize, file_) != kHeaderSize ||
-      std::fwrite(channel.data(), 1, channel.size(), file_) != channel.size() ||
-      (size > 0 && std::fwrite(data, 1, size, file_) != size)) {
-    error_ = "write failed on " + path_ + ".tmp";
+  std::ostream& out = file_.out();
+  out.write(reinterpret_cast<const char*>(h), kHeaderSize);
+  out.write(channel.data(), static_cast<std::streamsize>(channel.size()));
+  if (size > 0) out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
+  if (!out) {
+    error_ = "write failed on " + file_.temp_path();
     return false;
   }
   return true;
 }
 
-bool EventLogWriter::commit() {
-  if (file_ == nullptr) return false;
-  const bool flushed = std::fflush(file_) == 0;
-  std::fclose(file_);
-  file_ = nullptr;
-  if (!flushed || std::rename((path_ + ".tmp").c_str(), path_.c_str()) != 0) {
-    error_ = "cannot finish " + path_;
-    return false;
-  }
-  return true;
-}
+bool EventLogWriter::commit() { return file_.is_open() && file_.commit(error_); }
 
 }  // namespace malt::lcmlog

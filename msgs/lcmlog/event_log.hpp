@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "atomic_file.hpp"
+
 namespace malt::lcmlog {
 
 struct Event {
@@ -48,16 +50,15 @@ class EventLogReader {
 
 class EventLogWriter {
  public:
-  /// Writes to "<path>.tmp"; commit() renames it over <path> (atomic result).
+  /// Writes to "<path>.tmp"; commit() makes it <path> (atomic_file.hpp). A
+  /// writer destroyed before commit() leaves no log under either name.
   bool open(const std::string& path);
   bool write(std::int64_t utime, const std::string& channel, const void* data, std::size_t size);
   bool commit();
   const std::string& error() const { return error_; }
-  ~EventLogWriter();
 
  private:
-  std::FILE* file_{nullptr};
-  std::string path_;
+  AtomicFile file_;
   std::string error_;
   std::int64_t number_{0};
 };

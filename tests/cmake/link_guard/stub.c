@@ -1,0 +1,1 @@
+int malt_link_guard_stub;
