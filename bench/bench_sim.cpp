@@ -12,7 +12,6 @@
 // turns, and each row reports its fastest run: the host slows runs in bursts
 // of tens of seconds, and the fastest run is the least disturbed one.
 #include <omp.h>
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <atomic>
@@ -24,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "protocols/penetration_run.hpp"
 #include "scene/scene.hpp"
@@ -102,7 +102,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_sim: %s\n", error.c_str());
     return 2;
   }
-  ::mkdir("out", 0755);
+  if (!malt::ensure_directory("out", error)) {
+    std::fprintf(stderr, "bench_sim: %s\n", error.c_str());
+    return 1;
+  }
   const std::string bed = "out/bench_sim_bed_" + scene.name + ".bin";  // cache, outside docs/
   {
     PenetrationRun probe(scene);
@@ -188,18 +191,26 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("grains %zu, memory at most %.0f bytes per grain\n", grains, static_cast<double>(bytes) / grains);
-  std::ofstream out(json + ".tmp");
-  out << "{\n  \"scene\": \"" << scene_path << "\",\n  \"grains\": " << grains << ",\n  \"steps\": " << steps
-      << ",\n  \"rounds\": " << rounds << ",\n  \"bytes_per_grain\": " << static_cast<double>(bytes) / grains << ",\n  \"rows\": [\n";
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    out << "    {\"effects\": \"" << rows[k].effects << "\", \"threads\": " << rows[k].threads
-        << ", \"ns_per_particle_step_per_core\": " << rows[k].ns_per_particle_step_core
-        << ", \"neighbour_entries_per_grain\": " << rows[k].contacts_per_grain << ", \"runs\": [";
-    for (std::size_t q = 0; q < rows[k].runs.size(); ++q) out << (q ? ", " : "") << rows[k].runs[q];
-    out << "]}" << (k + 1 < rows.size() ? "," : "") << "\n";
+  const bool written = malt::write_file_atomically(
+      json,
+      [&](std::ostream& out, std::string&) {
+        out << "{\n  \"scene\": \"" << scene_path << "\",\n  \"grains\": " << grains << ",\n  \"steps\": " << steps
+            << ",\n  \"rounds\": " << rounds << ",\n  \"bytes_per_grain\": " << static_cast<double>(bytes) / grains
+            << ",\n  \"rows\": [\n";
+        for (std::size_t k = 0; k < rows.size(); ++k) {
+          out << "    {\"effects\": \"" << rows[k].effects << "\", \"threads\": " << rows[k].threads
+              << ", \"ns_per_particle_step_per_core\": " << rows[k].ns_per_particle_step_core
+              << ", \"neighbour_entries_per_grain\": " << rows[k].contacts_per_grain << ", \"runs\": [";
+          for (std::size_t q = 0; q < rows[k].runs.size(); ++q) out << (q ? ", " : "") << rows[k].runs[q];
+          out << "]}" << (k + 1 < rows.size() ? "," : "") << "\n";
+        }
+        out << "  ]\n}\n";
+        return true;
+      },
+      error);
+  if (!written) {
+    std::fprintf(stderr, "bench_sim: %s\n", error.c_str());
+    return 1;
   }
-  out << "  ]\n}\n";
-  out.close();
-  std::rename((json + ".tmp").c_str(), json.c_str());
   return 0;
 }

@@ -26,7 +26,8 @@ target_include_directories(malt_sim_scene PUBLIC ${PROJECT_SOURCE_DIR}/common)
 target_link_libraries(malt_sim_scene PUBLIC malt_sim_engine tomlplusplus::tomlplusplus)
 malt_warnings(malt_sim_scene)
 
-# Protocols (bed preparation, penetration), checkpoints, LCM messages.
+# Protocols (bed preparation, penetration), checkpoints, LCM messages and
+# the run's event log (msgs/: shared with the estimator, which sim does not link).
 add_library(malt_sim_run protocols/bed_analysis.cpp protocols/penetration_run.cpp protocols/bed_reuse.cpp io/checkpoint.cpp
   io/run_messages.cpp io/run_log.cpp)
 target_include_directories(malt_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -42,12 +43,19 @@ malt_warnings(malt_sim)
 
 # Output meshes and snapshots (STL, legacy VTK) and the LIGGGHTS deck of a
 # scene. Uses the Scene struct only (no TOML parsing): the engine suffices.
-add_library(malt_sim_io geometry/intruder_mesh.cpp io/atomic_file.cpp io/vtk_writer.cpp liggghts/deck_writer.cpp)
+add_library(malt_sim_io geometry/intruder_mesh.cpp io/vtk_writer.cpp liggghts/deck_writer.cpp)
 target_include_directories(malt_sim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(malt_sim_io PUBLIC malt_sim_engine)
+target_link_libraries(malt_sim_io PUBLIC malt_sim_engine malt_files)
 malt_warnings(malt_sim_io)
 
 # malt-sim-deck SCENE.toml OUTDIR: the LIGGGHTS deck of a scene file.
 add_executable(malt-sim-deck liggghts/deck_main.cpp)
 target_link_libraries(malt-sim-deck PRIVATE malt_sim_io malt_sim_scene)
 malt_warnings(malt-sim-deck)
+
+# What sim shares with the estimator lives in msgs/ and common/: linking an
+# estimator library would also put all of estimator/ in sim's include path.
+foreach(program malt_sim malt-sim-deck)
+  malt_forbid_links(${program} REASON "sim shares code with the estimator through msgs/ and common/ only"
+    LIBRARIES malt_paper malt_validate malt_can malt_node_config malt_replay malt_commands)
+endforeach()

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "cli/atomic_file.hpp"
+#include "atomic_file.hpp"
 #include "paper/conditions.hpp"
 
 namespace malt::cli {
@@ -92,7 +92,7 @@ int run(const PredictArgs& a) {
       csv << z << ',' << f.force << ',' << f.friction << ',' << f.cohesion << ',' << f.slope << '\n';
     }
     std::string error;
-    if (!write_file_atomically(a.csv, csv.str(), &error)) {
+    if (!write_file_atomically(a.csv, csv.str(), error)) {
       std::fprintf(stderr, "malt predict: %s\n", error.c_str());
       return 1;
     }

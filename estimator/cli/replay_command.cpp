@@ -1,16 +1,14 @@
 #include "cli/replay_command.hpp"
 
-#include <sys/stat.h>
-
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <random>
 
+#include "atomic_file.hpp"
 #include "can/codec.hpp"
 #include "can/param_sequence.hpp"
 #include "node/node_core.hpp"
-#include "cli/atomic_file.hpp"
 #include "node/node_config.hpp"
 #include "replay/hil.hpp"
 #include "replay/replay_engine.hpp"
@@ -57,7 +55,7 @@ int run_hil_stage(const ReplayArgs& a, const node::FileConfig& cfg, const replay
   }
   std::string log;
   for (const auto& f : captured.bus) log += can::format_candump_line(f) + "\n";
-  if (!write_file_atomically(base + "hil_capture.log", log, &error)) {
+  if (!write_file_atomically(base + "hil_capture.log", log, error)) {
     std::fprintf(stderr, "malt replay: %s\n", error.c_str());
     return 1;
   }
@@ -118,14 +116,17 @@ int run_replay_command(const ReplayArgs& a) {
   opt.speed = a.hil_interface.empty() ? a.speed : 0;  // HIL paces on the real bus below
   const replay::Result result = replay::run_replay(input.frames, model, cfg.param_set_id, opt);
   const replay::Comparison cmp = replay::compare(result);
-  ::mkdir(a.out_dir.c_str(), 0755);
+  if (!ensure_directory(a.out_dir, error)) {
+    std::fprintf(stderr, "malt replay: %s\n", error.c_str());
+    return 1;
+  }
   const std::string base = a.out_dir + "/";
   const std::string text = replay::report_text(a.input, input, result, cmp);
   std::fputs(text.c_str(), stdout);
-  if (!write_file_atomically(base + "bus.log", replay::bus_candump(result), &error) ||
-      !write_file_atomically(base + "report.txt", text, &error) ||
-      !write_file_atomically(base + "report.json", replay::report_json(a.input, input, result, cmp), &error) ||
-      !write_file_atomically(base + "pairs.csv", replay::pairs_csv(result), &error) ||
+  if (!write_file_atomically(base + "bus.log", replay::bus_candump(result), error) ||
+      !write_file_atomically(base + "report.txt", text, error) ||
+      !write_file_atomically(base + "report.json", replay::report_json(a.input, input, result, cmp), error) ||
+      !write_file_atomically(base + "pairs.csv", replay::pairs_csv(result), error) ||
       !replay::write_estimates_lcm(result, base + "estimates.lcm", error)) {
     std::fprintf(stderr, "malt replay: %s\n", error.c_str());
     return 1;
@@ -239,16 +240,19 @@ std::string example_log(const ExampleCase& c, const node::FileConfig& cfg, const
 }
 
 int run_examples(const std::string& dir) {
-  ::mkdir(dir.c_str(), 0755);
+  std::string error;
+  if (!ensure_directory(dir, error)) {
+    std::fprintf(stderr, "malt replay-examples: %s\n", error.c_str());
+    return 1;
+  }
   // The node's default configuration, so that `malt replay LOG` without
   // --config predicts with the model the load cell was made from.
   const node::FileConfig defaults;
   Modeld model;
   Modeld::configure(defaults.soil, defaults.intruder, defaults.options, model);
-  std::string error;
   for (const ExampleCase& c : kCases) {
     const std::string path = dir + "/" + c.name + ".log";
-    if (!write_file_atomically(path, example_log(c, defaults, model), &error)) {
+    if (!write_file_atomically(path, example_log(c, defaults, model), error)) {
       std::fprintf(stderr, "malt replay-examples: %s\n", error.c_str());
       return 1;
     }

@@ -7,11 +7,10 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
-#include <sys/stat.h>
 #include <thread>
 
+#include "atomic_file.hpp"
 #include "channels.hpp"
-#include "cli/atomic_file.hpp"
 #include "lcmlog/event_log.hpp"
 #include "malt_rt/validation_result_t.hpp"
 #include "validate/report.hpp"
@@ -97,11 +96,14 @@ int run_validate(const ValidateArgs& a) {
     for (const auto& m : diag.messages())
       if (++shown <= 20) std::fprintf(stderr, "  - %s\n", m.c_str());
   }
-  ::mkdir(a.out_dir.c_str(), 0755);
+  if (!ensure_directory(a.out_dir, error)) {
+    std::fprintf(stderr, "malt validate: %s\n", error.c_str());
+    return 1;
+  }
   const std::string base = a.out_dir + "/";
-  if (!write_file_atomically(base + "validation.md", validate::results_markdown(results, diag), &error) ||
-      !write_file_atomically(base + "validation.csv", validate::results_csv(results), &error) ||
-      !write_file_atomically(base + "curves.csv", validate::curves_csv(collector.runs()), &error)) {
+  if (!write_file_atomically(base + "validation.md", validate::results_markdown(results, diag), error) ||
+      !write_file_atomically(base + "validation.csv", validate::results_csv(results), error) ||
+      !write_file_atomically(base + "curves.csv", validate::curves_csv(collector.runs()), error)) {
     std::fprintf(stderr, "malt validate: %s\n", error.c_str());
     return 1;
   }

@@ -1,11 +1,10 @@
 #include "cli/import_liggghts.hpp"
 
-#include <sys/stat.h>
-
 #include <array>
 #include <cstdio>
 #include <vector>
 
+#include "atomic_file.hpp"
 #include "io/run_log.hpp"
 #include "liggghts/deck_writer.hpp"
 #include "protocols/penetration_run.hpp"
@@ -42,7 +41,10 @@ int import_liggghts(const ImportOptions& o) {
     st.samples.push_back(s);
   }
   const std::string dir = o.out_dir.empty() ? scene.output.directory + "-liggghts" : o.out_dir;
-  ::mkdir(dir.c_str(), 0755);
+  if (!ensure_directory(dir, error)) {
+    std::fprintf(stderr, "malt-sim import-liggghts: %s\n", error.c_str());
+    return 1;
+  }
   if (!write_results(run, dir, 0, 0.0, "imported from LIGGGHTS: " + o.forces_path, error, "liggghts")) {
     std::fprintf(stderr, "malt-sim import-liggghts: %s\n", error.c_str());
     return 1;

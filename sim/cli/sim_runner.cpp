@@ -1,7 +1,6 @@
 #include "cli/sim_runner.hpp"
 
 #include <omp.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -12,12 +11,12 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "atomic_file.hpp"
 #include "channels.hpp"
 #include "io/checkpoint.hpp"
 #include "io/run_log.hpp"
 #include "io/run_messages.hpp"
 #include "io/vtk_writer.hpp"
-#include "lcmlog/event_log.hpp"
 #include "protocols/bed_reuse.hpp"
 
 namespace malt::sim {
@@ -70,9 +69,9 @@ int run_scene(const RunnerOptions& opt) {
     }
   }
   const std::string dir = scene.output.directory;
-  for (std::size_t at = dir.find('/', 1); ; at = dir.find('/', at + 1)) {  // mkdir -p
-    ::mkdir(dir.substr(0, at).c_str(), 0755);
-    if (at == std::string::npos) break;
+  if (!ensure_directory(dir, error)) {
+    std::fprintf(stderr, "malt-sim: %s\n", error.c_str());
+    return 1;
   }
   const std::string checkpoint = dir + "/checkpoint.bin";
 

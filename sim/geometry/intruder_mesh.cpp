@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "io/atomic_file.hpp"
+#include "atomic_file.hpp"
 
 namespace malt::sim {
 

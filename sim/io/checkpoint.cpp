@@ -1,13 +1,13 @@
 #include "io/checkpoint.hpp"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <type_traits>
 #include <vector>
+
+#include "atomic_file.hpp"
 
 namespace malt::sim {
 namespace {
@@ -203,20 +203,7 @@ bool save_checkpoint(const std::string& path, const std::string& scene_text, con
 }
 
 bool write_checkpoint_bytes(const std::string& path, const std::string& file, std::string& error) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) {
-    error = tmp + ": cannot write the checkpoint";
-    return false;
-  }
-  const bool written = std::fwrite(file.data(), 1, file.size(), f) == file.size() && std::fflush(f) == 0 &&
-                       ::fsync(fileno(f)) == 0;
-  if (std::fclose(f) != 0 || !written || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    error = path + ": writing the checkpoint failed";
-    return false;
-  }
-  return true;
+  return write_file_atomically(path, file, error);
 }
 
 bool read_checkpoint_scene(const std::string& path, std::string& scene_text, std::string& error) {

@@ -4,8 +4,8 @@
 #include <sstream>
 #include <vector>
 
+#include "atomic_file.hpp"
 #include "channels.hpp"
-#include "io/atomic_file.hpp"
 #include "io/run_messages.hpp"
 #include "lcmlog/event_log.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "io/atomic_file.hpp"
+#include "atomic_file.hpp"
 
 namespace malt::sim {
 

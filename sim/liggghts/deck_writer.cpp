@@ -1,16 +1,13 @@
 #include "liggghts/deck_writer.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <sstream>
-#include <sys/stat.h>
 
+#include "atomic_file.hpp"
 #include "geometry/intruder_mesh.hpp"
-#include "io/atomic_file.hpp"
 
 namespace malt::sim {
 
@@ -32,19 +29,6 @@ long prime_seed(unsigned seed, int which) {
                                 122949823, 141650939, 160481183, 179424673, 198491317, 217645177};
   constexpr int n = static_cast<int>(sizeof primes / sizeof primes[0]);
   return primes[(static_cast<int>(seed % 4U) * 3 + which) % n];
-}
-
-// mkdir -p: the deck directory is usually new, and so may its parent be.
-bool make_dir(const std::string& dir, std::string& error) {
-  for (std::size_t at = 1; at <= dir.size(); ++at) {
-    if (at < dir.size() && dir[at] != '/') continue;
-    const std::string part = dir.substr(0, at);
-    if (::mkdir(part.c_str(), 0777) != 0 && errno != EEXIST) {
-      error = part + ": cannot create the deck directory: " + std::strerror(errno);
-      return false;
-    }
-  }
-  return true;
 }
 
 // Derived sizes of the scene, computed once for the deck and the plan.
@@ -346,7 +330,7 @@ bool write_liggghts_deck(const Scene& s, const std::string& dir, LiggghtsDeckPla
   }
   const Sizes z = sizes_of(s);
   plan = plan_of(s, z);
-  if (!make_dir(dir, error)) return false;
+  if (!ensure_directory(dir, error)) return false;  // usually new, and so may its parent be
   const std::string base = dir.empty() || dir.back() == '/' ? dir : dir + "/";
   if (!write_stl_ascii(intruder_mesh(g, 64), Vec3(z.cx, z.cy, 0.0), base + "intruder.stl", error)) return false;
   return write_file_atomically(
