@@ -26,11 +26,13 @@ set(CMAKE_C_STANDARD 11)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 include(cmake/warnings.cmake)
+include(cmake/link_closure.cmake)
 
 add_subdirectory(firmware_lib)
 
 if(NOT MALT_FIRMWARE_ONLY)
   if(MALT_BUILD_TOOLS)
+    add_subdirectory(common)
     add_subdirectory(msgs)
     add_subdirectory(estimator)
     add_subdirectory(sim)

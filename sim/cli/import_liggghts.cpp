@@ -1,11 +1,10 @@
 #include "cli/import_liggghts.hpp"
 
-#include <sys/stat.h>
-
 #include <array>
 #include <cstdio>
 #include <vector>
 
+#include "atomic_file.hpp"
 #include "io/run_log.hpp"
 #include "io/run_messages.hpp"
 #include "liggghts/deck_writer.hpp"
@@ -43,7 +42,10 @@ ExitCode import_liggghts(const ImportOptions& o) {
     st.samples.push_back(s);
   }
   const std::string dir = o.out_dir.empty() ? scene.output.directory + "-liggghts" : o.out_dir;
-  ::mkdir(dir.c_str(), 0755);
+  if (!ensure_directory(dir, error)) {
+    std::fprintf(stderr, "malt-sim import-liggghts: %s\n", error.c_str());
+    return ExitCode::failed;
+  }
   if (!write_results(run, dir, run_end_status::complete, 0.0, "imported from LIGGGHTS: " + o.forces_path, error,
                      "liggghts")) {
     std::fprintf(stderr, "malt-sim import-liggghts: %s\n", error.c_str());

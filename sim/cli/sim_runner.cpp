@@ -1,7 +1,6 @@
 #include "cli/sim_runner.hpp"
 
 #include <omp.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -13,6 +12,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "atomic_file.hpp"
 #include "channels.hpp"
 #include "io/checkpoint.hpp"
 #include "io/run_log.hpp"
@@ -307,9 +307,9 @@ ExitCode run_scene(const RunnerOptions& opt) {
   const Scene& scene = s.scene;
   if (!fits_this_machine(s)) return ExitCode::bad_input;
   const std::string dir = scene.output.directory;
-  for (std::size_t at = dir.find('/', 1); ; at = dir.find('/', at + 1)) {  // mkdir -p
-    ::mkdir(dir.substr(0, at).c_str(), 0755);
-    if (at == std::string::npos) break;
+  if (!ensure_directory(dir, error)) {
+    std::fprintf(stderr, "malt-sim: %s\n", error.c_str());
+    return ExitCode::failed;
   }
   const Outputs out{dir, dir + "/checkpoint.bin"};
 
