@@ -15,6 +15,11 @@ static_assert(std::is_trivially_copyable_v<malt::Model<double>>, "C storage need
 static_assert(sizeof(malt::Model<double>) <= sizeof(malt_model), "malt_model storage too small");
 static_assert(sizeof(malt::Model<float>) <= sizeof(malt_modelf), "malt_modelf storage too small");
 static_assert(alignof(malt::Model<double>) <= alignof(malt_model), "malt_model alignment");
+// malt.h's shape codes are the values of malt::Shape, one per row of kShapes.
+static_assert(MALT_CONE == static_cast<int>(malt::Shape::cone), "MALT_CONE");
+static_assert(MALT_SQUARE_PYRAMID == static_cast<int>(malt::Shape::square_pyramid), "MALT_SQUARE_PYRAMID");
+static_assert(MALT_TRIANGULAR_PRISM == static_cast<int>(malt::Shape::triangular_prism), "MALT_TRIANGULAR_PRISM");
+static_assert(malt::shape_count == 3, "a new shape needs its MALT_ code in malt.h and a line above");
 
 template <typename T>
 malt::SoilT<T> to_soil(const malt_soil& s) {

@@ -3,33 +3,29 @@
 #include <cmath>
 
 #include "malt/status.hpp"
-#include "math_util.hpp"
 
 namespace malt {
 
+namespace {
+// a z^m as (a z) z ... (m factors of z, left to right).
+template <typename T>
+T times_power(T a, T z, int m) noexcept {
+  for (int k = 0; k < m; ++k) a *= z;
+  return a;
+}
+}  // namespace
+
 template <typename T>
 void Geometry<T>::configure(const IntruderT<T>& intruder) noexcept {
-  const T tan_theta = std::tan(intruder.tip_half_angle);
-  switch (intruder.shape) {
-    case Shape::square_pyramid:
-      coefficient_ = T(4) * tan_theta * tan_theta;
-      exponent_ = 2;
-      break;
-    case Shape::triangular_prism:
-      coefficient_ = T(2) * intruder.prism_length * tan_theta;
-      exponent_ = 1;
-      break;
-    case Shape::cone:
-    default:
-      coefficient_ = detail::pi_v<T> * tan_theta * tan_theta;
-      exponent_ = 2;
-      break;
-  }
-  tip_height_ = intruder.base_half_width / tan_theta;
+  const ShapeInfo& shape = describe(intruder.shape);
+  T a = static_cast<T>(shape.section_factor);
+  if (shape.uses_prism_length) a *= intruder.prism_length;
+  exponent_ = shape.section_exponent;
+  coefficient_ = times_power(a, std::tan(intruder.tip_half_angle), exponent_);
+  tip_height_ = malt::tip_height(intruder.base_half_width, intruder.tip_half_angle);
   total_length_ = tip_height_ + intruder.body_length;  // +inf for an endless body
-  const T h = tip_height_;
-  base_area_ = exponent_ == 2 ? coefficient_ * h * h : coefficient_ * h;
-  tip_volume_ = exponent_ == 2 ? base_area_ * h / T(3) : base_area_ * h / T(2);
+  base_area_ = times_power(coefficient_, tip_height_, exponent_);
+  tip_volume_ = base_area_ * tip_height_ / static_cast<T>(exponent_ + 1);
 }
 
 template <typename T>
@@ -40,15 +36,9 @@ Section<T> Geometry<T>::at(T z) const noexcept {
     return s;  // nothing in the bed; dS/dz from above the surface is 0
   }
   if (z <= tip_height_) {  // Eq. 5-6
-    if (exponent_ == 2) {
-      s.area = coefficient_ * z * z;
-      s.volume = s.area * z / T(3);
-      s.area_slope = T(2) * coefficient_ * z;
-    } else {
-      s.area = coefficient_ * z;
-      s.volume = s.area * z / T(2);
-      s.area_slope = coefficient_;
-    }
+    s.area = times_power(coefficient_, z, exponent_);
+    s.volume = s.area * z / static_cast<T>(exponent_ + 1);
+    s.area_slope = exponent_ == 0 ? T(0) : times_power(static_cast<T>(exponent_) * coefficient_, z, exponent_ - 1);
     return s;
   }
   s.flags = flag_past_tip;

@@ -34,11 +34,11 @@ ConfigResult Model<T>::configure(const SoilT<T>& soil, const IntruderT<T>& intru
   const T unit_weight = soil.grain_density * soil.packing_fraction * soil.gravity;  // ρ_g ψ g [N/m³]
   const T friction_gain = c.tip_correction * c.K_phi * unit_weight;
   const T cohesion_gain = c.K_c * c.bulk_cohesion;
-  // Eq. 11: z* = 3 K_c C' / (f K_φ ρ_g ψ g) for cone and SP, 2 (...) for TP.
-  const T order = intruder.shape == Shape::triangular_prism ? T(2) : T(3);
-  c.characteristic_depth = order * cohesion_gain / friction_gain;
-
+  // Eq. 11: z* = (m + 1) K_c C' / (f K_φ ρ_g ψ g) with S = a z^m (3 for cone and
+  // SP, 2 for TP): where V = S z / (m + 1) makes the two terms of Eq. 4 equal.
   m.geometry_.configure(intruder);
+  const T order = static_cast<T>(m.geometry_.section_exponent() + 1);
+  c.characteristic_depth = order * cohesion_gain / friction_gain;
   const T teeth = static_cast<T>(intruder.tooth_count);
   m.volume_gain_ = teeth * friction_gain;
   m.area_gain_ = teeth * cohesion_gain;

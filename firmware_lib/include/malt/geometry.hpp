@@ -1,11 +1,10 @@
 // Penetrated volume V_p(z) and horizontal section S_p(z) of an intruder
 // (Eq. 5-6), extended past the tip by a body of constant section.
 //
-// Tip, depth z in [0, h] with h = l / tan Θ (Table 2), S = a z^m:
-//   cone            m = 2, a = π tan²Θ      V = a z³/3   (Eq. 5-6)
-//   square pyramid  m = 2, a = 4 tan²Θ      V = a z³/3   (Eq. 5 erratum: the
-//                   paper prints (4/3)π z³ tan²Θ; the pyramid is (4/3) z³ tan²Θ)
-//   triangular prism m = 1, a = 2 l_c tan Θ  V = a z²/2
+// Tip, depth z in [0, h]: S = a z^m, V = S z / (m + 1), with h, a and m from
+// the shape's row in malt/shape.hpp (cone m = 2, a = π tan²Θ; square pyramid
+// m = 2, a = 4 tan²Θ; triangular prism m = 1, a = 2 l_c tan Θ). Eq. 5
+// erratum: the paper prints (4/3)π z³ tan²Θ for the pyramid; it is (4/3) z³ tan²Θ.
 // Body, z in (h, h + body_length]: S = S(h), V = V(h) + S(h) (z - h).
 // Past the whole intruder the values are held at full burial (flagged).
 // dV/dz = S holds everywhere, which force() uses for dF/dz.
@@ -36,6 +35,7 @@ class Geometry {
   T total_length() const noexcept { return total_length_; }   ///< h + body [m]
   T base_area() const noexcept { return base_area_; }          ///< S_p(h) [m²]
   T tip_volume() const noexcept { return tip_volume_; }        ///< V_p(h) [m³]
+  int section_exponent() const noexcept { return exponent_; }  ///< m in S = a z^m [-]
   bool linear_section() const noexcept { return exponent_ == 1; }
 
  private:

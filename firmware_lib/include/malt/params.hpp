@@ -5,13 +5,9 @@
 #include <cstdint>
 #include <limits>
 
-namespace malt {
+#include "malt/shape.hpp"
 
-enum class Shape : std::uint8_t {
-  cone = 0,              ///< circular cone, base radius R
-  square_pyramid = 1,    ///< square pyramid (SP), half base width l
-  triangular_prism = 2,  ///< triangular prism (TP), half width l, length l_c
-};
+namespace malt {
 
 /// Soil failure mode (Table 7). The mode is a model input: the paper assigns
 /// punching to φ = 17.3°, 25.0° and general failure to 35.6°, 38.6°.
@@ -48,7 +44,7 @@ struct SoilT {
 
 template <typename T>
 struct IntruderT {
-  Shape shape{Shape::cone};
+  Shape shape{Shape::cone};         ///< one of kShapes (malt/shape.hpp)
   T tip_half_angle{T(0.52359878)};  ///< Θ, from the vertical axis [rad] (30°)
   T base_half_width{T(0.0286)};     ///< R (cone) or l (SP, TP) at the top of the tip [m]
   T prism_length{T(0.05)};          ///< l_c, TP only [m]
