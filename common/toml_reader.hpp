@@ -5,10 +5,12 @@
 // simulator's scene files.
 #pragma once
 #include <cmath>
+#include <cstddef>
 #include <initializer_list>
 #include <optional>
 #include <string>
 #include <toml++/toml.h>
+#include <utility>
 #include <vector>
 
 namespace malt::config {
@@ -92,17 +94,28 @@ struct TomlReader {
   }
   template <typename E>
   bool choice(const std::string& key, E& out, std::initializer_list<std::pair<const char*, E>> options) {
+    using Option = std::pair<const char*, E>;
+    return choice(key, out, options.begin(), options.end(), &Option::first, &Option::second);
+  }
+  /// A value named by one row of a table (e.g. malt::kShapes, &ShapeInfo::name,
+  /// &ShapeInfo::shape): `name` and `value` pick the row's two members.
+  template <typename E, typename Row, std::size_t N, typename Name>
+  bool choice(const std::string& key, E& out, const Row (&rows)[N], Name Row::*name, E Row::*value) {
+    return choice(key, out, rows, rows + N, name, value);
+  }
+  template <typename E, typename Row, typename Name>
+  bool choice(const std::string& key, E& out, const Row* begin, const Row* end, Name Row::*name, E Row::*value) {
     std::string s;
     const toml::node* n = at(key);
     if (n == nullptr) return true;
     if (!text(key, s)) return false;
     std::string names;
-    for (const auto& o : options) {
-      if (s == o.first) {
-        out = o.second;
+    for (const Row* o = begin; o != end; ++o) {
+      if (s == o->*name) {
+        out = o->*value;
         return true;
       }
-      names += std::string(names.empty() ? "" : ", ") + o.first;
+      names += std::string(names.empty() ? "" : ", ") + (o->*name);
     }
     return fail(n, key, "must be one of " + names + " (got \"" + s + "\")");
   }
@@ -114,15 +127,16 @@ struct TomlReader {
     rad = deg * kDeg;
     return true;
   }
-  /// Every "section.key" of the file must be one of `known`.
-  bool known_keys(std::initializer_list<const char*> known) {
+  /// Every "section.key" of the file must be one of `known` (names or a range of names).
+  template <typename Names = std::initializer_list<const char*>>
+  bool known_keys(const Names& known) {
     for (const auto& [section, value] : root) {
       const toml::table* t = value.as_table();
       if (t == nullptr) return fail(&value, std::string(section.str()), "must be a [section]");
       for (const auto& [key, v] : *t) {
         const std::string full = std::string(section.str()) + "." + std::string(key.str());
         bool ok = false;
-        for (const char* k : known) ok = ok || full == k;
+        for (const auto& k : known) ok = ok || full == k;
         if (!ok) return fail(&v, full, "is not a known key");
       }
     }

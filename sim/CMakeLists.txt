@@ -6,7 +6,7 @@ add_library(malt_sim_engine
   engine/particles.cpp engine/effects.cpp engine/neighbor_list.cpp engine/partner_plan.cpp engine/world.cpp
   geometry/intruder_surface.cpp)
 target_include_directories(malt_sim_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(malt_sim_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(malt_sim_engine PUBLIC malt Eigen3::Eigen OpenMP::OpenMP_CXX)  # malt: the shapes (malt/shape.hpp)
 # -fno-math-errno: sqrt becomes one instruction (nothing here reads errno).
 # -fno-trapping-math: the block kernel's branch-free selects may compute
 # both sides (nothing here reads floating-point exception flags).

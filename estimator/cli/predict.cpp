@@ -27,14 +27,24 @@ struct PredictArgs {
 
 const char* accuracy_names[] = {"fast", "low", "standard", "high"};
 
+/// "cone, sp (square_pyramid), ...": the labels --shape takes, with the long names it also takes.
+std::string shape_choices() {
+  std::string out;
+  for (const ShapeInfo& s : kShapes) {
+    out += std::string(out.empty() ? "" : ", ") + s.label;
+    if (std::string(s.label) != s.name) out += std::string(" (") + s.name + ")";
+  }
+  return out;
+}
+
 int run(const PredictArgs& a) {
   if (a.type.size() != 1 || !paper::soil_for(a.type[0], false)) {
     std::fprintf(stderr, "malt predict: --type must be A, B, C or D (got '%s')\n", a.type.c_str());
     return 2;
   }
-  const auto shape = paper::parse_shape(a.shape);
-  if (!shape) {
-    std::fprintf(stderr, "malt predict: --shape must be cone, sp or tp (got '%s')\n", a.shape.c_str());
+  const ShapeInfo* shape = find_shape(a.shape);
+  if (shape == nullptr) {
+    std::fprintf(stderr, "malt predict: --shape must be one of %s (got '%s')\n", shape_choices().c_str(), a.shape.c_str());
     return 2;
   }
   Options options = paper::options_for(a.type[0], !a.unmodified);
@@ -50,7 +60,7 @@ int run(const PredictArgs& a) {
     return 2;
   }
   const Soil soil = *paper::soil_for(a.type[0], a.cohesive);
-  const Intruder tool = paper::intruder_for(*shape, a.theta_deg, a.mu_og);
+  const Intruder tool = paper::intruder_for(shape->shape, a.theta_deg, a.mu_og);
   Modeld model;
   const ConfigResult r = Modeld::configure(soil, tool, options, model);
   if (!r.ok()) {
@@ -58,7 +68,7 @@ int run(const PredictArgs& a) {
     return 2;
   }
   const Coefficients<double>& c = model.coefficients();
-  const paper::Condition cond{a.type[0], a.cohesive, *shape, a.theta_deg, a.mu_og};
+  const paper::Condition cond{a.type[0], a.cohesive, shape->shape, a.theta_deg, a.mu_og};
   std::printf("condition   %s (%s model, %s failure, accuracy %s)\n", paper::label(cond).c_str(),
               a.unmodified ? "unmodified" : "modified (Table 7)",
               options.failure_mode == FailureMode::punching ? "punching" : "general", a.accuracy.c_str());
@@ -107,7 +117,7 @@ void add_predict_command(CLI::App& app) {
   auto args = std::make_shared<PredictArgs>();
   CLI::App* cmd = app.add_subcommand("predict", "Coefficients and F_p(z) table of a paper condition");
   cmd->add_option("--type", args->type, "Bed type A, B, C or D (Table 1)")->capture_default_str();
-  cmd->add_option("--shape", args->shape, "cone, sp (square pyramid) or tp (triangular prism)")->capture_default_str();
+  cmd->add_option("--shape", args->shape, shape_choices())->capture_default_str();
   cmd->add_option("--theta", args->theta_deg, "Tip half-angle [deg]")->capture_default_str();
   cmd->add_option("--mu-og", args->mu_og, "Intruder-grain friction")->capture_default_str();
   cmd->add_flag("--cohesive", args->cohesive, "Cohesive bed (C/mu_gg = 1000 Pa)");

@@ -67,9 +67,7 @@ bool parse_node_config(const std::string& text, const std::string& source_name, 
             r.number("soil.packing_fraction", c.soil.packing_fraction, 0, limits::packing_fraction_max) &&
             r.number("soil.gravity", c.soil.gravity, 0, 2000) && r.number("soil.cohesion", c.soil.cohesion, 0, 1e9) &&
             r.number("soil.grain_friction", c.soil.grain_friction, 0, 10) &&
-            r.choice<Shape>("intruder.shape", c.intruder.shape,
-                            {{"cone", Shape::cone}, {"square_pyramid", Shape::square_pyramid},
-                             {"triangular_prism", Shape::triangular_prism}}) &&
+            r.choice("intruder.shape", c.intruder.shape, kShapes, &ShapeInfo::name, &ShapeInfo::shape) &&
             r.degrees("intruder.tip_half_angle_deg", c.intruder.tip_half_angle, 0.5, 89) &&
             r.number("intruder.base_half_width", c.intruder.base_half_width, 0, 100) &&
             r.number("intruder.prism_length", c.intruder.prism_length, 0, 1000) &&

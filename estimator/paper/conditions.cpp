@@ -43,21 +43,7 @@ Options options_for(char type, bool modified) {
   return modified ? Options::modified(failure_mode_for(type)) : Options::unmodified();
 }
 
-std::optional<Shape> parse_shape(const std::string& text) {
-  if (text == "cone") return Shape::cone;
-  if (text == "sp" || text == "square_pyramid") return Shape::square_pyramid;
-  if (text == "tp" || text == "triangular_prism") return Shape::triangular_prism;
-  return std::nullopt;
-}
-
-const char* shape_name(Shape shape) {
-  switch (shape) {
-    case Shape::cone: return "cone";
-    case Shape::square_pyramid: return "sp";
-    case Shape::triangular_prism: return "tp";
-  }
-  return "unknown";
-}
+const char* shape_name(Shape shape) { return is_known(shape) ? describe(shape).label : "unknown"; }
 
 std::string label(const Condition& c) {
   char buf[96];

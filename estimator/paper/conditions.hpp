@@ -26,8 +26,7 @@ FailureMode failure_mode_for(char type);
 /// Options of the paper's modified model (Table 7) or the unmodified one (Table 4).
 Options options_for(char type, bool modified);
 
-/// "cone", "sp", "tp" (also the long names); nullopt if unknown.
-std::optional<Shape> parse_shape(const std::string& text);
+/// The paper's label of a shape ("cone", "sp", "tp": malt::kShapes), "unknown" outside the table.
 const char* shape_name(Shape shape);
 /// A label such as "C-cohesive-cone-30deg-mu0.3".
 std::string label(const Condition& c);

@@ -117,11 +117,11 @@ TriangleMesh prism_mesh(const IntruderGeometry& g) {
 
 TriangleMesh intruder_mesh(const IntruderGeometry& g, int segments) {
   switch (g.shape) {
-    case IntruderShape::square_pyramid:
+    case Shape::square_pyramid:
       return pyramid_mesh(g);
-    case IntruderShape::triangular_prism:
+    case Shape::triangular_prism:
       return prism_mesh(g);
-    case IntruderShape::cone:
+    case Shape::cone:
       break;
   }
   return cone_mesh(g, std::max(3, segments));

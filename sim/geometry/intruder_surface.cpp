@@ -6,8 +6,6 @@
 
 namespace malt::sim {
 
-double IntruderGeometry::tip_height() const { return base_half_width / std::tan(tip_half_angle); }
-
 Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 ab = b - a;
   const double len2 = ab.squaredNorm();
@@ -21,7 +19,7 @@ IntruderSurface::IntruderSurface(const IntruderGeometry& g)
       tip_height_(g.tip_height()),
       height_(g.height()) {
   const double l = g.base_half_width, h = tip_height_, top = height_;
-  if (g.shape == IntruderShape::square_pyramid) {
+  if (g.shape == Shape::square_pyramid) {
     const Vec3 apex = Vec3::Zero();
     const Vec3 c[4] = {{l, l, h}, {-l, l, h}, {-l, -l, h}, {l, -l, h}};  // counter-clockwise from +z
     const Vec3 t[4] = {{l, l, top}, {-l, l, top}, {-l, -l, top}, {l, -l, top}};
@@ -31,7 +29,7 @@ IntruderSurface::IntruderSurface(const IntruderGeometry& g)
       add_face({c[k], c[k1], t[k1], t[k]});     // body side
     }
     add_face({t[0], t[1], t[2], t[3]});        // top
-  } else if (g.shape == IntruderShape::triangular_prism) {
+  } else if (g.shape == Shape::triangular_prism) {
     const double y = 0.5 * g.prism_length;
     const Vec3 e0{0, -y, 0}, e1{0, y, 0};  // the bottom edge
     const Vec3 a0{l, -y, h}, a1{l, y, h}, b0{-l, -y, h}, b1{-l, y, h};
@@ -66,12 +64,12 @@ void IntruderSurface::add_face(std::vector<Vec3> v) {
 
 Vec3 IntruderSurface::half_extent() const {
   const double l = g_.base_half_width;
-  const double y = g_.shape == IntruderShape::triangular_prism ? 0.5 * g_.prism_length : l;
+  const double y = describe(g_.shape).uses_prism_length ? 0.5 * g_.prism_length : l;
   return Vec3(l, y, height_);
 }
 
 SurfaceQuery IntruderSurface::query(const Vec3& p) const {
-  return g_.shape == IntruderShape::cone ? query_cone(p) : query_polyhedron(p);
+  return g_.shape == Shape::cone ? query_cone(p) : query_polyhedron(p);
 }
 
 // Solid of revolution: work in the (ρ, ζ) half plane, where the profile is

@@ -8,19 +8,18 @@
 #include <vector>
 
 #include "engine/particles.hpp"
+#include "malt/shape.hpp"
 
 namespace malt::sim {
 
-enum class IntruderShape { cone = 0, square_pyramid = 1, triangular_prism = 2 };
-
 struct IntruderGeometry {
-  IntruderShape shape{IntruderShape::cone};
+  Shape shape{Shape::cone};                   ///< one of malt::kShapes
   double tip_half_angle{0.5235987755982988};  ///< Θ from the vertical [rad]
   double base_half_width{0.0286};             ///< R (cone) or l (SP, TP) at the top of the tip [m]
   double prism_length{0.05};                  ///< l_c along y, TP only [m]
   double body_length{0.1};                    ///< constant-section body above the tip [m]
 
-  double tip_height() const;  ///< h = l / tan Θ [m]
+  double tip_height() const { return malt::tip_height(base_half_width, tip_half_angle); }  ///< h [m]
   double height() const { return tip_height() + body_length; }
 };
 

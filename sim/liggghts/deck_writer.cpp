@@ -179,7 +179,7 @@ void write_deck(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsD
          "#    set to match Eq. 3 for two mean-size grains held by cohesion alone (Hertz overlap "
       << num(delta_c) << " m,\n#    F_c = " << num(f_c)
       << " N); sjkr is stronger at larger overlaps, weaker at smaller ones and has no tail.\n";
-  o << "#  - the intruder: a triangle mesh (" << (g.shape == IntruderShape::cone ? "64-facet inscribed cone, volume -0.16 %"
+  o << "#  - the intruder: a triangle mesh (" << (g.shape == Shape::cone ? "64-facet inscribed cone, volume -0.16 %"
                                                                                     : "exact faces")
     << ") instead of our exact analytic surface.\n"
        "#  - the floor and the intruder: Hertz-Mindlin only (as ours: no rolling, twisting or cohesion).\n"

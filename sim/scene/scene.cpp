@@ -2,97 +2,127 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 
 #include "toml_reader.hpp"
 
 namespace malt::sim {
+namespace {
 
-bool parse_scene(const std::string& text, const std::string& source, Scene& out, std::string& error) {
+using config::TomlReader;
+
+// One key of a scene file: its name, and how to read it (kind, bounds) into
+// its field. The reading and the unknown-key check both come from one table
+// of these, in parse_scene.
+struct Key {
+  const char* name;
+  std::function<bool(TomlReader&)> read;
+};
+
+Key number(const char* name, double& field, double lo, double hi) {
+  return {name, [name, &field, lo, hi](TomlReader& r) { return r.number(name, field, lo, hi); }};
+}
+template <typename Int>
+Key integer(const char* name, Int& field, long long lo, long long hi) {
+  return {name, [name, &field, lo, hi](TomlReader& r) { return r.integer(name, field, lo, hi); }};
+}
+Key degrees(const char* name, double& radians, double lo, double hi) {
+  return {name, [name, &radians, lo, hi](TomlReader& r) { return r.degrees(name, radians, lo, hi); }};
+}
+Key boolean(const char* name, bool& field) {
+  return {name, [name, &field](TomlReader& r) { return r.boolean(name, field); }};
+}
+Key text(const char* name, std::string& field) {
+  return {name, [name, &field](TomlReader& r) { return r.text(name, field); }};
+}
+/// An array of at least one number, each in [lo, hi].
+Key numbers(const char* name, std::vector<double>& field, double lo, double hi) {
+  return {name, [name, &field, lo, hi](TomlReader& r) { return r.numbers(name, field, lo, hi, 1); }};
+}
+/// One of the names of malt::kShapes.
+Key shape(const char* name, Shape& field) {
+  return {name, [name, &field](TomlReader& r) { return r.choice(name, field, kShapes, &ShapeInfo::name, &ShapeInfo::shape); }};
+}
+
+}  // namespace
+
+bool parse_scene(const std::string& toml_text, const std::string& source, Scene& out, std::string& error) {
   toml::table root;
-  if (!config::TomlReader::parse(text, source, root, error)) return false;
-  config::TomlReader r{root, source, {}};
+  if (!TomlReader::parse(toml_text, source, root, error)) return false;
+  TomlReader r{root, source, {}};
   Scene s;
   s.source = source;
   WorldSettings& w = s.world;
+  GrainInteraction& g = w.grains;
+  IntruderGeometry& tool = s.penetration.intruder;
   // Effects: each one on or off; Hertz and gravity are always on.
   bool damping = true, tangential = true, rolling = true, twisting = true, cohesion = false;
-  std::string shape = "cone";
   double tip_deg = 30;
-  bool ok = r.known_keys({"scene.name", "scene.seed", "scene.bed_type", "scene.repose_angle_deg",
-                          "scene.failure_mode", "scene.threads", "material.youngs_modulus",
-                          "material.poisson_ratio", "material.restitution", "material.density",
-                          "effects.damping", "effects.tangential", "effects.rolling", "effects.twisting",
-                          "effects.cohesion", "grains.friction", "grains.rolling_shape", "grains.cohesion",
-                          "grains.cohesion_range", "bed.size_x", "bed.size_y", "bed.particles", "bed.diameters",
-                          "bed.number_ratio", "bed.diameter_scale", "engine.timestep", "engine.gravity",
-                          "engine.skin_fraction", "engine.parallel_min_grains", "preparation.rain_friction", "preparation.rain_rolling_shape",
-                          "preparation.settle_time_max", "preparation.settle_speed", "preparation.relax_time",
-                          "intruder.shape", "intruder.tip_half_angle_deg", "intruder.base_half_width",
-                          "intruder.prism_length", "intruder.body_length", "intruder.interface_friction",
-                          "penetration.velocity", "penetration.start_gap", "penetration.target_depth",
-                          "penetration.sample_dz", "output.directory", "output.lcm_url",
-                          "output.vtk_every_depth", "output.checkpoint_every_s"}) &&
-            r.text("scene.name", s.name) && r.integer("scene.seed", s.seed, 0, 4294967295LL) &&
-            r.text("scene.bed_type", s.bed_type) && r.degrees("scene.repose_angle_deg", s.repose_angle, 0, 60) &&
-            r.integer("scene.failure_mode", s.failure_mode, -1, 1) && r.integer("scene.threads", s.threads, 0, 1024) &&
-            r.number("material.youngs_modulus", w.material.youngs_modulus, 1e3, 1e13) &&
-            r.number("material.poisson_ratio", w.material.poisson_ratio, 0, 0.49) &&
-            r.number("material.restitution", w.material.restitution, 0.01, 1) &&
-            r.number("material.density", w.material.density, 1, 1e5) && r.boolean("effects.damping", damping) &&
-            r.boolean("effects.tangential", tangential) && r.boolean("effects.rolling", rolling) &&
-            r.boolean("effects.twisting", twisting) && r.boolean("effects.cohesion", cohesion) &&
-            r.number("grains.friction", w.grains.friction, 0, 10) &&
-            r.number("grains.rolling_shape", w.grains.rolling_shape, 0, 10) &&
-            r.number("grains.cohesion", w.grains.cohesion, 0, 1e7) &&
-            r.number("grains.cohesion_range", w.grains.cohesion_range, 1e-6, 1) &&
-            r.number("bed.size_x", s.bed.size_x, 1e-3, 10) && r.number("bed.size_y", s.bed.size_y, 1e-3, 10) &&
-            r.integer("bed.particles", s.bed.particles, 1, 50000000) &&
-            r.numbers("bed.diameters", s.bed.diameters, 1e-6, 1, 1) &&
-            r.numbers("bed.number_ratio", s.bed.number_ratio, 0, 1e6, 1) &&
-            r.number("bed.diameter_scale", s.bed.diameter_scale, 1e-3, 1e3) &&
-            r.number("engine.timestep", w.timestep, 1e-10, 1e-2) && r.number("engine.gravity", w.gravity, 0, 1000) &&
-            r.number("engine.skin_fraction", w.skin_fraction, 0.01, 1) &&
-            r.integer("engine.parallel_min_grains", w.parallel_min_grains, 0, 4294967295LL) &&
-            r.number("preparation.rain_friction", s.preparation.rain_friction, 0, 10) &&
-            r.number("preparation.rain_rolling_shape", s.preparation.rain_rolling_shape, 0, 10) &&
-            r.number("preparation.settle_time_max", s.preparation.settle_time_max, 1e-4, 1e4) &&
-            r.number("preparation.settle_speed", s.preparation.settle_speed, 1e-9, 10) &&
-            r.number("preparation.relax_time", s.preparation.relax_time, 0, 1e4) && r.text("intruder.shape", shape) &&
-            r.number("intruder.tip_half_angle_deg", tip_deg, 1, 89) &&
-            r.number("intruder.base_half_width", s.penetration.intruder.base_half_width, 1e-4, 10) &&
-            r.number("intruder.prism_length", s.penetration.intruder.prism_length, 1e-4, 10) &&
-            r.number("intruder.body_length", s.penetration.intruder.body_length, 0, 100) &&
-            r.number("intruder.interface_friction", w.grains.intruder_friction, 0, 10) &&
-            r.number("penetration.velocity", s.penetration.velocity, 1e-6, 100) &&
-            r.number("penetration.start_gap", s.penetration.start_gap, 0, 10) &&
-            r.number("penetration.target_depth", s.penetration.target_depth, 1e-5, 100) &&
-            r.number("penetration.sample_dz", s.penetration.sample_dz, 1e-7, 10) &&
-            r.text("output.directory", s.output.directory) && r.text("output.lcm_url", s.output.lcm_url) &&
-            r.number("output.vtk_every_depth", s.output.vtk_every_depth, 0, 100) &&
-            r.number("output.checkpoint_every_s", s.output.checkpoint_every_s, 0.1, 1e6);
-  if (ok) {
-    if (shape == "cone") {
-      s.penetration.intruder.shape = IntruderShape::cone;
-    } else if (shape == "square_pyramid") {
-      s.penetration.intruder.shape = IntruderShape::square_pyramid;
-    } else if (shape == "triangular_prism") {
-      s.penetration.intruder.shape = IntruderShape::triangular_prism;
-    } else {
-      ok = r.fail(r.at("intruder.shape"), "intruder.shape",
-                  "must be one of cone, square_pyramid, triangular_prism (got \"" + shape + "\")");
-    }
-  }
+  const Key keys[] = {
+      text("scene.name", s.name),
+      integer("scene.seed", s.seed, 0, 4294967295LL),
+      text("scene.bed_type", s.bed_type),
+      degrees("scene.repose_angle_deg", s.repose_angle, 0, 60),
+      integer("scene.failure_mode", s.failure_mode, -1, 1),
+      integer("scene.threads", s.threads, 0, 1024),
+      number("material.youngs_modulus", w.material.youngs_modulus, 1e3, 1e13),
+      number("material.poisson_ratio", w.material.poisson_ratio, 0, 0.49),
+      number("material.restitution", w.material.restitution, 0.01, 1),
+      number("material.density", w.material.density, 1, 1e5),
+      boolean("effects.damping", damping),
+      boolean("effects.tangential", tangential),
+      boolean("effects.rolling", rolling),
+      boolean("effects.twisting", twisting),
+      boolean("effects.cohesion", cohesion),
+      number("grains.friction", g.friction, 0, 10),
+      number("grains.rolling_shape", g.rolling_shape, 0, 10),
+      number("grains.cohesion", g.cohesion, 0, 1e7),
+      number("grains.cohesion_range", g.cohesion_range, 1e-6, 1),
+      number("bed.size_x", s.bed.size_x, 1e-3, 10),
+      number("bed.size_y", s.bed.size_y, 1e-3, 10),
+      integer("bed.particles", s.bed.particles, 1, 50000000),
+      numbers("bed.diameters", s.bed.diameters, 1e-6, 1),
+      numbers("bed.number_ratio", s.bed.number_ratio, 0, 1e6),
+      number("bed.diameter_scale", s.bed.diameter_scale, 1e-3, 1e3),
+      number("engine.timestep", w.timestep, 1e-10, 1e-2),
+      number("engine.gravity", w.gravity, 0, 1000),
+      number("engine.skin_fraction", w.skin_fraction, 0.01, 1),
+      integer("engine.parallel_min_grains", w.parallel_min_grains, 0, 4294967295LL),
+      number("preparation.rain_friction", s.preparation.rain_friction, 0, 10),
+      number("preparation.rain_rolling_shape", s.preparation.rain_rolling_shape, 0, 10),
+      number("preparation.settle_time_max", s.preparation.settle_time_max, 1e-4, 1e4),
+      number("preparation.settle_speed", s.preparation.settle_speed, 1e-9, 10),
+      number("preparation.relax_time", s.preparation.relax_time, 0, 1e4),
+      shape("intruder.shape", tool.shape),
+      number("intruder.tip_half_angle_deg", tip_deg, 1, 89),
+      number("intruder.base_half_width", tool.base_half_width, 1e-4, 10),
+      number("intruder.prism_length", tool.prism_length, 1e-4, 10),
+      number("intruder.body_length", tool.body_length, 0, 100),
+      number("intruder.interface_friction", g.intruder_friction, 0, 10),
+      number("penetration.velocity", s.penetration.velocity, 1e-6, 100),
+      number("penetration.start_gap", s.penetration.start_gap, 0, 10),
+      number("penetration.target_depth", s.penetration.target_depth, 1e-5, 100),
+      number("penetration.sample_dz", s.penetration.sample_dz, 1e-7, 10),
+      text("output.directory", s.output.directory),
+      text("output.lcm_url", s.output.lcm_url),
+      number("output.vtk_every_depth", s.output.vtk_every_depth, 0, 100),
+      number("output.checkpoint_every_s", s.output.checkpoint_every_s, 0.1, 1e6),
+  };
+  std::vector<const char*> names;
+  for (const Key& k : keys) names.push_back(k.name);
+  bool ok = r.known_keys(names);
+  for (const Key& k : keys) ok = ok && k.read(r);
   if (ok && s.bed.diameters.size() != s.bed.number_ratio.size())
     ok = r.fail(r.at("bed.number_ratio"), "bed.number_ratio", "must have one entry per bed.diameters entry");
-  if (ok && cohesion && !(w.grains.friction > 0))
+  if (ok && cohesion && !(g.friction > 0))
     ok = r.fail(r.at("grains.friction"), "grains.friction", "must be > 0 with cohesion (Eq. 3 divides C by it)");
   if (!ok) {
     error = r.error;
     return false;
   }
-  s.penetration.intruder.tip_half_angle = tip_deg * M_PI / 180.0;
+  tool.tip_half_angle = tip_deg * M_PI / 180.0;
   w.domain = Domain{s.bed.size_x, s.bed.size_y};
   w.effects = (damping ? kDamping : 0U) | (tangential ? kTangential : 0U) | (rolling ? kRolling : 0U) |
               (twisting ? kTwisting : 0U) | (cohesion ? kCohesion : 0U);

@@ -15,7 +15,7 @@
 namespace {
 using namespace malt::sim;
 
-IntruderGeometry geometry(IntruderShape shape, double tip_deg, double body) {
+IntruderGeometry geometry(malt::Shape shape, double tip_deg, double body) {
   IntruderGeometry g;
   g.shape = shape;
   g.tip_half_angle = tip_deg * M_PI / 180.0;
@@ -29,25 +29,25 @@ IntruderGeometry geometry(IntruderShape shape, double tip_deg, double body) {
 double analytic_volume(const IntruderGeometry& g) {
   const double l = g.base_half_width, h = g.tip_height(), L = g.body_length;
   switch (g.shape) {
-    case IntruderShape::cone:
+    case malt::Shape::cone:
       return M_PI / 3.0 * l * l * h + M_PI * l * l * L;
-    case IntruderShape::square_pyramid:
+    case malt::Shape::square_pyramid:
       return 4.0 / 3.0 * l * l * h + 4.0 * l * l * L;
-    case IntruderShape::triangular_prism:
+    case malt::Shape::triangular_prism:
       return l * h * g.prism_length + 2.0 * l * g.prism_length * L;
   }
   return 0;
 }
 
 struct Case {
-  IntruderShape shape;
+  malt::Shape shape;
   double tip_deg, body;
 };
-const Case kCases[] = {{IntruderShape::cone, 30, 0.05},           {IntruderShape::cone, 15, 0.0},
-                       {IntruderShape::cone, 60, 0.02},           {IntruderShape::square_pyramid, 30, 0.05},
-                       {IntruderShape::square_pyramid, 45, 0.0},  {IntruderShape::square_pyramid, 10, 0.01},
-                       {IntruderShape::triangular_prism, 30, 0.05}, {IntruderShape::triangular_prism, 20, 0.0},
-                       {IntruderShape::triangular_prism, 70, 0.01}};
+const Case kCases[] = {{malt::Shape::cone, 30, 0.05},           {malt::Shape::cone, 15, 0.0},
+                       {malt::Shape::cone, 60, 0.02},           {malt::Shape::square_pyramid, 30, 0.05},
+                       {malt::Shape::square_pyramid, 45, 0.0},  {malt::Shape::square_pyramid, 10, 0.01},
+                       {malt::Shape::triangular_prism, 30, 0.05}, {malt::Shape::triangular_prism, 20, 0.0},
+                       {malt::Shape::triangular_prism, 70, 0.01}};
 
 std::string name(const Case& c) {
   return std::to_string(static_cast<int>(c.shape)) + "/" + std::to_string(c.tip_deg) + "/" + std::to_string(c.body);
@@ -78,7 +78,7 @@ TEST(IntruderMesh, NormalsPointOutOfTheSolid) {
     const IntruderSurface surface(g);
     // IntruderSurface builds zero-area body faces for an SP or TP without a
     // body (NaN normals), so it is compared against only where it is sound.
-    const bool compare = c.shape == IntruderShape::cone || c.body > 0.0;
+    const bool compare = c.shape == malt::Shape::cone || c.body > 0.0;
     const Vec3 inside(0, 0, 0.5 * g.height());
     for (std::size_t k = 0; k < m.triangles.size(); ++k) {
       const auto& t = m.triangles[k];
@@ -90,10 +90,10 @@ TEST(IntruderMesh, NormalsPointOutOfTheSolid) {
       // cone's facets are chords: they lie inside the cone by up to the
       // sagitta R (1 - cos(π/64)), so step out by that much more.
       if (!compare) continue;
-      const double sagitta = c.shape == IntruderShape::cone ? g.base_half_width * (1 - std::cos(M_PI / 64)) : 0.0;
+      const double sagitta = c.shape == malt::Shape::cone ? g.base_half_width * (1 - std::cos(M_PI / 64)) : 0.0;
       EXPECT_GE(surface.query(centroid).gap, -sagitta - 1e-15) << name(c) << " triangle " << k;
       EXPECT_GT(surface.query(centroid + (sagitta + 1e-6) * n).gap, 0.0) << name(c) << " triangle " << k;
-      if (c.shape != IntruderShape::cone) {
+      if (c.shape != malt::Shape::cone) {
         // Exact faces: on the analytic surface, with its normal.
         const SurfaceQuery q = surface.query(centroid + 1e-7 * n);
         EXPECT_NEAR(q.gap, 1e-7, 1e-12) << name(c) << " triangle " << k;
@@ -107,9 +107,9 @@ TEST(IntruderMesh, VolumeIsTheSolidsVolume) {
   for (const Case& c : kCases) {
     const IntruderGeometry g = geometry(c.shape, c.tip_deg, c.body);
     const double exact = analytic_volume(g), meshed = mesh_volume(intruder_mesh(g, 64));
-    const double tolerance = c.shape == IntruderShape::cone ? 0.01 : 1e-9;
+    const double tolerance = c.shape == malt::Shape::cone ? 0.01 : 1e-9;
     EXPECT_NEAR(meshed / exact, 1.0, tolerance) << name(c);
-    if (c.shape == IntruderShape::cone) {
+    if (c.shape == malt::Shape::cone) {
       // The inscribed polygon's area ratio, exactly.
       EXPECT_NEAR(meshed / exact, std::sin(2 * M_PI / 64) * 64 / (2 * M_PI), 1e-12) << name(c);
     }
@@ -117,13 +117,13 @@ TEST(IntruderMesh, VolumeIsTheSolidsVolume) {
 }
 
 TEST(IntruderMesh, ConeSegmentsAreHonouredAndClamped) {
-  const IntruderGeometry g = geometry(IntruderShape::cone, 30, 0.05);
+  const IntruderGeometry g = geometry(malt::Shape::cone, 30, 0.05);
   EXPECT_EQ(intruder_mesh(g, 16).triangles.size(), 16U * 4U);  // tip, 2 body, lid per segment
   EXPECT_EQ(intruder_mesh(g, 1).triangles.size(), 3U * 4U);
 }
 
 TEST(IntruderMesh, StlIsWrittenAtomicallyWithOneFacetPerTriangle) {
-  const TriangleMesh m = intruder_mesh(geometry(IntruderShape::square_pyramid, 30, 0.05));
+  const TriangleMesh m = intruder_mesh(geometry(malt::Shape::square_pyramid, 30, 0.05));
   const std::string path = ::testing::TempDir() + "malt_intruder_test.stl";
   std::string error;
   ASSERT_TRUE(write_stl_ascii(m, Vec3(1, 2, 3), path, error)) << error;

@@ -15,11 +15,11 @@ using namespace malt::sim;
 std::vector<Vec3> sample_surface(const IntruderGeometry& g, int n) {
   std::vector<Vec3> s;
   const double l = g.base_half_width, h = g.tip_height(), top = g.height();
-  const double yl = g.shape == IntruderShape::triangular_prism ? 0.5 * g.prism_length : l;
+  const double yl = g.shape == malt::Shape::triangular_prism ? 0.5 * g.prism_length : l;
   for (int a = 0; a <= n; ++a)
     for (int b = 0; b <= n; ++b) {
       const double u = static_cast<double>(a) / n, v = static_cast<double>(b) / n;
-      if (g.shape == IntruderShape::cone) {
+      if (g.shape == malt::Shape::cone) {
         const double phi = 2 * M_PI * v;
         const Vec3 e(std::cos(phi), std::sin(phi), 0);
         s.push_back(u * l * e + Vec3(0, 0, u * h));                       // tip
@@ -28,7 +28,7 @@ std::vector<Vec3> sample_surface(const IntruderGeometry& g, int n) {
       } else {
         for (double sx : {-1.0, 1.0}) {
           const double x = sx * u * l;
-          if (g.shape == IntruderShape::square_pyramid) {
+          if (g.shape == malt::Shape::square_pyramid) {
             const double w = (2 * v - 1);
             s.push_back(Vec3(x, w * u * l, u * h));                       // faces ±x
             s.push_back(Vec3(w * u * l, x, u * h));                       // faces ±y
@@ -80,7 +80,7 @@ void check_shape(const IntruderGeometry& g) {
 
 TEST(IntruderSurface, ConeAgreesWithBruteForce) {
   IntruderGeometry g;
-  g.shape = IntruderShape::cone;
+  g.shape = malt::Shape::cone;
   g.body_length = 0.03;
   for (double deg : {15.0, 30.0, 60.0, 75.0}) {
     g.tip_half_angle = deg * M_PI / 180;
@@ -91,7 +91,7 @@ TEST(IntruderSurface, ConeAgreesWithBruteForce) {
 
 TEST(IntruderSurface, SquarePyramidAgreesWithBruteForce) {
   IntruderGeometry g;
-  g.shape = IntruderShape::square_pyramid;
+  g.shape = malt::Shape::square_pyramid;
   g.body_length = 0.03;
   for (double deg : {30.0, 60.0}) {
     g.tip_half_angle = deg * M_PI / 180;
@@ -102,7 +102,7 @@ TEST(IntruderSurface, SquarePyramidAgreesWithBruteForce) {
 
 TEST(IntruderSurface, TriangularPrismAgreesWithBruteForce) {
   IntruderGeometry g;
-  g.shape = IntruderShape::triangular_prism;
+  g.shape = malt::Shape::triangular_prism;
   g.body_length = 0.03;
   g.prism_length = 0.05;
   for (double deg : {30.0, 60.0}) {
@@ -128,7 +128,7 @@ TEST(IntruderSurface, ApexAndFacesOfTheCone) {
 
 namespace {
 TEST(IntruderSurface, NoBodyMeansNoDegenerateFaces) {
-  for (IntruderShape shape : {IntruderShape::cone, IntruderShape::square_pyramid, IntruderShape::triangular_prism}) {
+  for (malt::Shape shape : {malt::Shape::cone, malt::Shape::square_pyramid, malt::Shape::triangular_prism}) {
     IntruderGeometry g;
     g.shape = shape;
     g.body_length = 0;
