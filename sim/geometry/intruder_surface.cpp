@@ -45,6 +45,12 @@ IntruderSurface::IntruderSurface(const IntruderGeometry& g)
 }
 
 void IntruderSurface::add_face(std::vector<Vec3> v) {
+  // Without a body the corners at the top of the tip and of the body are the
+  // same points: drop the repeats, so that the prism's end pentagons become
+  // the triangles they are (and the body's sides, lines, are no faces).
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  while (v.size() > 1 && v.back() == v.front()) v.pop_back();
+  if (v.size() < 3) return;
   // Orient the face outwards whatever order it was listed in: a point of the
   // body (convex solid) must lie behind its plane.
   const Vec3 interior(0, 0, 0.5 * height_);

@@ -76,9 +76,6 @@ TEST(IntruderMesh, NormalsPointOutOfTheSolid) {
     const IntruderGeometry g = geometry(c.shape, c.tip_deg, c.body);
     const TriangleMesh m = intruder_mesh(g);
     const IntruderSurface surface(g);
-    // IntruderSurface builds zero-area body faces for an SP or TP without a
-    // body (NaN normals), so it is compared against only where it is sound.
-    const bool compare = c.shape == malt::Shape::cone || c.body > 0.0;
     const Vec3 inside(0, 0, 0.5 * g.height());
     for (std::size_t k = 0; k < m.triangles.size(); ++k) {
       const auto& t = m.triangles[k];
@@ -89,7 +86,6 @@ TEST(IntruderMesh, NormalsPointOutOfTheSolid) {
       // A point just outside the facet is outside the analytic solid. The
       // cone's facets are chords: they lie inside the cone by up to the
       // sagitta R (1 - cos(π/64)), so step out by that much more.
-      if (!compare) continue;
       const double sagitta = c.shape == malt::Shape::cone ? g.base_half_width * (1 - std::cos(M_PI / 64)) : 0.0;
       EXPECT_GE(surface.query(centroid).gap, -sagitta - 1e-15) << name(c) << " triangle " << k;
       EXPECT_GT(surface.query(centroid + (sagitta + 1e-6) * n).gap, 0.0) << name(c) << " triangle " << k;

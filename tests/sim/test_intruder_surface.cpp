@@ -4,9 +4,12 @@
 
 #include <cmath>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/intruder_surface.hpp"
+#include "malt/geometry.hpp"
 
 namespace {
 using namespace malt::sim;
@@ -127,8 +130,22 @@ TEST(IntruderSurface, ApexAndFacesOfTheCone) {
 }  // namespace
 
 namespace {
-TEST(IntruderSurface, NoBodyMeansNoDegenerateFaces) {
+TEST(IntruderSurface, WithoutABodyAgreesWithBruteForce) {
+  // The tip alone: the prism's ends are then triangles (they were lost once).
   for (malt::Shape shape : {malt::Shape::cone, malt::Shape::square_pyramid, malt::Shape::triangular_prism}) {
+    IntruderGeometry g;
+    g.shape = shape;
+    g.body_length = 0;
+    g.tip_half_angle = M_PI / 6;
+    g.base_half_width = 0.02;
+    g.prism_length = 0.05;
+    check_shape(g);
+  }
+}
+
+TEST(IntruderSurface, NoBodyMeansNoDegenerateFaces) {
+  for (const malt::ShapeInfo& row : malt::kShapes) {
+    const malt::Shape shape = row.shape;
     IntruderGeometry g;
     g.shape = shape;
     g.body_length = 0;
@@ -138,6 +155,122 @@ TEST(IntruderSurface, NoBodyMeansNoDegenerateFaces) {
       const SurfaceQuery q = s.query(p);
       EXPECT_TRUE(std::isfinite(q.gap) && std::isfinite(q.normal.norm())) << static_cast<int>(shape);
       EXPECT_NEAR(q.normal.norm(), 1.0, 1e-12);
+    }
+  }
+}
+}  // namespace
+
+// The DEM surface and the model describe the same solid: the horizontal
+// section of IntruderSurface at height z, found by querying it, has the area
+// malt::Geometry gives as S_p(z) (Eq. 6), for every shape of malt::kShapes.
+//
+// Method: along N rays from the axis, bisect the query's gap for the
+// boundary point b_k. The polygon through the b_k lies inside the convex
+// section. Just outside b_k, the query's nearest point and normal give a
+// supporting plane of the convex solid, whose trace at height z supports the
+// section; the polygon those lines cut out contains the section. So
+//   inner <= S_p(z) <= outer
+// exactly, up to rounding. The rays are spread evenly over the ellipse
+// through the section's extents along x and y, so that in those units every
+// section is a unit disc or square, and the bracket is tight: its width is
+// about (2π/N)²/4 of the area for a disc (1e-5 for N = 1024), and a corner
+// between two rays adds about as much.
+namespace {
+using Point2 = Eigen::Vector2d;
+
+double polygon_area(const std::vector<Point2>& p) {
+  double twice = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Point2& a = p[k];
+    const Point2& b = p[(k + 1) % p.size()];
+    twice += a.x() * b.y() - a.y() * b.x();
+  }
+  return 0.5 * twice;
+}
+
+/// Distance from the axis to the section's boundary along `e` at height z.
+double boundary_distance(const IntruderSurface& surf, const Point2& e, double z, double r_far) {
+  double in = 0, out = r_far;  // the axis is inside the solid, r_far outside
+  for (int i = 0; i < 200 && out - in > 1e-17; ++i) {
+    const double mid = 0.5 * (in + out);
+    (surf.query(Vec3(mid * e.x(), mid * e.y(), z)).gap <= 0 ? in : out) = mid;
+  }
+  return in;
+}
+
+struct Bracket {
+  double inner, outer;
+};
+
+Bracket section_area_bracket(const IntruderSurface& surf, double z, int rays) {
+  struct Line {
+    Point2 n;  // n·x = c in the plane of height z
+    double c;
+  };
+  const auto parallel = [](const Line& a, const Line& b) {
+    return std::fabs(a.n.x() * b.n.y() - a.n.y() * b.n.x()) <= 1e-9;
+  };
+  const Vec3 extent = surf.half_extent();
+  const double r_far = 2.0 * std::hypot(extent.x(), extent.y());
+  const double ax = boundary_distance(surf, Point2(1, 0), z, r_far);
+  const double ay = boundary_distance(surf, Point2(0, 1), z, r_far);
+  std::vector<Point2> inner;
+  std::vector<Line> lines;
+  for (int k = 0; k < rays; ++k) {
+    const double phi = 2 * M_PI * (k + 0.5) / rays;
+    const Point2 e = Point2(ax * std::cos(phi), ay * std::sin(phi)).normalized();
+    const double r = boundary_distance(surf, e, z, r_far);
+    inner.push_back(r * e);
+    // 1e-4 r outside: far enough from the surface for a normal good to
+    // about 1e-17 m / 1e-4 r, near enough to meet the same face.
+    const Point2 p = (1 + 1e-4) * r * e;
+    const SurfaceQuery q = surf.query(Vec3(p.x(), p.y(), z));
+    const Line line{Point2(q.normal.x(), q.normal.y()), q.normal.dot(q.point) - q.normal.z() * z};
+    if (lines.empty() || !parallel(lines.back(), line)) lines.push_back(line);  // one line per flat face
+  }
+  if (lines.size() > 1 && parallel(lines.back(), lines.front())) lines.pop_back();
+  std::vector<Point2> outer;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const Line& a = lines[k];
+    const Line& b = lines[(k + 1) % lines.size()];
+    const double det = a.n.x() * b.n.y() - a.n.y() * b.n.x();
+    outer.emplace_back((a.c * b.n.y() - a.n.y() * b.c) / det, (a.n.x() * b.c - a.c * b.n.x()) / det);
+  }
+  return {polygon_area(inner), polygon_area(outer)};
+}
+
+TEST(IntruderSurface, HorizontalSectionIsTheModelsSection) {
+  constexpr int kRays = 1024;
+  constexpr double kRounding = 1e-9;   // relative: the normals' 1e-17 m / 1e-4 r (about 1e-11) and sums
+  constexpr double kTight = 1e-4;      // relative bracket width allowed (about 1e-5 expected, see above)
+  for (const malt::ShapeInfo& shape : malt::kShapes) {
+    for (const auto& [deg, body] : {std::pair{20.0, 0.03}, {45.0, 0.03}, {70.0, 0.03}, {30.0, 0.0}}) {
+      IntruderGeometry g;
+      g.shape = shape.shape;
+      g.tip_half_angle = deg * M_PI / 180;
+      g.base_half_width = 0.02;
+      g.prism_length = 0.05;
+      g.body_length = body;
+      malt::Intruder model_tool;
+      model_tool.shape = g.shape;
+      model_tool.tip_half_angle = g.tip_half_angle;
+      model_tool.base_half_width = g.base_half_width;
+      model_tool.prism_length = g.prism_length;
+      model_tool.body_length = g.body_length;
+      malt::Geometry<double> model;
+      model.configure(model_tool);
+      const IntruderSurface surf(g);
+      const double h = g.tip_height();
+      std::vector<double> heights{0.1 * h, 0.5 * h, 0.9 * h};
+      if (body > 0) heights.push_back(h + 0.5 * body);
+      for (double z : heights) {
+        const double area = model.at(z).area;
+        const Bracket b = section_area_bracket(surf, z, kRays);
+        const std::string where = std::string(shape.name) + " Θ=" + std::to_string(deg) + " z=" + std::to_string(z);
+        EXPECT_LE(b.inner, area * (1 + kRounding)) << where << " inner " << b.inner << " S " << area;
+        EXPECT_GE(b.outer, area * (1 - kRounding)) << where << " outer " << b.outer << " S " << area;
+        EXPECT_LT((b.outer - b.inner) / area, kTight) << where << " inner " << b.inner << " outer " << b.outer;
+      }
     }
   }
 }
