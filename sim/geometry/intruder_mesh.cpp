@@ -42,7 +42,7 @@ class MeshBuilder {
 
 // Apex, a rim of n corners at the top of the tip, a lid of n corners at the
 // top of the body. Without a body the rim is the lid, so that no zero-height
-// side faces (degenerate triangles) are made; likewise for SP and TP.
+// side faces (degenerate triangles) are made.
 TriangleMesh cone_mesh(const IntruderGeometry& g, int n) {
   const double R = g.base_half_width, h = g.tip_height(), top = g.height();
   MeshBuilder b(Vec3(0, 0, 0.5 * top));  // the axis strictly inside, for any body length
@@ -69,46 +69,27 @@ TriangleMesh cone_mesh(const IntruderGeometry& g, int n) {
   return b.take();
 }
 
-TriangleMesh pyramid_mesh(const IntruderGeometry& g) {
-  const double l = g.base_half_width, h = g.tip_height(), top = g.height();
-  const bool body = g.body_length > 0.0;
-  MeshBuilder b(Vec3(0, 0, 0.5 * top));
-  const std::uint32_t apex = b.vertex(Vec3::Zero());
-  const double cx[4] = {l, -l, -l, l}, cy[4] = {l, l, -l, -l};
-  std::uint32_t rim[4], lid[4];
-  for (int k = 0; k < 4; ++k) rim[k] = b.vertex(Vec3(cx[k], cy[k], h));
-  for (int k = 0; k < 4; ++k) lid[k] = body ? b.vertex(Vec3(cx[k], cy[k], top)) : rim[k];
-  for (int k = 0; k < 4; ++k) {
-    const int k1 = (k + 1) % 4;
-    b.polygon({apex, rim[k], rim[k1]});
-    if (body) b.polygon({rim[k], rim[k1], lid[k1], lid[k]});
-  }
-  b.polygon({lid[0], lid[1], lid[2], lid[3]});
-  return b.take();
-}
-
-TriangleMesh prism_mesh(const IntruderGeometry& g) {
-  const double l = g.base_half_width, h = g.tip_height(), top = g.height(), y = 0.5 * g.prism_length;
-  const bool body = g.body_length > 0.0;
-  MeshBuilder b(Vec3(0, 0, 0.5 * top));
-  // The bottom edge along y, the two sloped faces meeting on it.
-  const std::uint32_t e0 = b.vertex(Vec3(0, -y, 0)), e1 = b.vertex(Vec3(0, y, 0));
-  const std::uint32_t a0 = b.vertex(Vec3(l, -y, h)), a1 = b.vertex(Vec3(l, y, h));
-  const std::uint32_t b0 = b.vertex(Vec3(-l, -y, h)), b1 = b.vertex(Vec3(-l, y, h));
-  b.polygon({e0, a0, a1, e1});
-  b.polygon({e0, b0, b1, e1});
-  if (body) {
-    const std::uint32_t ta0 = b.vertex(Vec3(l, -y, top)), ta1 = b.vertex(Vec3(l, y, top));
-    const std::uint32_t tb0 = b.vertex(Vec3(-l, -y, top)), tb1 = b.vertex(Vec3(-l, y, top));
-    b.polygon({a0, a1, ta1, ta0});
-    b.polygon({b0, b1, tb1, tb0});
-    b.polygon({e0, a0, ta0, tb0, b0});  // end faces: pentagons
-    b.polygon({e1, a1, ta1, tb1, b1});
-    b.polygon({ta0, ta1, tb1, tb0});
-  } else {
-    b.polygon({e0, a0, b0});
-    b.polygon({e1, a1, b1});
-    b.polygon({a0, a1, b1, b0});
+// A polyhedron (SP, TP): the faces of the engine's own surface, so that the
+// mesh and the engine cannot disagree. A corner shared by several faces is
+// one vertex: the faces were built from the same corner points, so equal
+// coordinates are the same corner.
+TriangleMesh polyhedron_mesh(const IntruderSurface& surface) {
+  MeshBuilder b(Vec3(0, 0, 0.5 * surface.geometry().height()));
+  std::vector<Vec3> corners;
+  std::vector<std::uint32_t> ids;
+  for (const IntruderSurface::Face& f : surface.faces()) {
+    std::vector<std::uint32_t> idx;
+    for (const Vec3& v : f.v) {
+      const auto it = std::find(corners.begin(), corners.end(), v);
+      if (it != corners.end()) {
+        idx.push_back(ids[static_cast<std::size_t>(it - corners.begin())]);
+      } else {
+        corners.push_back(v);
+        ids.push_back(b.vertex(v));
+        idx.push_back(ids.back());
+      }
+    }
+    b.polygon(std::move(idx));
   }
   return b.take();
 }
@@ -116,14 +97,8 @@ TriangleMesh prism_mesh(const IntruderGeometry& g) {
 }  // namespace
 
 TriangleMesh intruder_mesh(const IntruderGeometry& g, int segments) {
-  switch (g.shape) {
-    case Shape::square_pyramid:
-      return pyramid_mesh(g);
-    case Shape::triangular_prism:
-      return prism_mesh(g);
-    case Shape::cone:
-      break;
-  }
+  const IntruderSurface surface(g);
+  if (!surface.faces().empty()) return polyhedron_mesh(surface);
   return cone_mesh(g, std::max(3, segments));
 }
 

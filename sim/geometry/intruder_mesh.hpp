@@ -5,9 +5,10 @@
 //
 // Frame: the apex at the origin, tip pointing down (-z), the body above up to
 // g.height(); the same frame as IntruderSurface::query. The square pyramid and
-// the triangular prism are polyhedra and are meshed exactly; the cone is the
-// inscribed polyhedron with `segments` facets around (its volume is short of
-// the cone's by the factor sin(2π/n)·n/(2π), 0.16 % at 64).
+// the triangular prism are polyhedra, meshed exactly from IntruderSurface's
+// faces; the cone is the inscribed polyhedron with `segments` facets around
+// (its volume is short of the cone's by the factor sin(2π/n)·n/(2π), 0.16 %
+// at 64).
 #pragma once
 #include <array>
 #include <cstdint>

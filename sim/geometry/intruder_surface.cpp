@@ -75,7 +75,7 @@ Vec3 IntruderSurface::half_extent() const {
 }
 
 SurfaceQuery IntruderSurface::query(const Vec3& p) const {
-  return g_.shape == Shape::cone ? query_cone(p) : query_polyhedron(p);
+  return faces_.empty() ? query_cone(p) : query_polyhedron(p);
 }
 
 // Solid of revolution: work in the (ρ, ζ) half plane, where the profile is

@@ -1,5 +1,5 @@
 // The intruder as an exact analytic rigid surface: cone, square pyramid (SP)
-// or triangular prism (TP) of Table 2 with any tip angle, tip pointing down,
+// or triangular prism (TP) of Table 2 (malt/shape.hpp) with any tip angle, tip pointing down,
 // and the constant-section body above the tip (cylinder, square or
 // rectangular box), closed by a flat top. All three solids are convex, so the
 // nearest surface point to a grain centre is unique except on a measure-zero
@@ -32,19 +32,23 @@ struct SurfaceQuery {
 
 class IntruderSurface {
  public:
+  struct Face {
+    std::vector<Vec3> v;  ///< convex polygon, counter-clockwise seen from outside
+    Vec3 n;               ///< outward unit normal
+    double d;             ///< plane: n·x = d
+  };
+
   explicit IntruderSurface(const IntruderGeometry& g);
   /// `p` relative to the apex (tip) of the intruder.
   SurfaceQuery query(const Vec3& p) const;
   const IntruderGeometry& geometry() const { return g_; }
   /// Half extents of the bounding box around the axis (x, y), and height.
   Vec3 half_extent() const;
+  /// The faces of a polyhedral intruder (SP, TP), which intruder_mesh also
+  /// uses; none for the cone, whose surface is curved.
+  const std::vector<Face>& faces() const { return faces_; }
 
  private:
-  struct Face {
-    std::vector<Vec3> v;  ///< convex polygon, counter-clockwise seen from outside
-    Vec3 n;               ///< outward unit normal
-    double d;             ///< plane: n·x = d
-  };
   SurfaceQuery query_cone(const Vec3& p) const;
   SurfaceQuery query_polyhedron(const Vec3& p) const;
   void add_face(std::vector<Vec3> v);
