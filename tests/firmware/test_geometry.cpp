@@ -66,7 +66,8 @@ TEST(Geometry, TriangularPrismMatchesEq5And6) {
 }
 
 TEST(Geometry, VolumeGrowsAsTheIntegralOfArea) {
-  for (auto shape : {malt::Shape::cone, malt::Shape::square_pyramid, malt::Shape::triangular_prism}) {
+  for (const malt::ShapeInfo& row : malt::kShapes) {
+    const malt::Shape shape = row.shape;
     const auto g = make(shape, 30, 0.025, 0.05, INFINITY);
     for (double z = 0.001; z < 0.1; z += 0.0037) {
       if (std::fabs(z - g.tip_height()) < 1e-6) continue;  // kink of S at the tip height
@@ -110,4 +111,40 @@ TEST(Geometry, SurfaceAndAbove) {
   const auto above = g.at(-0.01);
   EXPECT_EQ(above.volume, 0.0);
   EXPECT_TRUE(above.flags & malt::flag_above_surface);
+}
+
+// malt/shape.hpp: one row per Shape, found by its name or label; the
+// validator's bound is the table; V = S z / (m + 1) and dS/dz = m S / z on
+// the tip for every row (Eq. 5-6).
+TEST(Shapes, EveryRowIsFoundByNameAndLabelAndIsValid) {
+  for (const malt::ShapeInfo& row : malt::kShapes) {
+    ASSERT_EQ(malt::find_shape(row.name), &row) << row.name;
+    ASSERT_EQ(malt::find_shape(row.label), &row) << row.label;
+    EXPECT_EQ(&malt::describe(row.shape), &row);
+    malt::Intruder tool;
+    tool.shape = row.shape;
+    EXPECT_TRUE(malt::Modeld::validate(malt::Soil{}, tool, malt::Options{}).ok()) << row.name;
+  }
+  EXPECT_EQ(malt::find_shape("sphere"), nullptr);
+  EXPECT_EQ(malt::find_shape(""), nullptr);
+  malt::Intruder beyond;
+  beyond.shape = static_cast<malt::Shape>(malt::shape_count);
+  EXPECT_FALSE(malt::is_known(beyond.shape));
+  const malt::ConfigResult r = malt::Modeld::validate(malt::Soil{}, beyond, malt::Options{});
+  EXPECT_EQ(r.status, malt::Status::out_of_range);
+  EXPECT_EQ(r.field, malt::Field::shape);
+}
+
+TEST(Shapes, TipSectionFollowsTheRowsExponent) {
+  for (const malt::ShapeInfo& row : malt::kShapes) {
+    const auto g = make(row.shape, 30, 0.025, 0.05, INFINITY);
+    EXPECT_EQ(g.section_exponent(), row.section_exponent) << row.name;
+    for (double z : {0.2 * g.tip_height(), 0.45 * g.tip_height()}) {  // 2 z still on the tip
+      const auto s = g.at(z);
+      const double m = row.section_exponent;
+      EXPECT_NEAR(s.volume, s.area * z / (m + 1), 1e-15 * s.volume) << row.name << " z=" << z;
+      EXPECT_NEAR(s.area_slope, m * s.area / z, 1e-13 * s.area_slope) << row.name << " z=" << z;
+      EXPECT_NEAR(g.at(2 * z).area, s.area * std::pow(2.0, m), 1e-13 * s.area) << row.name << " z=" << z;
+    }
+  }
 }

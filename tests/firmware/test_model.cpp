@@ -63,7 +63,8 @@ TEST(Model, Eq15AppliedToBothFactors) {
 }
 
 TEST(Model, CharacteristicDepthIsWhereTheTermsAreEqual) {
-  for (auto shape : {malt::Shape::cone, malt::Shape::square_pyramid, malt::Shape::triangular_prism}) {
+  for (const malt::ShapeInfo& row : malt::kShapes) {
+    const malt::Shape shape = row.shape;
     malt::Intruder tool;
     tool.shape = shape;
     tool.tip_half_angle = 15 * kDeg;  // long tip so z* is inside it
@@ -98,7 +99,8 @@ TEST(Model, TeethMultiplyTheForce) {
 }
 
 TEST(Model, SlopeIsTheDerivative) {
-  for (auto shape : {malt::Shape::cone, malt::Shape::square_pyramid, malt::Shape::triangular_prism}) {
+  for (const malt::ShapeInfo& row : malt::kShapes) {
+    const malt::Shape shape = row.shape;
     malt::Intruder tool;
     tool.shape = shape;
     const auto m = configured(soil_of(kTypes[1], true), tool, malt::Options{});

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "geometry/intruder_mesh.hpp"
+#include "malt/geometry.hpp"
 
 namespace {
 using namespace malt::sim;
@@ -25,18 +26,17 @@ IntruderGeometry geometry(malt::Shape shape, double tip_deg, double body) {
   return g;
 }
 
-// V_tip + V_body of the exact solid.
+// V_tip + V_body of the exact solid: the model's V_p at full burial (Eq. 5).
 double analytic_volume(const IntruderGeometry& g) {
-  const double l = g.base_half_width, h = g.tip_height(), L = g.body_length;
-  switch (g.shape) {
-    case malt::Shape::cone:
-      return M_PI / 3.0 * l * l * h + M_PI * l * l * L;
-    case malt::Shape::square_pyramid:
-      return 4.0 / 3.0 * l * l * h + 4.0 * l * l * L;
-    case malt::Shape::triangular_prism:
-      return l * h * g.prism_length + 2.0 * l * g.prism_length * L;
-  }
-  return 0;
+  malt::Intruder tool;
+  tool.shape = g.shape;
+  tool.tip_half_angle = g.tip_half_angle;
+  tool.base_half_width = g.base_half_width;
+  tool.prism_length = g.prism_length;
+  tool.body_length = g.body_length;
+  malt::Geometry<double> model;
+  model.configure(tool);
+  return model.at(model.total_length()).volume;
 }
 
 struct Case {
