@@ -42,6 +42,16 @@ IntruderSurface::IntruderSurface(const IntruderGeometry& g)
     add_face({e1, a1, ta1, tb1, b1});    // end y = +l_c/2
     add_face({ta0, tb0, tb1, ta1});      // top
   }
+  // Around the axis: the cone's radius, or a polyhedron's farthest corners.
+  half_extent_ = Vec3(l, l, top);
+  if (!faces_.empty()) {
+    half_extent_.x() = half_extent_.y() = 0.0;
+    for (const Face& f : faces_)
+      for (const Vec3& v : f.v) {
+        half_extent_.x() = std::fmax(half_extent_.x(), std::fabs(v.x()));
+        half_extent_.y() = std::fmax(half_extent_.y(), std::fabs(v.y()));
+      }
+  }
 }
 
 void IntruderSurface::add_face(std::vector<Vec3> v) {
@@ -68,11 +78,6 @@ void IntruderSurface::add_face(std::vector<Vec3> v) {
   faces_.push_back(std::move(f));
 }
 
-Vec3 IntruderSurface::half_extent() const {
-  const double l = g_.base_half_width;
-  const double y = describe(g_.shape).uses_prism_length ? 0.5 * g_.prism_length : l;
-  return Vec3(l, y, height_);
-}
 
 SurfaceQuery IntruderSurface::query(const Vec3& p) const {
   return faces_.empty() ? query_cone(p) : query_polyhedron(p);

@@ -43,7 +43,7 @@ class IntruderSurface {
   SurfaceQuery query(const Vec3& p) const;
   const IntruderGeometry& geometry() const { return g_; }
   /// Half extents of the bounding box around the axis (x, y), and height.
-  Vec3 half_extent() const;
+  Vec3 half_extent() const { return half_extent_; }
   /// The faces of a polyhedral intruder (SP, TP), which intruder_mesh also
   /// uses; none for the cone, whose surface is curved.
   const std::vector<Face>& faces() const { return faces_; }
@@ -56,6 +56,7 @@ class IntruderSurface {
   IntruderGeometry g_;
   double tip_height_, height_;  ///< g_.tip_height() and g_.height(), once (each takes a tangent)
   std::vector<Face> faces_;  ///< SP and TP
+  Vec3 half_extent_;
 };
 
 /// Closest point to p on the segment [a, b].

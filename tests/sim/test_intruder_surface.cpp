@@ -143,6 +143,25 @@ TEST(IntruderSurface, WithoutABodyAgreesWithBruteForce) {
   }
 }
 
+TEST(IntruderSurface, HalfExtentIsTheTightBoxAroundTheAxis) {
+  for (const malt::ShapeInfo& row : malt::kShapes) {
+    IntruderGeometry g;
+    g.shape = row.shape;
+    g.body_length = 0.03;
+    g.prism_length = 0.05;
+    const IntruderSurface s(g);
+    const Vec3 e = s.half_extent();
+    EXPECT_DOUBLE_EQ(e.z(), g.height()) << row.name;
+    const double z = g.tip_height() + 0.5 * g.body_length;  // on the body, where the section is widest
+    for (double sign : {-1.0, 1.0}) {
+      EXPECT_LT(s.query(Vec3(sign * e.x() * (1 - 1e-9), 0, z)).gap, 0.0) << row.name;
+      EXPECT_GT(s.query(Vec3(sign * e.x() * (1 + 1e-9), 0, z)).gap, 0.0) << row.name;
+      EXPECT_LT(s.query(Vec3(0, sign * e.y() * (1 - 1e-9), z)).gap, 0.0) << row.name;
+      EXPECT_GT(s.query(Vec3(0, sign * e.y() * (1 + 1e-9), z)).gap, 0.0) << row.name;
+    }
+  }
+}
+
 TEST(IntruderSurface, NoBodyMeansNoDegenerateFaces) {
   for (const malt::ShapeInfo& row : malt::kShapes) {
     const malt::Shape shape = row.shape;
