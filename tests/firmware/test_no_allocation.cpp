@@ -76,7 +76,7 @@ TEST(NoAllocation, ConfigureAndForceInEveryAccuracyAndType) {
   {
     Counting c;
     for (int acc = 0; acc < 4; ++acc) {
-      for (int shape = 0; shape < 3; ++shape) {
+      for (int shape = 0; shape < static_cast<int>(malt::shape_count); ++shape) {
         malt::Options o;
         o.accuracy = static_cast<malt::Accuracy>(acc);
         malt::Intruder t;

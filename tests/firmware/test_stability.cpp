@@ -65,7 +65,8 @@ TEST(Stability, MaximumFrictionAngleIsFiniteInFloatAndDouble) {
 
 TEST(Stability, TipAngleExtremesGiveFiniteForces) {
   for (double theta : {malt::limits::tip_half_angle_min, 1 * kDeg, 88 * kDeg, malt::limits::tip_half_angle_max}) {
-    for (auto shape : {malt::Shape::cone, malt::Shape::square_pyramid, malt::Shape::triangular_prism}) {
+    for (const malt::ShapeInfo& row : malt::kShapes) {
+      const malt::Shape shape = row.shape;
       const auto m = make(35.6 * kDeg, theta, shape, 800.0, 0.3);
       for (double z : {0.0, 1e-6, 0.01, 0.1, 0.3, 5.0}) {
         const auto f = m.force(z);
@@ -125,7 +126,8 @@ TEST(Stability, FloatAgreesWithDoubleOverTheDomain) {
   int checked = 0;
   for (double deg = 0; deg <= 60.0; deg += 2.5) {
     for (double theta_deg : {0.5, 10.0, 30.0, 60.0, 89.0}) {
-      for (auto shape : {malt::Shape::cone, malt::Shape::square_pyramid, malt::Shape::triangular_prism}) {
+      for (const malt::ShapeInfo& row : malt::kShapes) {
+        const malt::Shape shape = row.shape;
         for (auto mode : {malt::FailureMode::general, malt::FailureMode::punching}) {
           malt::Options opt = malt::Options::modified(mode);
           const auto d = make(deg * kDeg, theta_deg * kDeg, shape, 500.0, 0.3, opt);
@@ -160,7 +162,7 @@ TEST(Stability, PropertySweepFiniteNonNegativeMonotone) {
     s.cohesion = trial % 3 == 0 ? 0.0 : uniform(0, 1e5);
     s.grain_friction = uniform(0.05, 1.5);
     malt::Intruder t;
-    t.shape = static_cast<malt::Shape>(trial % 3);
+    t.shape = static_cast<malt::Shape>(trial % static_cast<int>(malt::shape_count));
     t.tip_half_angle = uniform(malt::limits::tip_half_angle_min, malt::limits::tip_half_angle_max);
     t.base_half_width = uniform(0.001, 0.5);
     t.prism_length = uniform(0.01, 2);
