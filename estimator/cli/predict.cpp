@@ -44,7 +44,8 @@ int run(const PredictArgs& a) {
   }
   const ShapeInfo* shape = find_shape(a.shape);
   if (shape == nullptr) {
-    std::fprintf(stderr, "malt predict: --shape must be one of %s (got '%s')\n", shape_choices().c_str(), a.shape.c_str());
+    std::fprintf(stderr, "malt predict: --shape must be one of %s (got '%s')\n", shape_choices().c_str(),
+                 a.shape.c_str());
     return 2;
   }
   Options options = paper::options_for(a.type[0], !a.unmodified);

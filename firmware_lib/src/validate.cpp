@@ -45,7 +45,8 @@ ConfigResult Model<T>::validate(const SoilT<T>& soil, const IntruderT<T>& intrud
   check(r, Field::tip_half_angle, intruder.tip_half_angle, T(limits::tip_half_angle_min),
         T(limits::tip_half_angle_max));
   check_positive(r, Field::base_half_width, intruder.base_half_width, T(100));
-  if (describe(intruder.shape).uses_prism_length) check_positive(r, Field::prism_length, intruder.prism_length, T(1000));
+  if (describe(intruder.shape).uses_prism_length)
+    check_positive(r, Field::prism_length, intruder.prism_length, T(1000));
   if (r.ok()) {  // body_length may be +inf (an endless shaft), never NaN or negative
     if (std::isnan(intruder.body_length)) r = ConfigResult{Status::not_finite, Field::body_length};
     else if (!(intruder.body_length >= T(0))) r = ConfigResult{Status::out_of_range, Field::body_length};

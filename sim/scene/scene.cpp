@@ -43,7 +43,9 @@ Key numbers(const char* name, std::vector<double>& field, double lo, double hi) 
 }
 /// One of the names of malt::kShapes.
 Key shape(const char* name, Shape& field) {
-  return {name, [name, &field](TomlReader& r) { return r.choice(name, field, kShapes, &ShapeInfo::name, &ShapeInfo::shape); }};
+  return {name, [name, &field](TomlReader& r) {
+            return r.choice(name, field, kShapes, &ShapeInfo::name, &ShapeInfo::shape);
+          }};
 }
 
 }  // namespace

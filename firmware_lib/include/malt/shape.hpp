@@ -5,8 +5,10 @@
 //   tip height       h = l / tan Θ                      (Table 2)
 //   volume           V_p(z) = S_p(z) z / (m + 1)        (Eq. 5, dV/dz = S)
 //   order of Eq. 11  z* = (m + 1) K_c C' / (f K_φ ρ_g ψ g)
-// The model (Geometry), the validator, the DEM surface, the parsers of the
-// node's configuration, the scene files and the CLI all read this table.
+// The model (Geometry), the validator, the parsers of the node's
+// configuration, the scene files and the CLI read this table; the DEM
+// surface (sim/geometry) takes its Shape and h from here, and its section is
+// tested against Geometry's for every row.
 // Adding a shape: DEVELOPERS.md, "Adding an intruder shape".
 #pragma once
 #include <cmath>
