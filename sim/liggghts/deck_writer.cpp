@@ -185,7 +185,7 @@ void write_header(std::ostream& o, const Scene& s, const DeckLaw& l) {
       << num(l.delta_c) << " m,\n#    F_c = " << num(l.f_c)
       << " N); sjkr is stronger at larger overlaps, weaker at smaller ones and has no tail.\n";
   o << "#  - the intruder: a triangle mesh ("
-    << (s.penetration.intruder.shape == IntruderShape::cone ? "64-facet inscribed cone, volume -0.16 %" : "exact faces")
+    << (s.penetration.intruder.shape == Shape::cone ? "64-facet inscribed cone, volume -0.16 %" : "exact faces")
     << ") instead of our exact analytic surface.\n"
        "#  - the floor and the intruder: Hertz-Mindlin only (as ours: no rolling, twisting or cohesion).\n"
        "#  - settling is checked every settle_chunk steps (ours: every 200 steps).\n"
