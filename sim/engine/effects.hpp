@@ -1,7 +1,9 @@
 // The physical effects a scene can ask for, as compile-time flags. A scene's
 // list of effects picks one instantiation of the contact kernel
 // (contact_kernel.hpp), so an absent effect costs nothing in the inner loop:
-// its code is removed by `if constexpr`, not skipped by a runtime test.
+// its code is removed by `if constexpr`, not skipped by a runtime test. A new
+// effect takes the next bit (raise kEffectCount), a name and a flag in
+// Effects; docs/simulator.md ("Adding an effect") lists the rest.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -17,6 +19,8 @@ enum Effect : std::uint32_t {
 };
 constexpr std::uint32_t kEffectCount = 5;
 constexpr std::uint32_t kAllEffects = (1U << kEffectCount) - 1;
+/// Each effect's name (bit b: kEffectNames[b]), as scenes and logs spell it.
+constexpr const char* kEffectNames[kEffectCount] = {"damping", "tangential", "rolling", "twisting", "cohesion"};
 
 /// The effects of one kernel instantiation. Hertz normal elasticity and
 /// gravity are always on: without them there is no granular bed.

@@ -4,18 +4,21 @@
 // list's grain; the partner's share is added to it directly when only one
 // thread feeds that partner, else kept in a slot and summed after the pass
 // in entry order (engine/partner_plan.hpp). No atomics, and the same numbers
-// for any number of threads.
-//
-// (1) Per thread, the grain pairs. Without cohesion, the entries that touch
-// are collected into blocks and each block is evaluated without branches
-// (engine/pair_block.hpp); with cohesion (tails, bonds) each entry goes
-// through grain_contact(). Either way grain i's force is m g plus its pairs
-// in entry order. (2) After all threads: the shared partners' slots.
-// (3) Per thread, each grain's floor and intruder contacts, the blow-up and
-// NaN checks, what its partners gave it, the step's second half kick (Eq. 1)
-// and the next step's first (World::v_half_), done here so that the grains
-// are streamed once instead of three times.
-// The intruder's force is summed in particle order.
+// for any number of threads. The passes, in order:
+//   plan_threads        the threads' chunks and slots (one thread)
+//   pairs_in_blocks     grain pairs without cohesion: the entries that touch
+//                       are collected into blocks, each evaluated without
+//                       branches (engine/pair_block.hpp)
+//   pairs_one_by_one    grain pairs with cohesion (tails, bonds): each entry
+//                       in range through grain_contact's law
+//   sum_shared_slots    the shared partners' slots, in entry order
+//   grain_pass          per grain: floor and intruder contacts, the blow-up
+//                       and NaN checks, what its partners gave it, the step's
+//                       second half kick (Eq. 1) and the next step's first
+//                       (World::v_half_), so that the grains are streamed
+//                       once instead of three times
+//   intruder_force_sum  the intruder's force, in particle order
+// Either pair pass gives grain i m g plus its pairs in entry order.
 #pragma once
 #include <omp.h>
 
@@ -31,15 +34,9 @@ template <std::uint32_t Mask>
 bool World::forces_and_kick(StepError& error) {
   using E = Effects<Mask>;
   const std::size_t n = p_.size();
-  const double dt = s_.timestep, half_dt = 0.5 * dt;
-  const Vec3 gravity(0, 0, -s_.gravity);
   const bool with_intruder = intruder_.present && surface_;
-  const Vec3 apex = intruder_.apex, v_intruder = intruder_.velocity;
-  Vec3 box = Vec3::Zero();
-  if (with_intruder) box = surface_->half_extent();
-  const double blowup = s_.blowup_overlap;
   bool failed = false;
-  if (recv_f_.size() != n) {  // what each grain receives from other grains' lists (zeroed again by pass 3)
+  if (recv_f_.size() != n) {  // what each grain receives from other grains' lists (zeroed again by grain_pass)
     recv_f_.assign(n, Vec3::Zero());
     recv_t_.assign(n, Vec3::Zero());
   }
@@ -47,121 +44,139 @@ bool World::forces_and_kick(StepError& error) {
 #pragma omp parallel if (n >= s_.parallel_min_grains)
   {
 #pragma omp single
-  {
-    const int threads = omp_get_num_threads();
-    pass_threads = threads;
-    if (scratch_.size() < static_cast<std::size_t>(threads)) scratch_.resize(threads);
-    if (plan_.prepare(list_, n, threads) || threads == 1) {
-      steps_since_balance_ = 0;
-      for (ThreadScratch& ts : scratch_) ts.busy = 0;
-    } else if (++steps_since_balance_ >= s_.balance_every_steps) {
-      std::vector<double> busy(threads);
-      for (int t = 0; t < threads; ++t) busy[t] = scratch_[t].busy;
-      plan_.rebalance(list_, n, busy);
-      steps_since_balance_ = 0;
-      for (ThreadScratch& ts : scratch_) ts.busy = 0;
-    }
-    if (slot_f_.size() != plan_.slot_count()) {  // exact sizes: no doubling slack
-      slot_f_.assign(plan_.slot_count(), Vec3::Zero());
-      slot_t_.assign(plan_.slot_count(), Vec3::Zero());
-      slot_f_.shrink_to_fit();
-      slot_t_.shrink_to_fit();
-    }
-  }  // implicit barrier: every thread sees the plan
-  const int thread = omp_get_thread_num();
-  // Private copies: the loops store doubles, which the compiler must
-  // otherwise assume may change the box size or a law constant, and reload
-  // them for every entry.
-  const LawConstants law = law_;
-  const Domain domain = s_.domain;
-  const GrainInteraction grains = s_.grains;
-  const double started = omp_get_wtime();
-  ThreadScratch& mine = scratch_[thread];
-  mine.failures.clear();
-  mine.intruder_forces.clear();
-  const std::uint32_t first = plan_.chunk_begin(thread), last = plan_.chunk_end(thread);
-  // A blow-up of pair (i, partner): the first one of each grain is kept.
-  auto pair_blew_up = [&](std::uint32_t i, std::uint32_t partner) {
-    if (mine.failures.empty() || mine.failures.back().grain != i) mine.failures.push_back({i, p_.id[partner]});
-  };
-  // Partner j's share: directly when this thread alone feeds j, else into its slot.
-  auto give = [&](std::uint32_t j, std::uint32_t slot, const Vec3& f, const Vec3& t) {
-    if (slot != kNoSlot) {
-      slot_f_[slot] = f;
-      slot_t_[slot] = t;
+    pass_threads = plan_threads();
+    // (implicit barrier: every thread sees the plan)
+    const int thread = omp_get_thread_num();
+    // Private copies: the loops store doubles, which the compiler must
+    // otherwise assume may change the box size or a law constant, and reload
+    // them for every entry. The law and the grains' parameters are apart
+    // from the rest: the block kernel takes their address.
+    const LawConstants law = law_;
+    const GrainInteraction grains = s_.grains;
+    const PassConstants k{s_.domain, Vec3(0, 0, -s_.gravity), s_.timestep, 0.5 * s_.timestep, s_.blowup_overlap,
+                          plan_.chunk_begin(thread), plan_.chunk_end(thread)};
+    ThreadScratch& mine = scratch_[thread];
+    mine.failures.clear();
+    mine.intruder_forces.clear();
+    const double started = omp_get_wtime();
+    if constexpr (kBlockServes<E>) {
+      pairs_in_blocks<E>(k, law, grains, plan_.slot_begin(thread), mine);
     } else {
-      recv_f_[j] -= f;
-      recv_t_[j] += t;
+      pairs_one_by_one<E>(k, law, grains, plan_.slot_begin(thread), mine);
     }
-  };
-  std::uint32_t next_slot = plan_.slot_begin(thread);
-  const bool any_shared = plan_.shared_count() > 0;  // none with one thread: skip the per-entry lookup
+    mine.busy += omp_get_wtime() - started;
+#pragma omp barrier
+    sum_shared_slots();
+    const double resumed = omp_get_wtime();
+    grain_pass<Mask>(k, law, grains, with_intruder, mine, failed, error);
+    mine.busy += omp_get_wtime() - resumed;
+  }  // omp parallel
+  if (with_intruder) intruder_.force = intruder_force_sum(pass_threads);
+  return !failed;
+}
 
-  // (1) Grain pairs.
-  if constexpr (!E::cohesion) {
-    PairBlock& block = mine.block;
-    block.count = 0;
-    auto flush = [&] {
-      evaluate_block<E>(block, law, grains, dt);
-      for (std::uint32_t q = 0; q < block.count; ++q) {
-        const std::uint32_t i = block.i[q], j = block.j[q];
-        block.store_history<E>(q, list_.history(block.k[q]));
-        const Vec3 f(block.fx[q], block.fy[q], block.fz[q]);
-        p_.f[i] += f;
-        p_.t[i] += Vec3(block.tx[q], block.ty[q], block.tz[q]);
-        give(j, block.slot[q], f, Vec3(block.px[q], block.py[q], block.pz[q]));
-        const double r_min = block.ri[q] < block.rj[q] ? block.ri[q] : block.rj[q];  // not std::fmin: a libm call
-        if (block.overlap[q] > blowup * r_min) pair_blew_up(i, j);
-      }
-      block.count = 0;
-    };
-    for (std::uint32_t i = first; i < last; ++i) {
-      p_.f[i] = p_.m[i] * gravity;
-      p_.t[i].setZero();
-      const Vec3 xi = p_.x[i], vi = v_half_[i], wi = w_half_[i];
-      const double ri = p_.r[i], mi = p_.m[i];
-      for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
-        const std::uint32_t j = list_.partner(k);
-        const std::uint32_t slot = any_shared && plan_.shared(j) ? next_slot++ : kNoSlot;
-        const Vec3 d = domain.image(xi - p_.x[j]);
-        const double dist2 = d.squaredNorm();
-        std::uint16_t& touched = list_.touched(k);
-        if (!interacts<E>(grains, dist2, ri + p_.r[j])) {
-          if (touched) forget<E>(list_.history(k));
-          if (slot != kNoSlot) give(j, slot, Vec3::Zero(), Vec3::Zero());
-          continue;
-        }
-        touched = 1;
-        block.add<E>(k, i, j, slot, d, dist2, vi, v_half_[j], wi, w_half_[j], ri, p_.r[j], mi, p_.m[j], list_.history(k));
-        if (block.full()) flush();
-      }
-    }
-    flush();
+/// Partner j's share of a pair: directly when this thread alone feeds j,
+/// else into its slot.
+MALT_SIM_INLINE void World::give(std::uint32_t j, std::uint32_t slot, const Vec3& f, const Vec3& t) {
+  if (slot != kNoSlot) {
+    slot_f_[slot] = f;
+    slot_t_[slot] = t;
   } else {
-    for (std::uint32_t i = first; i < last; ++i) {
-      Vec3 f = p_.m[i] * gravity;
-      Vec3 t = Vec3::Zero();
-      const Vec3 xi = p_.x[i], vi = v_half_[i], wi = w_half_[i];
-      const double ri = p_.r[i], mi = p_.m[i];
-      for (std::uint32_t k = list_.begin(i); k < list_.end(i); ++k) {
-        const std::uint32_t j = list_.partner(k);
-        const std::uint32_t slot = any_shared && plan_.shared(j) ? next_slot++ : kNoSlot;
-        const ContactResult c = grain_contact<E>(law, grains, domain.image(xi - p_.x[j]), ri, p_.r[j], mi,
-                                                 p_.m[j], vi, v_half_[j], wi, w_half_[j], dt, list_.history(k));
-        if (slot != kNoSlot || c.active) give(j, slot, c.force, c.torque_partner);
-        if (!c.active) continue;
-        f += c.force;
-        t += c.torque;
-        if (c.overlap > blowup * (ri < p_.r[j] ? ri : p_.r[j])) pair_blew_up(i, j);
+    recv_f_[j] -= f;
+    recv_t_[j] += t;
+  }
+}
+
+/// A blow-up of pair (i, partner): the first one of each grain is kept.
+MALT_SIM_INLINE void World::note_pair_blowup(ThreadScratch& mine, std::uint32_t i, std::uint32_t partner) {
+  if (mine.failures.empty() || mine.failures.back().grain != i) mine.failures.push_back({i, p_.id[partner]});
+}
+
+template <class E>
+MALT_SIM_INLINE void World::pairs_in_blocks(const PassConstants& k, const LawConstants& law,
+                                            const GrainInteraction& grains, std::uint32_t next_slot,
+                                            ThreadScratch& mine) {
+  const bool any_shared = plan_.shared_count() > 0;  // none with one thread: skip the per-entry lookup
+  PairBlock& block = mine.block;
+  block.count = 0;
+  auto flush = [&] {
+    evaluate_block<E>(block, law, grains, k.dt);
+    for (std::uint32_t q = 0; q < block.count; ++q) {
+      const std::uint32_t i = block.i[q], j = block.j[q];
+      list_.store<E>(block.k[q], block.history_of<E>(q));
+      const Vec3 f = vec3(block.force.get(q));
+      p_.f[i] += f;
+      p_.t[i] += vec3(block.torque.get(q));
+      give(j, block.slot[q], f, vec3(block.torque_partner.get(q)));
+      const double r_min = block.ri.v[q] < block.rj.v[q] ? block.ri.v[q] : block.rj.v[q];  // not std::fmin: a libm call
+      if (block.overlap.v[q] > k.blowup * r_min) note_pair_blowup(mine, i, j);
+    }
+    block.count = 0;
+  };
+  for (std::uint32_t i = k.first; i < k.last; ++i) {
+    p_.f[i] = p_.m[i] * k.gravity;
+    p_.t[i].setZero();
+    const Vec3 xi = p_.x[i], vi = v_half_[i], wi = w_half_[i];
+    const double ri = p_.r[i], mi = p_.m[i];
+    for (std::uint32_t e = list_.begin(i); e < list_.end(i); ++e) {
+      const std::uint32_t j = list_.partner(e);
+      const std::uint32_t slot = any_shared && plan_.shared(j) ? next_slot++ : kNoSlot;
+      const Vec3 d = k.domain.image(xi - p_.x[j]);
+      const double dist2 = d.squaredNorm();
+      std::uint16_t& touched = list_.touched(e);
+      if (!interacts<E>(grains, dist2, ri + p_.r[j])) {
+        if (touched) list_.forget<E>(e);
+        if (slot != kNoSlot) give(j, slot, Vec3::Zero(), Vec3::Zero());
+        continue;
       }
-      p_.f[i] = f;
-      p_.t[i] = t;
+      touched = 1;
+      block.add<E>(e, i, j, slot, d, dist2, vi, v_half_[j], wi, w_half_[j], ri, p_.r[j], mi, p_.m[j],
+                   list_.load<E>(e));
+      if (block.full()) flush();
     }
   }
+  flush();
+}
 
-  mine.busy += omp_get_wtime() - started;
-  // (2) The shared partners sum their slots in entry order (the serial order).
-#pragma omp barrier
+template <class E>
+MALT_SIM_INLINE void World::pairs_one_by_one(const PassConstants& k, const LawConstants& law,
+                                             const GrainInteraction& grains, std::uint32_t next_slot,
+                                             ThreadScratch& mine) {
+  const bool any_shared = plan_.shared_count() > 0;
+  for (std::uint32_t i = k.first; i < k.last; ++i) {
+    Vec3 f = p_.m[i] * k.gravity;
+    Vec3 t = Vec3::Zero();
+    const Vec3 xi = p_.x[i], vi = v_half_[i], wi = w_half_[i];
+    const double ri = p_.r[i], mi = p_.m[i];
+    for (std::uint32_t e = list_.begin(i); e < list_.end(i); ++e) {
+      const std::uint32_t j = list_.partner(e);
+      const std::uint32_t slot = any_shared && plan_.shared(j) ? next_slot++ : kNoSlot;
+      const Vec3 d = k.domain.image(xi - p_.x[j]);
+      const double dist2 = d.squaredNorm();
+      std::uint16_t& touched = list_.touched(e);
+      if (!interacts<E>(grains, dist2, ri + p_.r[j])) {  // out of range: the contact and its bond are over
+        if (touched) list_.forget<E>(e);
+        if (slot != kNoSlot) give(j, slot, Vec3::Zero(), Vec3::Zero());
+        continue;
+      }
+      touched = 1;
+      PairHistory h = list_.load<E>(e);
+      const ContactResult c = grain_contact_in_range<E>(law, grains, d, dist2, ri, p_.r[j], mi, p_.m[j], vi,
+                                                        v_half_[j], wi, w_half_[j], k.dt, h);
+      list_.store<E>(e, h);
+      give(j, slot, c.force, c.torque_partner);
+      f += c.force;
+      t += c.torque;
+      if (c.overlap > k.blowup * (ri < p_.r[j] ? ri : p_.r[j])) note_pair_blowup(mine, i, j);
+    }
+    p_.f[i] = f;
+    p_.t[i] = t;
+  }
+}
+
+/// The shared partners sum their slots in entry order (the serial order).
+/// Called by every thread of the pass (a worksharing loop).
+MALT_SIM_INLINE void World::sum_shared_slots() {
 #pragma omp for schedule(static)
   for (std::size_t s = 0; s < plan_.shared_count(); ++s) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
@@ -172,61 +187,71 @@ bool World::forces_and_kick(StepError& error) {
     recv_f_[plan_.shared_grain(s)] = f;
     recv_t_[plan_.shared_grain(s)] = t;
   }  // implicit barrier: every grain's receipts are complete
-  const double resumed = omp_get_wtime();
+}
 
-  // (3) Floor, intruder, checks, receipts, half kick.
+/// The first failure of one grain in the grain pass (the message is built
+/// only on failure).
+struct World::GrainFailure {
+  const char* cause{nullptr};
+  const char* partner{nullptr};  ///< "floor", "intruder", ...; nullptr: the grain partner_id
+  std::uint32_t partner_id{0};   ///< stable id
+  MALT_SIM_INLINE void note(const char* why, const char* with) {
+    if (cause == nullptr) {
+      cause = why;
+      partner = with;
+    }
+  }
+};
+
+template <std::uint32_t Mask>
+MALT_SIM_INLINE void World::grain_pass(const PassConstants& k, const LawConstants& law,
+                                       const GrainInteraction& grains, bool with_intruder, ThreadScratch& mine,
+                                       bool& failed, StepError& error) {
+  using E = Effects<Mask>;
+  const Vec3 apex = intruder_.apex, v_intruder = intruder_.velocity;
+  const Vec3 box = with_intruder ? surface_->half_extent() : Vec3(Vec3::Zero());
   std::size_t next_failure = 0;
   const std::size_t failures = mine.failures.size();
-  for (std::uint32_t i = first; i < last; ++i) {
+  for (std::uint32_t i = k.first; i < k.last; ++i) {
     Vec3 f = p_.f[i], t = p_.t[i];
     const Vec3 xi = p_.x[i], vi = v_half_[i], wi = w_half_[i];
     const double ri = p_.r[i], mi = p_.m[i];
-    const char* bad = nullptr;      // the first failure of this grain
-    const char* partner = nullptr;  // "floor", "intruder", ...; nullptr: the grain partner_id
-    std::uint32_t partner_id = 0;   // stable id (the message is built only on failure)
+    GrainFailure bad;
     if (next_failure < failures && mine.failures[next_failure].grain == i) {
-      bad = "overlap blow-up (overlap beyond the limit of the smaller radius: time step too large or grains too soft)";
-      partner_id = mine.failures[next_failure++].partner_id;
+      bad.cause = "overlap blow-up (overlap beyond the limit of the smaller radius: time step too large or grains too soft)";
+      bad.partner_id = mine.failures[next_failure++].partner_id;
     }
     // Floor at z = 0 (friction μ_gg); most grains are far above it.
     if (xi.z() >= ri) {
       forget(hist_.floor[i]);
     } else {
       const ContactResult c = wall_contact<E>(law, Vec3::UnitZ(), xi.z(), ri, mi, vi, wi, Vec3::Zero(),
-                                              grains.friction, dt, hist_.floor[i]);
+                                              grains.friction, k.dt, hist_.floor[i]);
       f += c.force;
       t += c.torque;
-      if (c.active && c.overlap > blowup * ri && bad == nullptr) {
-        bad = "overlap blow-up against the floor";
-        partner = "floor";
-      }
+      if (c.active && c.overlap > k.blowup * ri) bad.note("overlap blow-up against the floor", "floor");
     }
     if (with_intruder) {
-      const Vec3 rel = domain.image(xi - apex);
+      const Vec3 rel = k.domain.image(xi - apex);
       // One branch for the four compares (&, not &&): each alone is unpredictable.
       if ((std::fabs(rel.x()) < box.x() + ri) & (std::fabs(rel.y()) < box.y() + ri) & (rel.z() > -ri) &
           (rel.z() < box.z() + ri)) {
         const SurfaceQuery q = surface_->query(rel);
-        // Intruder contacts: Hertz-Mindlin with μ_og, no rolling, twisting or cohesion.
-        const ContactResult c = wall_contact<Effects<Mask & (kDamping | kTangential)>>(
-            law, q.normal, q.gap, ri, mi, vi, wi, v_intruder, grains.intruder_friction, dt, hist_.intruder[i]);
+        // Intruder contacts: μ_og (wall_contact: no rolling, twisting or cohesion).
+        const ContactResult c =
+            wall_contact<E>(law, q.normal, q.gap, ri, mi, vi, wi, v_intruder, grains.intruder_friction, k.dt,
+                            hist_.intruder[i]);
         f += c.force;
         t += c.torque;
         if (c.active) mine.intruder_forces.push_back(-c.force);
-        if (c.active && c.overlap > blowup * ri && bad == nullptr) {
-          bad = "overlap blow-up against the intruder";
-          partner = "intruder";
-        }
+        if (c.active && c.overlap > k.blowup * ri) bad.note("overlap blow-up against the intruder", "intruder");
       } else {
         forget(hist_.intruder[i]);
       }
     }
     const bool finite = std::isfinite(f.x()) & std::isfinite(f.y()) & std::isfinite(f.z()) &
                         std::isfinite(t.squaredNorm()) & std::isfinite(xi.squaredNorm());  // one branch
-    if (!finite && bad == nullptr) {
-      bad = "non-finite force, torque or position (NaN or Inf)";
-      partner = "its contacts";
-    }
+    if (!finite) bad.note("non-finite force, torque or position (NaN or Inf)", "its contacts");
     // Own pairs, floor, intruder, then what the partners' lists gave; then
     // the step's second half kick (Eq. 1), here while the grain is in cache.
     f += recv_f_[i];
@@ -235,38 +260,44 @@ bool World::forces_and_kick(StepError& error) {
     recv_t_[i].setZero();
     p_.f[i] = f;
     p_.t[i] = t;
-    // The step's velocities, and the next step's half-step ones (the same
-    // expression as make_half_step_velocities()).
-    const Vec3 v_step = vi + half_dt * p_.inv_m[i] * f, w_step = wi + half_dt * p_.inv_i[i] * t;
-    p_.v[i] = v_step;
-    p_.w[i] = w_step;
-    v_half_[i] = v_step + half_dt * p_.inv_m[i] * f;
-    w_half_[i] = w_step + half_dt * p_.inv_i[i] * t;
-    if (bad != nullptr) {
+    kick(i, f, t, k.half_dt);
+    if (bad.cause != nullptr) record_failure(i, bad, failed, error);
+  }
+}
+
+/// The step's velocities, and the next step's half-step ones (the same
+/// expression as make_half_step_velocities()).
+MALT_SIM_INLINE void World::kick(std::uint32_t i, const Vec3& f, const Vec3& t, double half_dt) {
+  const Vec3 v_step = v_half_[i] + half_dt * p_.inv_m[i] * f, w_step = w_half_[i] + half_dt * p_.inv_i[i] * t;
+  p_.v[i] = v_step;
+  p_.w[i] = w_step;
+  v_half_[i] = v_step + half_dt * p_.inv_m[i] * f;
+  w_half_[i] = w_step + half_dt * p_.inv_i[i] * t;
+}
+
+/// Keeps the failure of the grain with the smallest stable id, whichever
+/// thread finds it.
+inline void World::record_failure(std::uint32_t i, const GrainFailure& bad, bool& failed, StepError& error) {
 #pragma omp critical(malt_sim_step_error)
-      if (!failed || p_.id[i] < error.particle) {
-        failed = true;
-        error.failed = true;
-        error.step = steps_;
-        error.particle = p_.id[i];
-        error.partner = partner != nullptr ? partner : "particle " + std::to_string(partner_id);
-        error.cause = bad;
-      }
-    }
+  if (!failed || p_.id[i] < error.particle) {
+    failed = true;
+    error.failed = true;
+    error.step = steps_;
+    error.particle = p_.id[i];
+    error.partner = bad.partner != nullptr ? bad.partner : "particle " + std::to_string(bad.partner_id);
+    error.cause = bad.cause;
   }
-  mine.busy += omp_get_wtime() - resumed;
-  }  // omp parallel
-  if (with_intruder) {
-    // In particle order whatever the thread count (the grains not touching
-    // it gave +0, which changes no sum that starts at +0). Kept per thread
-    // instead of per grain: a per-grain array written by every thread and
-    // read here moved a cache line between the cores for every 3 grains.
-    Vec3 total = Vec3::Zero();
-    for (int t = 0; t < pass_threads; ++t)
-      for (const Vec3& f : scratch_[t].intruder_forces) total += f;
-    intruder_.force = total;
-  }
-  return !failed;
+}
+
+/// In particle order whatever the thread count: each thread kept the forces
+/// of its chunk's grains in grain order. (Per thread rather than per grain:
+/// a per-grain array written by every thread and read here moved a cache
+/// line between the cores for every 3 grains.)
+inline Vec3 World::intruder_force_sum(int threads) const {
+  Vec3 total = Vec3::Zero();
+  for (int t = 0; t < threads; ++t)
+    for (const Vec3& f : scratch_[t].intruder_forces) total += f;
+  return total;
 }
 
 }  // namespace malt::sim

@@ -9,14 +9,14 @@
 // history by its partner's id in the grain's old list (a few entries). A
 // rebuild also sorts the particles by cell, which keeps neighbours
 // close in memory. The entries are stored as one array per part (partner,
-// spring, rolling, twisting, flags): the force loop streams only the arrays
-// its effects use.
+// then each part of the history, engine/history.hpp): the force loop streams
+// only the arrays its effects use.
 #pragma once
 #include <cstdint>
 #include <vector>
 
-#include "engine/contact_kernel.hpp"
 #include "engine/domain.hpp"
+#include "engine/history.hpp"
 #include "engine/particles.hpp"
 
 namespace malt::sim {
@@ -58,21 +58,45 @@ class NeighborList {
   std::uint32_t incoming(std::uint32_t k) const { return in_entry_[k]; }
   /// Current index of entry k's partner.
   std::uint32_t partner(std::uint32_t k) const { return partner_[k]; }
-  /// Entry k's contact history, in place.
-  HistoryRef history(std::uint32_t k) { return {shear_[k], roll_[k], twist_[k], bonded_[k], touched_[k]}; }
-  /// Entry k's "holds state" flag alone (the force loop tests it per entry).
-  std::uint16_t& touched(std::uint32_t k) { return touched_[k]; }
+  /// Entry k's "holds state" flag (the force loop tests it per entry).
+  std::uint16_t& touched(std::uint32_t k) { return parts_.of<TouchedPart>().v[k]; }
+  /// The parts of entry k's history that the effects E use (the others zero).
+  template <class E>
+  MALT_SIM_INLINE PairHistory load(std::uint32_t k) const {
+    PairHistory h;
+    each_part_of<E>([&](auto part) {
+      using P = decltype(part);
+      h.*P::member = parts_.of<P>().v[k];
+    });
+    return h;
+  }
+  /// Puts back the parts of entry k's history that the effects E use.
+  template <class E>
+  MALT_SIM_INLINE void store(std::uint32_t k, const PairHistory& h) {
+    each_part_of<E>([&](auto part) {
+      using P = decltype(part);
+      parts_.of<P>().v[k] = h.*P::member;
+    });
+  }
+  /// Forgets entry k's contact (its flag is set): clears the parts E uses
+  /// and the flag (see forget<E>(PairHistory&)).
+  template <class E>
+  MALT_SIM_INLINE void forget(std::uint32_t k) {
+    each_part_of<E>([&](auto part) {
+      using P = decltype(part);
+      parts_.of<P>().v[k] = {};
+    });
+    touched(k) = 0;
+  }
+  /// Entry k's whole history, and replacing it (rebuilds, checkpoints, tests).
+  PairHistory history(std::uint32_t k) const;
+  void set_history(std::uint32_t k, const PairHistory& h);
   std::size_t entry_count() const { return partner_.size(); }
   /// Clears the history parts that the effects of `mask` do not use. The
   /// force loop forgets an ended contact by clearing only the parts its
   /// effects use (forget<E>), so the others must hold zero: World calls this
   /// when effects are switched off.
   void clear_unused_parts(std::uint32_t mask);
-  // The history arrays as plain numbers (3 per entry for vectors), for the
-  // block kernel (pair_block.hpp).
-  double* shear_data() { return shear_.data()->data(); }
-  double* roll_data() { return roll_.data()->data(); }
-  double* twist_data() { return twist_.data(); }
   std::size_t bytes() const;
   long builds() const { return builds_; }
   /// Changes whenever the lists change (build or restore): plans made from
@@ -85,7 +109,7 @@ class NeighborList {
   std::vector<NeighborEntry> entries() const;
   void restore(std::vector<std::uint32_t> offsets, const std::vector<NeighborEntry>& entries) {
     offset_ = std::move(offsets);
-    store(entries);
+    replace_entries(entries);
     index_incoming();
   }
 
@@ -93,14 +117,16 @@ class NeighborList {
   double reach_{0}, skin_{1e-4};
   std::vector<std::uint32_t> offset_{0};
   std::vector<std::uint32_t> partner_;
-  std::vector<Vec3> shear_, roll_;
-  std::vector<double> twist_;
-  std::vector<std::uint16_t> bonded_, touched_;
+  template <class Part>
+  struct PartArray {
+    std::vector<typename Part::Value> v;
+  };
+  PerPart<PartArray> parts_;  ///< entry k's history is element k of each
   std::vector<std::uint32_t> in_offset_{0}, in_entry_;
   long builds_{0};
   long generation_{0};
   void index_incoming();
-  void store(const std::vector<NeighborEntry>& entries);  ///< replaces the arrays, exact sizes
+  void replace_entries(const std::vector<NeighborEntry>& entries);  ///< replaces the arrays, exact sizes
 };
 
 }  // namespace malt::sim

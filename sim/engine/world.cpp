@@ -184,6 +184,29 @@ bool World::step(StepError& error) {
   return (this->*forces_)(error);  // forces, then the second half kick (force_loop.hpp)
 }
 
+int World::plan_threads() {
+  const int threads = omp_get_num_threads();
+  const std::size_t n = p_.size();
+  if (scratch_.size() < static_cast<std::size_t>(threads)) scratch_.resize(threads);
+  if (plan_.prepare(list_, n, threads) || threads == 1) {
+    steps_since_balance_ = 0;
+    for (ThreadScratch& ts : scratch_) ts.busy = 0;
+  } else if (++steps_since_balance_ >= s_.balance_every_steps) {
+    std::vector<double> busy(threads);
+    for (int t = 0; t < threads; ++t) busy[t] = scratch_[t].busy;
+    plan_.rebalance(list_, n, busy);
+    steps_since_balance_ = 0;
+    for (ThreadScratch& ts : scratch_) ts.busy = 0;
+  }
+  if (slot_f_.size() != plan_.slot_count()) {  // exact sizes: no doubling slack
+    slot_f_.assign(plan_.slot_count(), Vec3::Zero());
+    slot_t_.assign(plan_.slot_count(), Vec3::Zero());
+    slot_f_.shrink_to_fit();
+    slot_t_.shrink_to_fit();
+  }
+  return threads;
+}
+
 // ---- one force function per combination of effects ---------------------
 // 2^5 instantiations of the force loop; the scene's mask picks one at
 // set-up, so the inner loop never tests for an effect at run time.

@@ -116,9 +116,6 @@ class World {
  private:
   void configure_neighbors();
   int build_threads() const;  ///< threads for a list rebuild (as for the force loop)
-  /// The step's forces and its second half kick (force_loop.hpp).
-  template <std::uint32_t Mask>
-  bool forces_and_kick(StepError& error);
   using ForceFn = bool (World::*)(StepError&);
   static ForceFn force_function(std::uint32_t mask);
   template <std::size_t... M>
@@ -161,6 +158,35 @@ class World {
     double busy{0};  ///< seconds in the pair and grain passes since the last balancing
   };
   std::vector<ThreadScratch> scratch_;
+  /// The step's forces and its second half kick (force_loop.hpp), and its
+  /// passes in the order they run.
+  template <std::uint32_t Mask>
+  bool forces_and_kick(StepError& error);
+  struct GrainFailure;
+  /// What one thread's passes read, copied per thread (see forces_and_kick).
+  struct PassConstants {
+    Domain domain;
+    Vec3 gravity;              ///< [m/s²]
+    double dt, half_dt;        ///< Δt, Δt/2 [s]
+    double blowup;             ///< WorldSettings::blowup_overlap [-]
+    std::uint32_t first, last;  ///< the thread's chunk of grains
+  };
+  int plan_threads();  ///< (one thread) the chunks, slots and balancing; the thread count
+  template <class E>
+  void pairs_in_blocks(const PassConstants& k, const LawConstants& law, const GrainInteraction& grains,
+                       std::uint32_t next_slot, ThreadScratch& mine);
+  template <class E>
+  void pairs_one_by_one(const PassConstants& k, const LawConstants& law, const GrainInteraction& grains,
+                        std::uint32_t next_slot, ThreadScratch& mine);
+  void give(std::uint32_t j, std::uint32_t slot, const Vec3& f, const Vec3& t);
+  void note_pair_blowup(ThreadScratch& mine, std::uint32_t i, std::uint32_t partner);
+  void sum_shared_slots();
+  template <std::uint32_t Mask>
+  void grain_pass(const PassConstants& k, const LawConstants& law, const GrainInteraction& grains,
+                  bool with_intruder, ThreadScratch& mine, bool& failed, StepError& error);
+  void kick(std::uint32_t i, const Vec3& f, const Vec3& t, double half_dt);
+  void record_failure(std::uint32_t i, const GrainFailure& bad, bool& failed, StepError& error);
+  Vec3 intruder_force_sum(int threads) const;
   std::uint32_t steps_since_balance_{0};
   ForceFn forces_{nullptr};
   double time_{0};

@@ -14,6 +14,27 @@ namespace {
 
 constexpr char kMagic[8] = {'M', 'A', 'L', 'T', 'C', 'K', 'P', 'T'};
 
+/// The contact history's layout, "name:width" per part ("flag" for a
+/// flag), as engine/history.hpp declares it: stored in each checkpoint, so
+/// a build whose effects keep other parts refuses it by name instead of
+/// misreading it.
+std::string history_layout() {
+  std::string layout;
+  HistoryParts::each([&](auto part) {
+    using P = decltype(part);
+    if (!layout.empty()) layout += ',';
+    layout += P::name;
+    if constexpr (P::is_flag) {
+      layout += ":flag";
+    } else {
+      layout += ":" + std::to_string(sizeof(typename P::Value) / sizeof(double));
+    }
+  });
+  return layout;
+}
+static_assert(sizeof(V3<double>) == 3 * sizeof(double));
+static_assert(HistoryParts::flags <= 8, "a history's flags are packed in one byte");
+
 std::uint64_t fnv1a(const std::string& bytes) {
   std::uint64_t h = 1469598103934665603ULL;
   for (unsigned char c : bytes) {
@@ -39,11 +60,26 @@ struct Out {
     pod(static_cast<std::uint64_t>(s.size()));
     b += s;
   }
+  void value(const V3<double>& v) {
+    pod(v.x);
+    pod(v.y);
+    pod(v.z);
+  }
+  void value(double v) { pod(v); }
+  /// The parts of engine/history.hpp in order, the flags packed in one byte
+  /// after them (bit b: the b-th flag).
   void history(const PairHistory& h) {
-    vec3(h.shear);
-    vec3(h.roll);
-    pod(h.twist);
-    pod(static_cast<std::uint8_t>(h.bonded | (h.touched << 1)));
+    std::uint8_t flags = 0;
+    unsigned bit = 0;
+    HistoryParts::each([&](auto part) {
+      using P = decltype(part);
+      if constexpr (P::is_flag) {
+        flags = static_cast<std::uint8_t>(flags | ((h.*P::member != 0 ? 1U : 0U) << bit++));
+      } else {
+        value(h.*P::member);
+      }
+    });
+    pod(flags);
   }
   template <typename T, typename F>
   void list(const std::vector<T>& v, F each) {
@@ -81,14 +117,25 @@ struct In {
     at += n;
     return s;
   }
+  void value(V3<double>& v) {
+    v.x = pod<double>();
+    v.y = pod<double>();
+    v.z = pod<double>();
+  }
+  void value(double& v) { v = pod<double>(); }
+  /// As Out::history() writes it.
   PairHistory history() {
     PairHistory h;
-    h.shear = vec3();
-    h.roll = vec3();
-    h.twist = pod<double>();
+    HistoryParts::each([&](auto part) {
+      using P = decltype(part);
+      if constexpr (!P::is_flag) value(h.*P::member);
+    });
     const auto flags = pod<std::uint8_t>();
-    h.bonded = (flags & 1) != 0;
-    h.touched = (flags & 2) != 0;
+    unsigned bit = 0;
+    HistoryParts::each([&](auto part) {
+      using P = decltype(part);
+      if constexpr (P::is_flag) h.*P::member = static_cast<std::uint16_t>((flags >> bit++) & 1U);
+    });
     return h;
   }
   /// A count no larger than the bytes left could hold (a corrupt count fails here).
@@ -102,7 +149,9 @@ struct In {
   }
 };
 
-bool read_file(const std::string& path, std::string& payload, std::string& error) {
+/// Reads and checks the file: header, size, checksum, history layout. The
+/// payload's fields after the layout start at `body`.
+bool read_file(const std::string& path, std::string& payload, std::size_t& body, std::string& error) {
   std::ifstream f(path, std::ios::binary);
   if (!f) {
     error = path + ": cannot open the checkpoint";
@@ -120,7 +169,7 @@ bool read_file(const std::string& path, std::string& payload, std::string& error
   std::memcpy(&size, all.data() + 12, 8);
   if (version != kCheckpointVersion) {
     error = path + ": checkpoint version " + std::to_string(version) + ", this build reads version " +
-            std::to_string(kCheckpointVersion);
+            std::to_string(kCheckpointVersion) + " only (make it again with this build)";
     return false;
   }
   if (size != all.size() - head - 8) {
@@ -134,6 +183,14 @@ bool read_file(const std::string& path, std::string& payload, std::string& error
     error = path + ": checkpoint checksum mismatch (the file is damaged)";
     return false;
   }
+  In in{payload};
+  const std::string layout = in.text();
+  if (!in.ok || layout != history_layout()) {
+    error = path + ": the checkpoint's contact histories are laid out as '" + layout + "', this build's as '" +
+            history_layout() + "'";
+    return false;
+  }
+  body = in.at;
   return true;
 }
 
@@ -141,6 +198,7 @@ bool read_file(const std::string& path, std::string& payload, std::string& error
 
 std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun& run) {
   Out o;
+  o.text(history_layout());
   o.text(scene_text);
   const RunState& s = run.state();
   o.pod(static_cast<std::int32_t>(s.phase));
@@ -221,8 +279,9 @@ bool write_checkpoint_bytes(const std::string& path, const std::string& file, st
 
 bool read_checkpoint_scene(const std::string& path, std::string& scene_text, std::string& error) {
   std::string payload;
-  if (!read_file(path, payload, error)) return false;
-  In in{payload};
+  std::size_t body = 0;
+  if (!read_file(path, payload, body, error)) return false;
+  In in{payload, body};
   scene_text = in.text();
   if (!in.ok) error = path + ": damaged checkpoint (scene text)";
   return in.ok;
@@ -230,8 +289,9 @@ bool read_checkpoint_scene(const std::string& path, std::string& scene_text, std
 
 bool load_checkpoint(const std::string& path, PenetrationRun& run, std::string& error) {
   std::string payload;
-  if (!read_file(path, payload, error)) return false;
-  In in{payload};
+  std::size_t body = 0;
+  if (!read_file(path, payload, body, error)) return false;
+  In in{payload, body};
   in.text();  // the scene: the caller built `run` from it
   RunState s;
   const auto phase = in.pod<std::int32_t>();

@@ -2,9 +2,13 @@
 // the whole engine state (grains, contact histories, neighbour lists in their
 // current order, intruder, clock), so a resumed run continues bit for bit.
 //
-// Format (little-endian, version 1):
+// Format (little-endian, version 2):
 //   "MALTCKPT" | u32 version | u64 payload bytes | payload | u64 FNV-1a of payload
-// A wrong magic, version, size or checksum is a clear error; the file is
+// The payload starts with the layout of a contact history as this build
+// declares it (engine/history.hpp: "shear:3,roll:3,twist:1,bonded:flag,..."),
+// and every history in it is written in that layout. A checkpoint of another
+// version (version 1 had no layout) or layout is refused, naming both. A
+// wrong magic, version, size, checksum or layout is a clear error; the file is
 // written to <path>.tmp, flushed and renamed, so a crash never leaves a torn
 // checkpoint under the real name.
 #pragma once
@@ -14,7 +18,7 @@
 
 namespace malt::sim {
 
-constexpr unsigned kCheckpointVersion = 1;
+constexpr unsigned kCheckpointVersion = 2;
 
 bool save_checkpoint(const std::string& path, const std::string& scene_text, const PenetrationRun& run,
                      std::string& error);

@@ -49,7 +49,7 @@ TEST(ContactKernel, TangentialSpringSticksThenSlidesAtTheCoulombLimit) {
   // Sliding: long enough that k_t ξ would exceed μ F_n.
   for (int k = 0; k < 200000; ++k) c = p.at<kTangential>(delta, dt);
   EXPECT_NEAR(c.force.x(), -0.3 * fn, 1e-9 * fn);
-  EXPECT_NEAR(p.h.shear.norm() * kt, 0.3 * fn, 1e-9 * fn);  // the spring is held at the limit
+  EXPECT_NEAR(vec3(p.h.shear).norm() * kt, 0.3 * fn, 1e-9 * fn);  // the spring is held at the limit
   // The friction torque on i: lever (r - δ/2) × F_t, about y.
   EXPECT_NEAR(c.torque.y(), (kR - 0.5 * delta) * (-0.3 * fn) * -1.0, 1e-9 * fn * kR);
 }
@@ -59,16 +59,17 @@ TEST(ContactKernel, ATurningContactDropsTheNormalPartOfTheSpringAsLiggghtsDoes) 
   Pair p;
   p.g.friction = 10;  // stays stuck
   const double delta = 1e-6, dt = 1e-7;
-  p.h.shear = Vec3(2e-9, 0, 0);
-  p.h.touched = true;
+  p.h.shear = {2e-9, 0, 0};
+  p.h.touched = 1;
   // The pair turned: n is now tilted by 0.1 rad about y, towards +x.
   const double a = 0.1, dist = 2 * kR - delta;
   const Vec3 n(std::sin(a), 0, std::cos(a));
   grain_contact<Effects<kTangential>>(p.law, p.g, dist * n, kR, kR, kM, kM, p.vi, p.vj, p.wi, p.wj, dt, p.h);
   const Vec3 expected = Vec3(2e-9, 0, 0) - Vec3(2e-9, 0, 0).dot(n) * n;
-  EXPECT_NEAR((p.h.shear - expected).norm(), 0.0, 1e-12 * 2e-9);
-  EXPECT_NEAR(p.h.shear.dot(n), 0.0, 1e-12 * 2e-9);
-  EXPECT_LT(p.h.shear.norm(), 2e-9 * std::cos(a) + 1e-15);  // shortened, not rescaled
+  const Vec3 shear = vec3(p.h.shear);
+  EXPECT_NEAR((shear - expected).norm(), 0.0, 1e-12 * 2e-9);
+  EXPECT_NEAR(shear.dot(n), 0.0, 1e-12 * 2e-9);
+  EXPECT_LT(shear.norm(), 2e-9 * std::cos(a) + 1e-15);  // shortened, not rescaled
 }
 
 TEST(ContactKernel, WithoutTheTangentialEffectThereIsNoTangentialForce) {
@@ -77,7 +78,7 @@ TEST(ContactKernel, WithoutTheTangentialEffectThereIsNoTangentialForce) {
   ContactResult c;
   for (int k = 0; k < 100; ++k) c = p.at<kDamping | kRolling>(1e-6);
   EXPECT_EQ(c.force.x(), 0.0);
-  EXPECT_TRUE(p.h.shear.isZero());
+  EXPECT_TRUE(vec3(p.h.shear).isZero());
 }
 
 TEST(ContactKernel, RollingTorqueIsASpringThenLimitedAsEq2Says) {

@@ -79,9 +79,10 @@ TEST(NeighborList, AnyNumberOfThreadsBuildsTheSameListsAndCarriesTheHistories) {
   // A history per entry that names its pair, then a small drift.
   for (std::uint32_t i = 0; i < p.size(); ++i)
     for (std::uint32_t k = first.begin(i); k < first.end(i); ++k) {
-      HistoryRef r = first.history(k);
-      r.shear = Vec3(p.id[i], p.id[first.partner(k)], 1.0);
-      r.touched = 1;
+      PairHistory h = first.history(k);
+      h.shear = {double(p.id[i]), double(p.id[first.partner(k)]), 1.0};
+      h.touched = 1;
+      first.set_history(k, h);
     }
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> jiggle(-0.05e-3, 0.05e-3);
@@ -113,11 +114,11 @@ TEST(NeighborList, AnyNumberOfThreadsBuildsTheSameListsAndCarriesTheHistories) {
   // The histories followed their pairs (by stable ids) through the re-sort.
   for (std::uint32_t i = 0; i < sorted[0].size(); ++i)
     for (std::uint32_t k = one.begin(i); k < one.end(i); ++k) {
-      const Vec3 s = lists[0].history(k).shear;
-      if (s.z() == 0.0) continue;  // a pair new since the first build
+      const V3<double> s = lists[0].history(k).shear;
+      if (s.z == 0.0) continue;  // a pair new since the first build
       ++carried;
-      EXPECT_EQ(s.x(), sorted[0].id[i]);
-      EXPECT_EQ(s.y(), sorted[0].id[one.partner(k)]);
+      EXPECT_EQ(s.x, sorted[0].id[i]);
+      EXPECT_EQ(s.y, sorted[0].id[one.partner(k)]);
     }
   EXPECT_GT(carried, one.entry_count() / 2);
 }
@@ -135,7 +136,7 @@ TEST(NeighborList, PutsThePairsInContactFirstEachPartByPartnerId) {
   for (std::uint32_t i = 0; i < p.size(); ++i)
     for (std::uint32_t k = list.begin(i); k < list.end(i); ++k)
       if (in_contact(i, list.partner(k))) {
-        list.history(k).touched = 1;
+        list.touched(k) = 1;
         ++marked;
       }
   ASSERT_GT(marked, list.entry_count() / 5);
@@ -169,18 +170,19 @@ TEST(NeighborList, ClearsTheHistoryPartsOfEffectsSwitchedOff) {
   NeighborList list = built_list(p, h);
   ASSERT_GT(list.entry_count(), 0u);
   for (std::uint32_t k = 0; k < list.entry_count(); ++k) {
-    HistoryRef r = list.history(k);
-    r.shear = Vec3(1, 2, 3);
-    r.roll = Vec3(4, 5, 6);
+    PairHistory r;
+    r.shear = {1, 2, 3};
+    r.roll = {4, 5, 6};
     r.twist = 7;
     r.bonded = 1;
     r.touched = 1;
+    list.set_history(k, r);
   }
   list.clear_unused_parts(kDamping | kTangential | kTwisting);
   for (std::uint32_t k = 0; k < list.entry_count(); ++k) {
-    HistoryRef r = list.history(k);
-    EXPECT_EQ(r.shear, Vec3(1, 2, 3)) << "entry " << k;
-    EXPECT_EQ(r.roll, Vec3::Zero()) << "entry " << k;
+    const PairHistory r = list.history(k);
+    EXPECT_EQ(r.shear, (V3<double>{1, 2, 3})) << "entry " << k;
+    EXPECT_EQ(r.roll, V3<double>{}) << "entry " << k;
     EXPECT_EQ(r.twist, 7.0) << "entry " << k;
     EXPECT_EQ(r.bonded, 0) << "entry " << k;
     EXPECT_EQ(r.touched, 1) << "entry " << k;

@@ -1,7 +1,8 @@
-// The block kernel (engine/pair_block.hpp) is the contact law of
-// grain_contact() rewritten without branches: for every effect combination
-// it must give the same bits on random touching pairs, sliding and sticking,
-// limited and not, including the histories it hands back.
+// The block kernel (engine/pair_block.hpp) runs the contact law of
+// grain_contact() lane by lane, its choices made without branches: for every
+// effect combination it serves it must give the same bits on random touching
+// pairs, sliding and sticking, limited and not, including the histories it
+// hands back.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -34,8 +35,8 @@ RandomPair random_pair(std::mt19937_64& rng) {
   p.wj = 50 * Vec3(u(rng), u(rng), u(rng));
   // Histories from nothing to well past the limits (sliding and limited cases).
   const double scale = std::pow(10.0, -9 + 4 * (u(rng) + 1) / 2);
-  p.h.shear = scale * Vec3(u(rng), u(rng), u(rng));
-  p.h.roll = 1e3 * scale * Vec3(u(rng), u(rng), u(rng));
+  p.h.shear = v3(scale * Vec3(u(rng), u(rng), u(rng)));
+  p.h.roll = v3(1e3 * scale * Vec3(u(rng), u(rng), u(rng)));
   p.h.twist = 1e3 * scale * u(rng);
   p.h.touched = 1;
   return p;
@@ -65,26 +66,26 @@ void same_bits_as_grain_contact() {
     evaluate_block<E>(b, law, g, dt);
     for (std::uint32_t q = 0; q < b.count; ++q) {
       RandomPair& p = pairs[q];
-      const Vec3 before = p.h.shear;
+      const Vec3 before = vec3(p.h.shear);
       const ContactResult c =
           grain_contact<E>(law, g, p.d, p.ri, p.rj, p.mi, p.mj, p.vi, p.vj, p.wi, p.wj, dt, p.h);
       ASSERT_TRUE(c.active);
       // Bit for bit (a signed zero may differ: 0 + (-0) is +0 in the kernel's sums).
-      EXPECT_EQ(b.fx[q] + 0.0, c.force.x() + 0.0) << "mask " << Mask << " pair " << q;
-      EXPECT_EQ(b.fy[q] + 0.0, c.force.y() + 0.0);
-      EXPECT_EQ(b.fz[q] + 0.0, c.force.z() + 0.0);
-      EXPECT_EQ(b.tx[q] + 0.0, c.torque.x() + 0.0);
-      EXPECT_EQ(b.ty[q] + 0.0, c.torque.y() + 0.0);
-      EXPECT_EQ(b.tz[q] + 0.0, c.torque.z() + 0.0);
-      EXPECT_EQ(b.px[q] + 0.0, c.torque_partner.x() + 0.0);
-      EXPECT_EQ(b.py[q] + 0.0, c.torque_partner.y() + 0.0);
-      EXPECT_EQ(b.pz[q] + 0.0, c.torque_partner.z() + 0.0);
-      EXPECT_EQ(b.overlap[q], c.overlap);
-      PairHistory out;  // receives the parts E uses
-      b.store_history<E>(q, out);
+      EXPECT_EQ(b.force.x[q] + 0.0, c.force.x() + 0.0) << "mask " << Mask << " pair " << q;
+      EXPECT_EQ(b.force.y[q] + 0.0, c.force.y() + 0.0);
+      EXPECT_EQ(b.force.z[q] + 0.0, c.force.z() + 0.0);
+      EXPECT_EQ(b.torque.x[q] + 0.0, c.torque.x() + 0.0);
+      EXPECT_EQ(b.torque.y[q] + 0.0, c.torque.y() + 0.0);
+      EXPECT_EQ(b.torque.z[q] + 0.0, c.torque.z() + 0.0);
+      EXPECT_EQ(b.torque_partner.x[q] + 0.0, c.torque_partner.x() + 0.0);
+      EXPECT_EQ(b.torque_partner.y[q] + 0.0, c.torque_partner.y() + 0.0);
+      EXPECT_EQ(b.torque_partner.z[q] + 0.0, c.torque_partner.z() + 0.0);
+      EXPECT_EQ(b.overlap.v[q], c.overlap);
+      const PairHistory out = b.history_of<E>(q);  // the parts E uses
       if constexpr (E::tangential) {
         EXPECT_EQ(out.shear, p.h.shear) << "mask " << Mask << " pair " << q;
-        if ((p.h.shear - before).norm() > 0 && p.h.shear.norm() < before.norm()) ++sliding;
+        const Vec3 after = vec3(p.h.shear);
+        if ((after - before).norm() > 0 && after.norm() < before.norm()) ++sliding;
       }
       if constexpr (E::rolling) {
         EXPECT_EQ(out.roll, p.h.roll);
@@ -99,13 +100,26 @@ void same_bits_as_grain_contact() {
   }
 }
 
+// Each mask of the effects (effects.hpp) that the block serves; returns how many.
+template <std::uint32_t Mask>
+int if_served() {
+  if constexpr (kBlockServes<Effects<Mask>>) {
+    same_bits_as_grain_contact<Mask>();
+    return 1;
+  } else {
+    return 0;
+  }
+}
 template <std::size_t... M>
-void all_masks(std::index_sequence<M...>) {
-  (same_bits_as_grain_contact<static_cast<std::uint32_t>(M)>(), ...);  // the 16 masks without cohesion
+int all_masks(std::index_sequence<M...>) {
+  return (if_served<static_cast<std::uint32_t>(M)>() + ...);
 }
 
 TEST(PairBlock, GivesTheSameBitsAsGrainContactForEveryEffectCombination) {
-  all_masks(std::make_index_sequence<16>{});
+  const int served = all_masks(std::make_index_sequence<std::size_t{kAllEffects} + 1>{});
+  // Every combination without cohesion (the force loop sends the others
+  // through grain_contact()).
+  EXPECT_EQ(served, 1 << (kEffectCount - 1));
 }
 
 }  // namespace

@@ -179,4 +179,52 @@ TEST(PenetrationRun, DamagedCheckpointsAreRefusedWithAReason) {
   EXPECT_NE(attempt(version).find("version"), std::string::npos);
 }
 
+// A checkpoint of an older format, or one whose contact histories have other
+// parts (another build's effects), is refused naming the file and both sides.
+TEST(PenetrationRun, CheckpointsOfAnotherVersionOrHistoryLayoutAreRefusedNamingBoth) {
+  const Scene scene = tiny();
+  PenetrationRun run(scene);
+  run.start();
+  const std::string bytes = checkpoint_bytes(kTinyScene, run);
+  const std::string path = ::testing::TempDir() + "other_checkpoint.bin";
+  auto attempt = [&](const std::string& content) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << content;
+    PenetrationRun target(scene);
+    std::string why;
+    EXPECT_FALSE(load_checkpoint(path, target, why));
+    return why;
+  };
+  std::string old = bytes;
+  old[8] = 1;  // u32 version after the magic: version 1, before the layout was stored
+  const std::string why_version = attempt(old);
+  EXPECT_EQ(why_version.find(path), 0U) << why_version;
+  EXPECT_NE(why_version.find("checkpoint version 1, this build reads version 2"), std::string::npos) << why_version;
+  ASSERT_EQ(kCheckpointVersion, 2U);
+
+  // The layout is the payload's first text (u64 length, then the text); the
+  // payload starts after magic, version and size, and its FNV-1a ends the file.
+  const std::size_t head = 8 + 4 + 8;
+  std::string other = bytes;
+  const std::size_t at = other.find("shear:3", head);
+  ASSERT_NE(at, std::string::npos);
+  other[at + 6] = '4';
+  std::uint64_t sum = 1469598103934665603ULL;
+  for (std::size_t k = head; k + 8 < other.size(); ++k) {
+    sum ^= static_cast<unsigned char>(other[k]);
+    sum *= 1099511628211ULL;
+  }
+  other.replace(other.size() - 8, 8, reinterpret_cast<const char*>(&sum), 8);
+  const std::string why_layout = attempt(other);
+  EXPECT_EQ(why_layout.find(path), 0U) << why_layout;
+  EXPECT_NE(why_layout.find("laid out as 'shear:4,roll:3,twist:1,bonded:flag,touched:flag', this build's as "
+                            "'shear:3,roll:3,twist:1,bonded:flag,touched:flag'"),
+            std::string::npos)
+      << why_layout;
+  // The unchanged bytes load: the refusals are the edits'.
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  PenetrationRun target(scene);
+  std::string why;
+  EXPECT_TRUE(load_checkpoint(path, target, why)) << why;
+}
+
 }  // namespace
