@@ -140,7 +140,7 @@ MALT_SIM_INLINE ContactResult grain_contact_in_range(const LawConstants& law, co
                                                      double dist2, double ri, double rj, double mi, double mj,
                                                      const Vec3& vi, const Vec3& vj, const Vec3& wi, const Vec3& wj,
                                                      double dt, PairHistory& h) {
-  const ContactFrame<double> c = grain_frame(v3(d), dist2, v3(vi - vj), v3(wi), v3(wj), ri, rj, mi, mj);
+  ContactFrame<double> c = grain_frame(v3(d), dist2, v3(vi - vj), v3(wi), v3(wj), ri, rj, mi, mj);
   return contact_result(contact_law<E, Eval::kBranches>(law, g, c, g.friction, dt, h), c.overlap);
 }
 
@@ -172,7 +172,7 @@ MALT_SIM_INLINE ContactResult wall_contact(const LawConstants& law, const Vec3& 
   }
   h.touched = 1;
   using Wall = Effects<E::mask & (kDamping | kTangential)>;
-  const ContactFrame<double> c = wall_frame(v3(n), gap, ri, mi, v3(vi - v_wall), v3(wi));
+  ContactFrame<double> c = wall_frame(v3(n), gap, ri, mi, v3(vi - v_wall), v3(wi));
   return contact_result(contact_law<Wall, Eval::kBranches>(law, GrainInteraction{}, c, friction, dt, h), c.overlap);
 }
 
