@@ -146,8 +146,8 @@ MALT_SIM_INLINE ContactResult grain_contact_in_range(const LawConstants& law, co
 
 /// Grain i against grain j. `d` = x_i - x_j (minimum image).
 template <class E>
-MALT_SIM_INLINE ContactResult grain_contact(const LawConstants& law, const GrainInteraction& g, const Vec3& d, double ri,
-                                            double rj, double mi, double mj, const Vec3& vi, const Vec3& vj,
+MALT_SIM_INLINE ContactResult grain_contact(const LawConstants& law, const GrainInteraction& g, const Vec3& d,
+                                            double ri, double rj, double mi, double mj, const Vec3& vi, const Vec3& vj,
                                             const Vec3& wi, const Vec3& wj, double dt, PairHistory& h) {
   const double dist2 = d.squaredNorm();
   if (!interacts<E>(g, dist2, ri + rj)) {

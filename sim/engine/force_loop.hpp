@@ -8,7 +8,7 @@
 //   plan_threads        the threads' chunks and slots (one thread)
 //   pairs_in_blocks     grain pairs without cohesion: the entries that touch
 //                       are collected into blocks, each evaluated without
-//                       branches (engine/pair_block.hpp)
+//                       branches (engine/pair_block.hpp) by flush_block
 //   pairs_one_by_one    grain pairs with cohesion (tails, bonds): each entry
 //                       in range through grain_contact's law
 //   sum_shared_slots    the shared partners' slots, in entry order
@@ -47,28 +47,27 @@ bool World::forces_and_kick(StepError& error) {
     pass_threads = plan_threads();
     // (implicit barrier: every thread sees the plan)
     const int thread = omp_get_thread_num();
-    // Private copies: the loops store doubles, which the compiler must
-    // otherwise assume may change the box size or a law constant, and reload
-    // them for every entry. The law and the grains' parameters are apart
-    // from the rest: the block kernel takes their address.
+    // Private copies of the law and the grains' parameters: the loops store
+    // doubles, which the compiler must otherwise assume may change a law
+    // constant, and reload it for every entry (each pass copies the rest of
+    // what it reads, pass_constants()).
     const LawConstants law = law_;
     const GrainInteraction grains = s_.grains;
-    const PassConstants k{s_.domain, Vec3(0, 0, -s_.gravity), s_.timestep, 0.5 * s_.timestep, s_.blowup_overlap,
-                          plan_.chunk_begin(thread), plan_.chunk_end(thread)};
+    const std::uint32_t first = plan_.chunk_begin(thread), last = plan_.chunk_end(thread);
     ThreadScratch& mine = scratch_[thread];
     mine.failures.clear();
     mine.intruder_forces.clear();
     const double started = omp_get_wtime();
     if constexpr (kBlockServes<E>) {
-      pairs_in_blocks<E>(k, law, grains, plan_.slot_begin(thread), mine);
+      pairs_in_blocks<E>(first, last, law, grains, plan_.slot_begin(thread), mine);
     } else {
-      pairs_one_by_one<E>(k, law, grains, plan_.slot_begin(thread), mine);
+      pairs_one_by_one<E>(first, last, law, grains, plan_.slot_begin(thread), mine);
     }
     mine.busy += omp_get_wtime() - started;
 #pragma omp barrier
     sum_shared_slots();
     const double resumed = omp_get_wtime();
-    grain_pass<Mask>(k, law, grains, with_intruder, mine, failed, error);
+    grain_pass<Mask>(first, last, law, grains, with_intruder, mine, failed, error);
     mine.busy += omp_get_wtime() - resumed;
   }  // omp parallel
   if (with_intruder) intruder_.force = intruder_force_sum(pass_threads);
@@ -92,28 +91,34 @@ MALT_SIM_INLINE void World::note_pair_blowup(ThreadScratch& mine, std::uint32_t 
   if (mine.failures.empty() || mine.failures.back().grain != i) mine.failures.push_back({i, p_.id[partner]});
 }
 
+/// Evaluates the block collected so far and hands each pair's share to its
+/// two grains, in the order the pairs were added; empties the block.
 template <class E>
-MALT_SIM_INLINE void World::pairs_in_blocks(const PassConstants& k, const LawConstants& law,
-                                            const GrainInteraction& grains, std::uint32_t next_slot,
-                                            ThreadScratch& mine) {
+MALT_SIM_INLINE void World::flush_block(const LawConstants& law, const GrainInteraction& grains, double dt,
+                                        double blowup, ThreadScratch& mine) {
+  PairBlock& block = mine.block;
+  evaluate_block<E>(block, law, grains, dt);
+  for (std::uint32_t q = 0; q < block.count; ++q) {
+    const std::uint32_t i = block.i[q], j = block.j[q];
+    block.store_history<E>(q, list_, block.k[q]);
+    const Vec3 f = vec3(block.force.get(q));
+    p_.f[i] += f;
+    p_.t[i] += vec3(block.torque.get(q));
+    give(j, block.slot[q], f, vec3(block.torque_partner.get(q)));
+    const double r_min = block.ri.v[q] < block.rj.v[q] ? block.ri.v[q] : block.rj.v[q];  // not std::fmin: a libm call
+    if (block.overlap.v[q] > blowup * r_min) note_pair_blowup(mine, i, j);
+  }
+  block.count = 0;
+}
+
+template <class E>
+void World::pairs_in_blocks(std::uint32_t first, std::uint32_t last, const LawConstants& law,
+                            const GrainInteraction& grains, std::uint32_t next_slot, ThreadScratch& mine) {
+  const PassConstants k = pass_constants();
   const bool any_shared = plan_.shared_count() > 0;  // none with one thread: skip the per-entry lookup
   PairBlock& block = mine.block;
   block.count = 0;
-  auto flush = [&] {
-    evaluate_block<E>(block, law, grains, k.dt);
-    for (std::uint32_t q = 0; q < block.count; ++q) {
-      const std::uint32_t i = block.i[q], j = block.j[q];
-      list_.store<E>(block.k[q], block.history_of<E>(q));
-      const Vec3 f = vec3(block.force.get(q));
-      p_.f[i] += f;
-      p_.t[i] += vec3(block.torque.get(q));
-      give(j, block.slot[q], f, vec3(block.torque_partner.get(q)));
-      const double r_min = block.ri.v[q] < block.rj.v[q] ? block.ri.v[q] : block.rj.v[q];  // not std::fmin: a libm call
-      if (block.overlap.v[q] > k.blowup * r_min) note_pair_blowup(mine, i, j);
-    }
-    block.count = 0;
-  };
-  for (std::uint32_t i = k.first; i < k.last; ++i) {
+  for (std::uint32_t i = first; i < last; ++i) {
     p_.f[i] = p_.m[i] * k.gravity;
     p_.t[i].setZero();
     const Vec3 xi = p_.x[i], vi = v_half_[i], wi = w_half_[i];
@@ -130,20 +135,21 @@ MALT_SIM_INLINE void World::pairs_in_blocks(const PassConstants& k, const LawCon
         continue;
       }
       touched = 1;
-      block.add<E>(e, i, j, slot, d, dist2, vi, v_half_[j], wi, w_half_[j], ri, p_.r[j], mi, p_.m[j],
-                   list_.load<E>(e));
-      if (block.full()) flush();
+      const std::uint32_t q = block.add(e, i, j, slot, d, dist2, vi, v_half_[j], wi, w_half_[j], ri, p_.r[j], mi,
+                                        p_.m[j]);
+      block.load_history<E>(q, list_, e);
+      if (block.full()) flush_block<E>(law, grains, k.dt, k.blowup, mine);
     }
   }
-  flush();
+  flush_block<E>(law, grains, k.dt, k.blowup, mine);
 }
 
 template <class E>
-MALT_SIM_INLINE void World::pairs_one_by_one(const PassConstants& k, const LawConstants& law,
-                                             const GrainInteraction& grains, std::uint32_t next_slot,
-                                             ThreadScratch& mine) {
+void World::pairs_one_by_one(std::uint32_t first, std::uint32_t last, const LawConstants& law,
+                             const GrainInteraction& grains, std::uint32_t next_slot, ThreadScratch& mine) {
+  const PassConstants k = pass_constants();
   const bool any_shared = plan_.shared_count() > 0;
-  for (std::uint32_t i = k.first; i < k.last; ++i) {
+  for (std::uint32_t i = first; i < last; ++i) {
     Vec3 f = p_.m[i] * k.gravity;
     Vec3 t = Vec3::Zero();
     const Vec3 xi = p_.x[i], vi = v_half_[i], wi = w_half_[i];
@@ -189,37 +195,27 @@ MALT_SIM_INLINE void World::sum_shared_slots() {
   }  // implicit barrier: every grain's receipts are complete
 }
 
-/// The first failure of one grain in the grain pass (the message is built
-/// only on failure).
-struct World::GrainFailure {
-  const char* cause{nullptr};
-  const char* partner{nullptr};  ///< "floor", "intruder", ...; nullptr: the grain partner_id
-  std::uint32_t partner_id{0};   ///< stable id
-  MALT_SIM_INLINE void note(const char* why, const char* with) {
-    if (cause == nullptr) {
-      cause = why;
-      partner = with;
-    }
-  }
-};
-
 template <std::uint32_t Mask>
-MALT_SIM_INLINE void World::grain_pass(const PassConstants& k, const LawConstants& law,
-                                       const GrainInteraction& grains, bool with_intruder, ThreadScratch& mine,
-                                       bool& failed, StepError& error) {
+void World::grain_pass(std::uint32_t first, std::uint32_t last, const LawConstants& law,
+                       const GrainInteraction& grains, bool with_intruder, ThreadScratch& mine, bool& failed,
+                       StepError& error) {
   using E = Effects<Mask>;
+  const PassConstants k = pass_constants();
   const Vec3 apex = intruder_.apex, v_intruder = intruder_.velocity;
   const Vec3 box = with_intruder ? surface_->half_extent() : Vec3(Vec3::Zero());
   std::size_t next_failure = 0;
   const std::size_t failures = mine.failures.size();
-  for (std::uint32_t i = k.first; i < k.last; ++i) {
+  for (std::uint32_t i = first; i < last; ++i) {
     Vec3 f = p_.f[i], t = p_.t[i];
     const Vec3 xi = p_.x[i], vi = v_half_[i], wi = w_half_[i];
     const double ri = p_.r[i], mi = p_.m[i];
-    GrainFailure bad;
+    // The first failure of this grain (the message is built only on failure):
+    const char* bad = nullptr;      // its cause
+    const char* partner = nullptr;  // "floor", "intruder", ...; nullptr: the grain partner_id
+    std::uint32_t partner_id = 0;   // stable id
     if (next_failure < failures && mine.failures[next_failure].grain == i) {
-      bad.cause = "overlap blow-up (overlap beyond the limit of the smaller radius: time step too large or grains too soft)";
-      bad.partner_id = mine.failures[next_failure++].partner_id;
+      bad = "overlap blow-up (overlap beyond the limit of the smaller radius: time step too large or grains too soft)";
+      partner_id = mine.failures[next_failure++].partner_id;
     }
     // Floor at z = 0 (friction μ_gg); most grains are far above it.
     if (xi.z() >= ri) {
@@ -229,7 +225,10 @@ MALT_SIM_INLINE void World::grain_pass(const PassConstants& k, const LawConstant
                                               grains.friction, k.dt, hist_.floor[i]);
       f += c.force;
       t += c.torque;
-      if (c.active && c.overlap > k.blowup * ri) bad.note("overlap blow-up against the floor", "floor");
+      if (c.active && c.overlap > k.blowup * ri && bad == nullptr) {
+        bad = "overlap blow-up against the floor";
+        partner = "floor";
+      }
     }
     if (with_intruder) {
       const Vec3 rel = k.domain.image(xi - apex);
@@ -244,14 +243,20 @@ MALT_SIM_INLINE void World::grain_pass(const PassConstants& k, const LawConstant
         f += c.force;
         t += c.torque;
         if (c.active) mine.intruder_forces.push_back(-c.force);
-        if (c.active && c.overlap > k.blowup * ri) bad.note("overlap blow-up against the intruder", "intruder");
+        if (c.active && c.overlap > k.blowup * ri && bad == nullptr) {
+          bad = "overlap blow-up against the intruder";
+          partner = "intruder";
+        }
       } else {
         forget(hist_.intruder[i]);
       }
     }
     const bool finite = std::isfinite(f.x()) & std::isfinite(f.y()) & std::isfinite(f.z()) &
                         std::isfinite(t.squaredNorm()) & std::isfinite(xi.squaredNorm());  // one branch
-    if (!finite) bad.note("non-finite force, torque or position (NaN or Inf)", "its contacts");
+    if (!finite && bad == nullptr) {
+      bad = "non-finite force, torque or position (NaN or Inf)";
+      partner = "its contacts";
+    }
     // Own pairs, floor, intruder, then what the partners' lists gave; then
     // the step's second half kick (Eq. 1), here while the grain is in cache.
     f += recv_f_[i];
@@ -260,15 +265,16 @@ MALT_SIM_INLINE void World::grain_pass(const PassConstants& k, const LawConstant
     recv_t_[i].setZero();
     p_.f[i] = f;
     p_.t[i] = t;
-    kick(i, f, t, k.half_dt);
-    if (bad.cause != nullptr) record_failure(i, bad, failed, error);
+    kick(i, vi, wi, f, t, k.half_dt);
+    if (bad != nullptr) record_failure(i, bad, partner, partner_id, failed, error);
   }
 }
 
-/// The step's velocities, and the next step's half-step ones (the same
-/// expression as make_half_step_velocities()).
-MALT_SIM_INLINE void World::kick(std::uint32_t i, const Vec3& f, const Vec3& t, double half_dt) {
-  const Vec3 v_step = v_half_[i] + half_dt * p_.inv_m[i] * f, w_step = w_half_[i] + half_dt * p_.inv_i[i] * t;
+/// The step's velocities from the half-step ones vi, wi, and the next
+/// step's half-step ones (the same expression as make_half_step_velocities()).
+MALT_SIM_INLINE void World::kick(std::uint32_t i, const Vec3& vi, const Vec3& wi, const Vec3& f, const Vec3& t,
+                                 double half_dt) {
+  const Vec3 v_step = vi + half_dt * p_.inv_m[i] * f, w_step = wi + half_dt * p_.inv_i[i] * t;
   p_.v[i] = v_step;
   p_.w[i] = w_step;
   v_half_[i] = v_step + half_dt * p_.inv_m[i] * f;
@@ -277,15 +283,16 @@ MALT_SIM_INLINE void World::kick(std::uint32_t i, const Vec3& f, const Vec3& t, 
 
 /// Keeps the failure of the grain with the smallest stable id, whichever
 /// thread finds it.
-inline void World::record_failure(std::uint32_t i, const GrainFailure& bad, bool& failed, StepError& error) {
+MALT_SIM_INLINE void World::record_failure(std::uint32_t i, const char* cause, const char* partner,
+                                           std::uint32_t partner_id, bool& failed, StepError& error) {
 #pragma omp critical(malt_sim_step_error)
   if (!failed || p_.id[i] < error.particle) {
     failed = true;
     error.failed = true;
     error.step = steps_;
     error.particle = p_.id[i];
-    error.partner = bad.partner != nullptr ? bad.partner : "particle " + std::to_string(bad.partner_id);
-    error.cause = bad.cause;
+    error.partner = partner != nullptr ? partner : "particle " + std::to_string(partner_id);
+    error.cause = cause;
   }
 }
 

@@ -8,7 +8,6 @@
 // a member to PairHistory and its part to HistoryParts, nothing else.
 #pragma once
 #include <cstdint>
-#include <tuple>
 #include <type_traits>
 
 #include "engine/effects.hpp"
@@ -78,6 +77,21 @@ struct PartList {
 /// Every part, in checkpoint order.
 using HistoryParts = PartList<ShearPart, RollPart, TwistPart, BondedPart, TouchedPart>;
 
+/// The parts of a list that Keep<P>::value selects, in order.
+template <template <class> class Keep, class List>
+struct FilterParts;
+template <template <class> class Keep>
+struct FilterParts<Keep, PartList<>> {
+  using type = PartList<>;
+};
+template <template <class> class Keep, class P, class... Rest>
+struct FilterParts<Keep, PartList<P, Rest...>> {
+  template <class... Q>
+  static PartList<P, Q...> with_p(PartList<Q...>);
+  using rest = typename FilterParts<Keep, PartList<Rest...>>::type;
+  using type = std::conditional_t<Keep<P>::value, decltype(with_p(rest{})), rest>;
+};
+
 /// Calls f(P{}) for each part that the effects E use.
 template <class E, class F>
 MALT_SIM_INLINE void each_part_of(F&& f) {
@@ -86,20 +100,20 @@ MALT_SIM_INLINE void each_part_of(F&& f) {
   });
 }
 
-/// A Holder<P> for each part P, found by part: how the neighbour list and
-/// the block kernel store histories one array per part.
+/// A Holder<P> for each part P, in the order of the list, found by part:
+/// how the neighbour list and the block kernel store histories one array
+/// per part.
 template <template <class> class Holder, class List = HistoryParts>
 struct PerPart;
 template <template <class> class Holder, class... P>
-struct PerPart<Holder, PartList<P...>> {
-  std::tuple<Holder<P>...> parts;
+struct PerPart<Holder, PartList<P...>> : Holder<P>... {
   template <class Q>
   MALT_SIM_INLINE Holder<Q>& of() {
-    return std::get<Holder<Q>>(parts);
+    return *this;
   }
   template <class Q>
   MALT_SIM_INLINE const Holder<Q>& of() const {
-    return std::get<Holder<Q>>(parts);
+    return *this;
   }
 };
 

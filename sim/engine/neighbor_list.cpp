@@ -58,13 +58,15 @@ void NeighborList::replace_entries(const std::vector<NeighborEntry>& entries) {
   // Fresh vectors of exact size: no slack from earlier, larger lists.
   std::vector<std::uint32_t> partner(m);
   for (std::size_t k = 0; k < m; ++k) partner[k] = entries[k].j;
-  partner_.swap(partner);
+  PerPart<PartArray> parts;
   HistoryParts::each([&](auto part) {
     using P = decltype(part);
-    std::vector<typename P::Value> v(m);
+    std::vector<typename P::Value>& v = parts.of<P>().v;
+    v.resize(m);
     for (std::size_t k = 0; k < m; ++k) v[k] = entries[k].h.*P::member;
-    parts_.of<P>().v.swap(v);
   });
+  partner_.swap(partner);
+  std::swap(parts_, parts);
 }
 
 void NeighborList::index_incoming() {
@@ -290,7 +292,8 @@ void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& do
   const OldLists old = old_lists(offset_, p);
   const CellGrid grid(p, dom, reach_, skin_);
   const CellOrder cells = sort_by_cell(p, hist, grid);
-  std::vector<std::vector<Pair>> found = pairs_within_reach(p, dom, grid, cells, reach_, skin_, threads, partner_.size());
+  std::vector<std::vector<Pair>> found =
+      pairs_within_reach(p, dom, grid, cells, reach_, skin_, threads, partner_.size());
   std::vector<std::uint32_t> offset;
   std::vector<NeighborEntry> fresh = file_under_smaller_id(found, p, offset);
   order_and_carry_over(fresh, offset, p, old, *this, threads);

@@ -60,32 +60,33 @@ class NeighborList {
   std::uint32_t partner(std::uint32_t k) const { return partner_[k]; }
   /// Entry k's "holds state" flag (the force loop tests it per entry).
   std::uint16_t& touched(std::uint32_t k) { return parts_.of<TouchedPart>().v[k]; }
+  /// Part P of entry k's history, in place (the block kernel copies parts
+  /// straight between these arrays and its lanes).
+  template <class P>
+  MALT_SIM_INLINE typename P::Value& part(std::uint32_t k) {
+    return parts_.of<P>().v[k];
+  }
+  template <class P>
+  MALT_SIM_INLINE const typename P::Value& part(std::uint32_t k) const {
+    return parts_.of<P>().v[k];
+  }
   /// The parts of entry k's history that the effects E use (the others zero).
   template <class E>
   MALT_SIM_INLINE PairHistory load(std::uint32_t k) const {
     PairHistory h;
-    each_part_of<E>([&](auto part) {
-      using P = decltype(part);
-      h.*P::member = parts_.of<P>().v[k];
-    });
+    each_part_of<E>([&](auto p) { h.*decltype(p)::member = part<decltype(p)>(k); });
     return h;
   }
   /// Puts back the parts of entry k's history that the effects E use.
   template <class E>
   MALT_SIM_INLINE void store(std::uint32_t k, const PairHistory& h) {
-    each_part_of<E>([&](auto part) {
-      using P = decltype(part);
-      parts_.of<P>().v[k] = h.*P::member;
-    });
+    each_part_of<E>([&](auto p) { part<decltype(p)>(k) = h.*decltype(p)::member; });
   }
   /// Forgets entry k's contact (its flag is set): clears the parts E uses
   /// and the flag (see forget<E>(PairHistory&)).
   template <class E>
   MALT_SIM_INLINE void forget(std::uint32_t k) {
-    each_part_of<E>([&](auto part) {
-      using P = decltype(part);
-      parts_.of<P>().v[k] = {};
-    });
+    each_part_of<E>([&](auto p) { part<decltype(p)>(k) = {}; });
     touched(k) = 0;
   }
   /// Entry k's whole history, and replacing it (rebuilds, checkpoints, tests).

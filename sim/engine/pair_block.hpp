@@ -12,6 +12,7 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include "engine/contact_kernel.hpp"
 #include "engine/contact_law.hpp"
@@ -62,6 +63,12 @@ struct Lanes<V3<double>, N> {
   }
 };
 
+/// The history parts a block holds: those of every effect it serves (not
+/// cohesion's, not the contact's own flag, which the force loop keeps).
+template <class P>
+struct InBlock : std::bool_constant<(P::owner & ~std::uint32_t{kCohesion}) != 0> {};
+using BlockParts = FilterParts<InBlock, HistoryParts>::type;
+
 struct PairBlock {
   static constexpr std::uint32_t kCapacity = 64;  ///< small enough to stay in the L1 cache
   template <class V>
@@ -83,7 +90,7 @@ struct PairBlock {
   Lane<double> dist2;
   Lane<V3<double>> dv, wi, wj;
   Lane<double> ri, rj, mi, mj;
-  PerPart<PartLanes> history;
+  PerPart<PartLanes, BlockParts> history;
   // Results: force on i (the partner gets -force), torques on i and on the partner, overlap δ.
   Lane<V3<double>> force, torque, torque_partner;
   Lane<double> overlap;
@@ -92,11 +99,12 @@ struct PairBlock {
   bool full() const { return count == kCapacity; }
 
   /// Appends pair (i, j) of entry k: d = x_i - x_j (minimum image), d2 =
-  /// |d|², and `h`, the parts of its history that E uses.
-  template <class E>
-  MALT_SIM_INLINE void add(std::uint32_t entry, std::uint32_t grain, std::uint32_t partner, std::uint32_t partner_slot,
-                           const Vec3& dx, double d2, const Vec3& vi, const Vec3& vj, const Vec3& w_i, const Vec3& w_j,
-                           double r_i, double r_j, double m_i, double m_j, const PairHistory& h) {
+  /// |d|²; its history goes in with load_history() or set_history(). Returns
+  /// the pair's place q.
+  MALT_SIM_INLINE std::uint32_t add(std::uint32_t entry, std::uint32_t grain, std::uint32_t partner,
+                                    std::uint32_t partner_slot, const Vec3& dx, double d2, const Vec3& vi,
+                                    const Vec3& vj, const Vec3& w_i, const Vec3& w_j, double r_i, double r_j,
+                                    double m_i, double m_j) {
     const std::uint32_t q = count++;
     k[q] = entry;
     i[q] = grain;
@@ -111,11 +119,24 @@ struct PairBlock {
     rj.set(q, r_j);
     mi.set(q, m_i);
     mj.set(q, m_j);
-    set_history<E>(q, h);
+    return q;
+  }
+  /// Pair q's history from entry k of `list` (a NeighborList: part<P>(k)),
+  /// the parts E uses, copied straight from its arrays; and back.
+  template <class E, class List>
+  MALT_SIM_INLINE void load_history(std::uint32_t q, const List& list, std::uint32_t k) {
+    static_assert(kBlockServes<E>, "a block holds no cohesive pairs");
+    each_part_of<E>([&](auto p) { history.of<decltype(p)>().set(q, list.template part<decltype(p)>(k)); });
+  }
+  template <class E, class List>
+  MALT_SIM_INLINE void store_history(std::uint32_t q, List& list, std::uint32_t k) const {
+    static_assert(kBlockServes<E>, "a block holds no cohesive pairs");
+    each_part_of<E>([&](auto p) { list.template part<decltype(p)>(k) = history.of<decltype(p)>().get(q); });
   }
   /// Pair q's history: the parts E uses (the others zero).
   template <class E>
   MALT_SIM_INLINE PairHistory history_of(std::uint32_t q) const {
+    static_assert(kBlockServes<E>, "a block holds no cohesive pairs");
     PairHistory h;
     each_part_of<E>([&](auto part) {
       using P = decltype(part);
@@ -125,6 +146,7 @@ struct PairBlock {
   }
   template <class E>
   MALT_SIM_INLINE void set_history(std::uint32_t q, const PairHistory& h) {
+    static_assert(kBlockServes<E>, "a block holds no cohesive pairs");
     each_part_of<E>([&](auto part) {
       using P = decltype(part);
       history.of<P>().set(q, h.*P::member);

@@ -159,33 +159,49 @@ class World {
   };
   std::vector<ThreadScratch> scratch_;
   /// The step's forces and its second half kick (force_loop.hpp), and its
-  /// passes in the order they run.
+  /// passes in the order they run. The three loops over a chunk are
+  /// functions of their own on purpose: inlined into one function, GCC kept
+  /// the pair loop's invariants (the grain's position and velocities, the
+  /// box) on the stack and the pass took ~5 % longer (measured with
+  /// bench_sim); the small helpers are inline.
   template <std::uint32_t Mask>
   bool forces_and_kick(StepError& error);
-  struct GrainFailure;
-  /// What one thread's passes read, copied per thread (see forces_and_kick).
+  /// What the passes read of the settings, copied into each pass's own
+  /// locals: the loops store doubles, which the compiler must otherwise
+  /// assume may change the box size or the time step, and reload them for
+  /// every entry.
   struct PassConstants {
     Domain domain;
-    Vec3 gravity;              ///< [m/s²]
-    double dt, half_dt;        ///< Δt, Δt/2 [s]
-    double blowup;             ///< WorldSettings::blowup_overlap [-]
-    std::uint32_t first, last;  ///< the thread's chunk of grains
+    Vec3 gravity;        ///< [m/s²]
+    double dt, half_dt;  ///< Δt, Δt/2 [s]
+    double blowup;       ///< WorldSettings::blowup_overlap [-]
   };
+  PassConstants pass_constants() const {
+    return {s_.domain, Vec3(0, 0, -s_.gravity), s_.timestep, 0.5 * s_.timestep, s_.blowup_overlap};
+  }
   int plan_threads();  ///< (one thread) the chunks, slots and balancing; the thread count
   template <class E>
-  void pairs_in_blocks(const PassConstants& k, const LawConstants& law, const GrainInteraction& grains,
-                       std::uint32_t next_slot, ThreadScratch& mine);
+  [[gnu::noinline]] void pairs_in_blocks(std::uint32_t first, std::uint32_t last, const LawConstants& law,
+                                         const GrainInteraction& grains, std::uint32_t next_slot,
+                                         ThreadScratch& mine);
   template <class E>
-  void pairs_one_by_one(const PassConstants& k, const LawConstants& law, const GrainInteraction& grains,
-                        std::uint32_t next_slot, ThreadScratch& mine);
-  void give(std::uint32_t j, std::uint32_t slot, const Vec3& f, const Vec3& t);
-  void note_pair_blowup(ThreadScratch& mine, std::uint32_t i, std::uint32_t partner);
-  void sum_shared_slots();
+  MALT_SIM_INLINE void flush_block(const LawConstants& law, const GrainInteraction& grains, double dt, double blowup,
+                                   ThreadScratch& mine);
+  template <class E>
+  [[gnu::noinline]] void pairs_one_by_one(std::uint32_t first, std::uint32_t last, const LawConstants& law,
+                                          const GrainInteraction& grains, std::uint32_t next_slot,
+                                          ThreadScratch& mine);
+  MALT_SIM_INLINE void give(std::uint32_t j, std::uint32_t slot, const Vec3& f, const Vec3& t);
+  MALT_SIM_INLINE void note_pair_blowup(ThreadScratch& mine, std::uint32_t i, std::uint32_t partner);
+  MALT_SIM_INLINE void sum_shared_slots();
   template <std::uint32_t Mask>
-  void grain_pass(const PassConstants& k, const LawConstants& law, const GrainInteraction& grains,
-                  bool with_intruder, ThreadScratch& mine, bool& failed, StepError& error);
-  void kick(std::uint32_t i, const Vec3& f, const Vec3& t, double half_dt);
-  void record_failure(std::uint32_t i, const GrainFailure& bad, bool& failed, StepError& error);
+  [[gnu::noinline]] void grain_pass(std::uint32_t first, std::uint32_t last, const LawConstants& law,
+                                    const GrainInteraction& grains, bool with_intruder, ThreadScratch& mine,
+                                    bool& failed, StepError& error);
+  MALT_SIM_INLINE void kick(std::uint32_t i, const Vec3& vi, const Vec3& wi, const Vec3& f, const Vec3& t,
+                            double half_dt);
+  MALT_SIM_INLINE void record_failure(std::uint32_t i, const char* cause, const char* partner, std::uint32_t partner_id,
+                                      bool& failed, StepError& error);
   Vec3 intruder_force_sum(int threads) const;
   std::uint32_t steps_since_balance_{0};
   ForceFn forces_{nullptr};

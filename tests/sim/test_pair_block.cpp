@@ -60,7 +60,8 @@ void same_bits_as_grain_contact() {
     b.count = 0;
     for (std::uint32_t q = 0; q < PairBlock::kCapacity - (round % 7); ++q) {  // full and partial blocks
       RandomPair p = random_pair(rng);
-      b.add<E>(q, 0, 1, kNoSlot, p.d, p.d.squaredNorm(), p.vi, p.vj, p.wi, p.wj, p.ri, p.rj, p.mi, p.mj, p.h);
+      b.set_history<E>(b.add(q, 0, 1, kNoSlot, p.d, p.d.squaredNorm(), p.vi, p.vj, p.wi, p.wj, p.ri, p.rj, p.mi, p.mj),
+                       p.h);
       pairs.push_back(p);
     }
     evaluate_block<E>(b, law, g, dt);
