@@ -50,7 +50,7 @@ bool World::forces_and_kick(StepError& error) {
     // Private copies of the law and the grains' parameters: the loops store
     // doubles, which the compiler must otherwise assume may change a law
     // constant, and reload it for every entry (each pass copies the rest of
-    // what it reads, pass_constants()).
+    // what it reads into its own locals: a struct of them was slower).
     const LawConstants law = law_;
     const GrainInteraction grains = s_.grains;
     const std::uint32_t first = plan_.chunk_begin(thread), last = plan_.chunk_end(thread);
@@ -114,19 +114,22 @@ MALT_SIM_INLINE void World::flush_block(const LawConstants& law, const GrainInte
 template <class E>
 void World::pairs_in_blocks(std::uint32_t first, std::uint32_t last, const LawConstants& law,
                             const GrainInteraction& grains, std::uint32_t next_slot, ThreadScratch& mine) {
-  const PassConstants k = pass_constants();
+  // Private copies (the loop stores doubles: see forces_and_kick).
+  const Domain domain = s_.domain;
+  const Vec3 gravity(0, 0, -s_.gravity);
+  const double dt = s_.timestep, blowup = s_.blowup_overlap;
   const bool any_shared = plan_.shared_count() > 0;  // none with one thread: skip the per-entry lookup
   PairBlock& block = mine.block;
   block.count = 0;
   for (std::uint32_t i = first; i < last; ++i) {
-    p_.f[i] = p_.m[i] * k.gravity;
+    p_.f[i] = p_.m[i] * gravity;
     p_.t[i].setZero();
     const Vec3 xi = p_.x[i], vi = v_half_[i], wi = w_half_[i];
     const double ri = p_.r[i], mi = p_.m[i];
     for (std::uint32_t e = list_.begin(i); e < list_.end(i); ++e) {
       const std::uint32_t j = list_.partner(e);
       const std::uint32_t slot = any_shared && plan_.shared(j) ? next_slot++ : kNoSlot;
-      const Vec3 d = k.domain.image(xi - p_.x[j]);
+      const Vec3 d = domain.image(xi - p_.x[j]);
       const double dist2 = d.squaredNorm();
       std::uint16_t& touched = list_.touched(e);
       if (!interacts<E>(grains, dist2, ri + p_.r[j])) {
@@ -138,26 +141,29 @@ void World::pairs_in_blocks(std::uint32_t first, std::uint32_t last, const LawCo
       const std::uint32_t q = block.add(e, i, j, slot, d, dist2, vi, v_half_[j], wi, w_half_[j], ri, p_.r[j], mi,
                                         p_.m[j]);
       block.load_history<E>(q, list_, e);
-      if (block.full()) flush_block<E>(law, grains, k.dt, k.blowup, mine);
+      if (block.full()) flush_block<E>(law, grains, dt, blowup, mine);
     }
   }
-  flush_block<E>(law, grains, k.dt, k.blowup, mine);
+  flush_block<E>(law, grains, dt, blowup, mine);
 }
 
 template <class E>
 void World::pairs_one_by_one(std::uint32_t first, std::uint32_t last, const LawConstants& law,
                              const GrainInteraction& grains, std::uint32_t next_slot, ThreadScratch& mine) {
-  const PassConstants k = pass_constants();
+  // Private copies (the loop stores doubles: see forces_and_kick).
+  const Domain domain = s_.domain;
+  const Vec3 gravity(0, 0, -s_.gravity);
+  const double dt = s_.timestep, blowup = s_.blowup_overlap;
   const bool any_shared = plan_.shared_count() > 0;
   for (std::uint32_t i = first; i < last; ++i) {
-    Vec3 f = p_.m[i] * k.gravity;
+    Vec3 f = p_.m[i] * gravity;
     Vec3 t = Vec3::Zero();
     const Vec3 xi = p_.x[i], vi = v_half_[i], wi = w_half_[i];
     const double ri = p_.r[i], mi = p_.m[i];
     for (std::uint32_t e = list_.begin(i); e < list_.end(i); ++e) {
       const std::uint32_t j = list_.partner(e);
       const std::uint32_t slot = any_shared && plan_.shared(j) ? next_slot++ : kNoSlot;
-      const Vec3 d = k.domain.image(xi - p_.x[j]);
+      const Vec3 d = domain.image(xi - p_.x[j]);
       const double dist2 = d.squaredNorm();
       std::uint16_t& touched = list_.touched(e);
       if (!interacts<E>(grains, dist2, ri + p_.r[j])) {  // out of range: the contact and its bond are over
@@ -168,12 +174,12 @@ void World::pairs_one_by_one(std::uint32_t first, std::uint32_t last, const LawC
       touched = 1;
       PairHistory h = list_.load<E>(e);
       const ContactResult c = grain_contact_in_range<E>(law, grains, d, dist2, ri, p_.r[j], mi, p_.m[j], vi,
-                                                        v_half_[j], wi, w_half_[j], k.dt, h);
+                                                        v_half_[j], wi, w_half_[j], dt, h);
       list_.store<E>(e, h);
       give(j, slot, c.force, c.torque_partner);
       f += c.force;
       t += c.torque;
-      if (c.overlap > k.blowup * (ri < p_.r[j] ? ri : p_.r[j])) note_pair_blowup(mine, i, j);
+      if (c.overlap > blowup * (ri < p_.r[j] ? ri : p_.r[j])) note_pair_blowup(mine, i, j);
     }
     p_.f[i] = f;
     p_.t[i] = t;
@@ -200,7 +206,9 @@ void World::grain_pass(std::uint32_t first, std::uint32_t last, const LawConstan
                        const GrainInteraction& grains, bool with_intruder, ThreadScratch& mine, bool& failed,
                        StepError& error) {
   using E = Effects<Mask>;
-  const PassConstants k = pass_constants();
+  // Private copies (the loop stores doubles: see forces_and_kick).
+  const Domain domain = s_.domain;
+  const double dt = s_.timestep, half_dt = 0.5 * s_.timestep, blowup = s_.blowup_overlap;
   const Vec3 apex = intruder_.apex, v_intruder = intruder_.velocity;
   const Vec3 box = with_intruder ? surface_->half_extent() : Vec3(Vec3::Zero());
   std::size_t next_failure = 0;
@@ -222,28 +230,28 @@ void World::grain_pass(std::uint32_t first, std::uint32_t last, const LawConstan
       forget(hist_.floor[i]);
     } else {
       const ContactResult c = wall_contact<E>(law, Vec3::UnitZ(), xi.z(), ri, mi, vi, wi, Vec3::Zero(),
-                                              grains.friction, k.dt, hist_.floor[i]);
+                                              grains.friction, dt, hist_.floor[i]);
       f += c.force;
       t += c.torque;
-      if (c.active && c.overlap > k.blowup * ri && bad == nullptr) {
+      if (c.active && c.overlap > blowup * ri && bad == nullptr) {
         bad = "overlap blow-up against the floor";
         partner = "floor";
       }
     }
     if (with_intruder) {
-      const Vec3 rel = k.domain.image(xi - apex);
+      const Vec3 rel = domain.image(xi - apex);
       // One branch for the four compares (&, not &&): each alone is unpredictable.
       if ((std::fabs(rel.x()) < box.x() + ri) & (std::fabs(rel.y()) < box.y() + ri) & (rel.z() > -ri) &
           (rel.z() < box.z() + ri)) {
         const SurfaceQuery q = surface_->query(rel);
         // Intruder contacts: μ_og (wall_contact: no rolling, twisting or cohesion).
         const ContactResult c =
-            wall_contact<E>(law, q.normal, q.gap, ri, mi, vi, wi, v_intruder, grains.intruder_friction, k.dt,
+            wall_contact<E>(law, q.normal, q.gap, ri, mi, vi, wi, v_intruder, grains.intruder_friction, dt,
                             hist_.intruder[i]);
         f += c.force;
         t += c.torque;
         if (c.active) mine.intruder_forces.push_back(-c.force);
-        if (c.active && c.overlap > k.blowup * ri && bad == nullptr) {
+        if (c.active && c.overlap > blowup * ri && bad == nullptr) {
           bad = "overlap blow-up against the intruder";
           partner = "intruder";
         }
@@ -265,7 +273,7 @@ void World::grain_pass(std::uint32_t first, std::uint32_t last, const LawConstan
     recv_t_[i].setZero();
     p_.f[i] = f;
     p_.t[i] = t;
-    kick(i, vi, wi, f, t, k.half_dt);
+    kick(i, vi, wi, f, t, half_dt);
     if (bad != nullptr) record_failure(i, bad, partner, partner_id, failed, error);
   }
 }

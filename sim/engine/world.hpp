@@ -166,19 +166,6 @@ class World {
   /// bench_sim); the small helpers are inline.
   template <std::uint32_t Mask>
   bool forces_and_kick(StepError& error);
-  /// What the passes read of the settings, copied into each pass's own
-  /// locals: the loops store doubles, which the compiler must otherwise
-  /// assume may change the box size or the time step, and reload them for
-  /// every entry.
-  struct PassConstants {
-    Domain domain;
-    Vec3 gravity;        ///< [m/s²]
-    double dt, half_dt;  ///< Δt, Δt/2 [s]
-    double blowup;       ///< WorldSettings::blowup_overlap [-]
-  };
-  PassConstants pass_constants() const {
-    return {s_.domain, Vec3(0, 0, -s_.gravity), s_.timestep, 0.5 * s_.timestep, s_.blowup_overlap};
-  }
   int plan_threads();  ///< (one thread) the chunks, slots and balancing; the thread count
   template <class E>
   [[gnu::noinline]] void pairs_in_blocks(std::uint32_t first, std::uint32_t last, const LawConstants& law,
