@@ -27,17 +27,24 @@
 
 namespace malt::sim {
 
-/// The geometry and motion of one contact at this step, from i's side.
+/// Where one contact is at this step, from i's side: all that decides
+/// whether it acts.
 template <class T>
-struct ContactFrame {
-  V3<T> n;            ///< unit normal, from the partner to i
-  T overlap;          ///< δ [m] (> 0 in contact)
-  T rsum;             ///< r_i + r_j [m] (grain pairs; the cohesion of Eq. 3)
-  T r_eff;            ///< R* [m]
-  T m_eff;            ///< m* [kg]
+struct ContactGeometry {
+  V3<T> n;    ///< unit normal, from the partner to i
+  T overlap;  ///< δ [m] (> 0 in contact)
+  T rsum;     ///< r_i + r_j [m] (grain pairs; the cohesion of Eq. 3)
+};
+
+/// How one contact in contact moves, from i's side (what the elastic
+/// effects need besides the geometry).
+template <class T>
+struct ContactMotion {
+  T r_eff;             ///< R* [m]
+  T m_eff;             ///< m* [kg]
   T lever_i, lever_j;  ///< centre to contact point, r - δ/2 (LIGGGHTS) [m]
-  V3<T> v;            ///< velocity of i's contact point relative to the partner's [m/s]
-  V3<T> dw;           ///< ω_i - ω_j [rad/s]
+  V3<T> v;             ///< velocity of i's contact point relative to the partner's [m/s]
+  V3<T> dw;            ///< ω_i - ω_j [rad/s]
 };
 
 /// Normal: the Hertz stiffnesses from √(R* δ): k_n = 4/3 E* √(R* δ), and

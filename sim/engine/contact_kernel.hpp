@@ -20,28 +20,30 @@
 
 namespace malt::sim {
 
-/// The kinematics of grain i against grain j: d = x_i - x_j (minimum image),
-/// dist2 = |d|² > 0, dv = v_i - v_j.
+/// Grain i against grain j: d = x_i - x_j (minimum image), dist2 = |d|² > 0.
 template <class T>
-MALT_SIM_INLINE ContactFrame<T> grain_frame(const V3<T>& d, T dist2, const V3<T>& dv, const V3<T>& wi,
-                                            const V3<T>& wj, T ri, T rj, T mi, T mj) {
+MALT_SIM_INLINE ContactGeometry<T> grain_geometry(const V3<T>& d, T dist2, T ri, T rj) {
   const T dist = std::sqrt(dist2);
-  V3<T> n = d * (T(1.0) / dist);  // one division, not three
   const T rsum = ri + rj;
-  const T overlap = rsum - dist;
+  return {d * (T(1.0) / dist), rsum - dist, rsum};  // one division for n, not three
+}
+/// ... and how it moves: dv = v_i - v_j.
+template <class T>
+MALT_SIM_INLINE ContactMotion<T> grain_motion(const ContactGeometry<T>& c, const V3<T>& dv, const V3<T>& wi,
+                                              const V3<T>& wj, T ri, T rj, T mi, T mj) {
   // Contact point at the middle of the overlap (LIGGGHTS: r - δ/2).
-  const T li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
-  return {n, overlap, rsum, ri * rj / rsum, mi * mj / (mi + mj), li, lj, dv - cross(li * wi + lj * wj, n), wi - wj};
+  const T li = ri - 0.5 * c.overlap, lj = rj - 0.5 * c.overlap;
+  return {ri * rj / c.rsum, mi * mj / (mi + mj), li, lj, dv - cross(li * wi + lj * wj, c.n), wi - wj};
 }
 
-/// The kinematics of grain i against a rigid wall, a body of infinite
-/// radius and mass (R* = r_i, m* = m_i): `gap` from i's centre to the
-/// surface, dv = v_i - v_wall (the surface's velocity at the contact point).
+/// Grain i against a rigid wall, a body of infinite radius and mass (R* =
+/// r_i, m* = m_i): `gap` from i's centre to the surface, dv = v_i - v_wall
+/// (the surface's velocity at the contact point).
 template <class T>
-MALT_SIM_INLINE ContactFrame<T> wall_frame(const V3<T>& n, T gap, T ri, T mi, const V3<T>& dv, const V3<T>& wi) {
-  const T overlap = ri - gap;
-  const T li = ri - 0.5 * overlap;
-  return {n, overlap, ri, ri, mi, li, T(0.0), dv - cross(li * wi, n), wi};
+MALT_SIM_INLINE ContactMotion<T> wall_motion(const ContactGeometry<T>& c, T ri, T mi, const V3<T>& dv,
+                                             const V3<T>& wi) {
+  const T li = ri - 0.5 * c.overlap;
+  return {ri, mi, li, T(0.0), dv - cross(li * wi, c.n), wi};
 }
 
 template <class T>
@@ -52,12 +54,14 @@ struct ContactForces {
 };
 
 /// The law: every effect of E, in the order that fixes the rounding.
+/// `motion()` gives the contact's ContactMotion, asked for only in contact;
 /// `friction` is μ of this contact (μ_gg between grains and on the floor,
 /// μ_og on the intruder); `h` holds the parts of the history E uses. In
 /// contact (δ > 0) unless E has cohesion.
-template <class E, Eval How, class T>
+template <class E, Eval How, class T, class Motion>
 MALT_SIM_INLINE ContactForces<T> contact_law(const LawConstants& law, const GrainInteraction& g,
-                                             const ContactFrame<T>& c, T friction, T dt, PairHistory& h) {
+                                             const ContactGeometry<T>& c, Motion motion, T friction, T dt,
+                                             PairHistory& h) {
   ContactForces<T> out;
   if constexpr (E::cohesion) {
     out.force = cohesion_force(g, c.n, c.overlap, c.rsum, h.bonded);
@@ -68,13 +72,14 @@ MALT_SIM_INLINE ContactForces<T> contact_law(const LawConstants& law, const Grai
       return out;
     }
   }
-  Stiffness<T> k = hertz_stiffness(law, c.r_eff, c.overlap);
+  ContactMotion<T> m = motion();
+  Stiffness<T> k = hertz_stiffness(law, m.r_eff, c.overlap);
   Dashpots<T> d{T(0.0), T(0.0)};
-  if constexpr (E::damping) d = dashpots(law, c.m_eff, k.root);
+  if constexpr (E::damping) d = dashpots(law, m.m_eff, k.root);
   // The tangential dashpot comes with the tangential spring: twisting
   // without it has none.
   if constexpr (!E::tangential) d.gt = T(0.0);
-  const T vn = dot(c.v, c.n);
+  const T vn = dot(m.v, c.n);
   const T fn = normal_force(k.kn, c.overlap, d.gn, vn);
   const T fn_abs = std::fabs(fn);
   if constexpr (E::cohesion) {
@@ -83,24 +88,24 @@ MALT_SIM_INLINE ContactForces<T> contact_law(const LawConstants& law, const Grai
     out.force = fn * c.n;
   }
   if constexpr (E::tangential) {
-    V3<T> ft = tangential_force<How>(c.n, c.v, vn, k.kt, d.gt, friction * fn_abs, dt, h.shear);
+    V3<T> ft = tangential_force<How>(c.n, m.v, vn, k.kt, d.gt, friction * fn_abs, dt, h.shear);
     out.force = out.force + ft;
     // i's contact point is at -lever_i n from its centre, the partner's at
     // +lever_j n, and the partner feels -ft.
     V3<T> nxf = cross(c.n, ft);
-    out.torque = out.torque - c.lever_i * nxf;
-    out.torque_partner = out.torque_partner - c.lever_j * nxf;
+    out.torque = out.torque - m.lever_i * nxf;
+    out.torque_partner = out.torque_partner - m.lever_j * nxf;
   }
-  const T chi_r = g.rolling_shape * c.r_eff;
+  const T chi_r = g.rolling_shape * m.r_eff;
   if constexpr (E::rolling) {
-    V3<T> m = rolling_torque<How>(c.n, c.dw, chi_r, k.kn, d.gn, fn_abs, dt, h.roll);
-    out.torque = out.torque - m;
-    out.torque_partner = out.torque_partner + m;
+    V3<T> mr = rolling_torque<How>(c.n, m.dw, chi_r, k.kn, d.gn, fn_abs, dt, h.roll);
+    out.torque = out.torque - mr;
+    out.torque_partner = out.torque_partner + mr;
   }
   if constexpr (E::twisting) {
-    const T m = twisting_torque<How>(dot(c.dw, c.n), chi_r, k.kt, d.gt, T(g.friction), fn_abs, dt, h.twist);
-    out.torque = out.torque - m * c.n;
-    out.torque_partner = out.torque_partner + m * c.n;
+    const T ms = twisting_torque<How>(dot(m.dw, c.n), chi_r, k.kt, d.gt, T(g.friction), fn_abs, dt, h.twist);
+    out.torque = out.torque - ms * c.n;
+    out.torque_partner = out.torque_partner + ms * c.n;
   }
   return out;
 }
@@ -140,8 +145,9 @@ MALT_SIM_INLINE ContactResult grain_contact_in_range(const LawConstants& law, co
                                                      double dist2, double ri, double rj, double mi, double mj,
                                                      const Vec3& vi, const Vec3& vj, const Vec3& wi, const Vec3& wj,
                                                      double dt, PairHistory& h) {
-  ContactFrame<double> c = grain_frame(v3(d), dist2, v3(vi - vj), v3(wi), v3(wj), ri, rj, mi, mj);
-  return contact_result(contact_law<E, Eval::kBranches>(law, g, c, g.friction, dt, h), c.overlap);
+  ContactGeometry<double> c = grain_geometry(v3(d), dist2, ri, rj);
+  auto motion = [&] { return grain_motion(c, v3(vi - vj), v3(wi), v3(wj), ri, rj, mi, mj); };
+  return contact_result(contact_law<E, Eval::kBranches>(law, g, c, motion, g.friction, dt, h), c.overlap);
 }
 
 /// Grain i against grain j. `d` = x_i - x_j (minimum image).
@@ -172,8 +178,10 @@ MALT_SIM_INLINE ContactResult wall_contact(const LawConstants& law, const Vec3& 
   }
   h.touched = 1;
   using Wall = Effects<E::mask & (kDamping | kTangential)>;
-  ContactFrame<double> c = wall_frame(v3(n), gap, ri, mi, v3(vi - v_wall), v3(wi));
-  return contact_result(contact_law<Wall, Eval::kBranches>(law, GrainInteraction{}, c, friction, dt, h), c.overlap);
+  ContactGeometry<double> c{v3(n), ri - gap, ri};
+  auto motion = [&] { return wall_motion(c, ri, mi, v3(vi - v_wall), v3(wi)); };
+  return contact_result(contact_law<Wall, Eval::kBranches>(law, GrainInteraction{}, c, motion, friction, dt, h),
+                        c.overlap);
 }
 
 }  // namespace malt::sim

@@ -168,10 +168,13 @@ struct PairBlock {
 template <class E>
 MALT_SIM_INLINE void evaluate_pair(PairBlock& b, std::uint32_t q, const LawConstants& law, const GrainInteraction& g,
                                    double dt) {
-  ContactFrame<double> c = grain_frame(b.d.get(q), b.dist2.get(q), b.dv.get(q), b.wi.get(q), b.wj.get(q),
-                                             b.ri.get(q), b.rj.get(q), b.mi.get(q), b.mj.get(q));
+  const double ri = b.ri.get(q), rj = b.rj.get(q);
+  ContactGeometry<double> c = grain_geometry(b.d.get(q), b.dist2.get(q), ri, rj);
+  auto motion = [&] {
+    return grain_motion(c, b.dv.get(q), b.wi.get(q), b.wj.get(q), ri, rj, b.mi.get(q), b.mj.get(q));
+  };
   PairHistory h = b.history_of<E>(q);
-  ContactForces<double> f = contact_law<E, Eval::kLanes>(law, g, c, g.friction, dt, h);
+  ContactForces<double> f = contact_law<E, Eval::kLanes>(law, g, c, motion, g.friction, dt, h);
   b.set_history<E>(q, h);
   b.force.set(q, f.force);
   b.torque.set(q, f.torque);
