@@ -19,8 +19,9 @@ target_compile_options(malt_sim_engine PRIVATE -O3 -fno-math-errno -fno-trapping
 target_compile_options(malt_sim_engine PUBLIC -ffp-contract=off)
 malt_warnings(malt_sim_engine)
 
-# Analyses of a bed's state: the shear strain-rate field (Eq. 12-13).
-add_library(malt_sim_analysis analysis/strain_rate.cpp)
+# Analyses of a bed's state: the shear strain-rate field (Eq. 12-13) and
+# the slope of a sand pile (Sec. 2.1.2).
+add_library(malt_sim_analysis analysis/strain_rate.cpp analysis/pile_slope.cpp)
 target_include_directories(malt_sim_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_sim_analysis PUBLIC malt_sim_engine)
 malt_warnings(malt_sim_analysis)
