@@ -20,8 +20,9 @@ target_compile_options(malt_sim_engine PUBLIC -ffp-contract=off)
 malt_warnings(malt_sim_engine)
 
 # Analyses of a bed's state: the shear strain-rate field (Eq. 12-13) and
-# the slope of a sand pile (Sec. 2.1.2).
-add_library(malt_sim_analysis analysis/strain_rate.cpp analysis/pile_slope.cpp)
+# the failure mode read from it (Sec. 3.1), the slope of a sand pile (Sec. 2.1.2).
+add_library(malt_sim_analysis analysis/strain_rate.cpp analysis/pile_slope.cpp
+  analysis/failure_mode.cpp)
 target_include_directories(malt_sim_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_sim_analysis PUBLIC malt_sim_engine)
 malt_warnings(malt_sim_analysis)
