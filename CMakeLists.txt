@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(malt_rt VERSION 0.1.0 LANGUAGES C CXX)
+project(malt_rt VERSION 0.2.0 LANGUAGES C CXX)
 
 # MALT-RT: penetration resistive force from extended MALT (Iikawa & Katsuragi 2025).
 # MALT_FIRMWARE_ONLY builds just the estimator core (MCU cross builds).
@@ -25,6 +25,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+include(GNUInstallDirs)  # install layout (packaging/), also read by firmware_lib
 include(cmake/warnings.cmake)
 include(cmake/link_closure.cmake)
 
@@ -50,3 +51,7 @@ if(NOT MALT_FIRMWARE_ONLY)
     endif()
   endif()
 endif()
+
+# Install rules, the exported CMake package malt::malt, pkg-config, and the
+# Debian packages (CPack); docs/packaging.md.
+add_subdirectory(packaging)

@@ -46,6 +46,10 @@ add_library(malt_commands cli/predict.cpp cli/validate_command.cpp cli/replay_co
 target_include_directories(malt_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_commands PUBLIC malt_validate malt_replay malt_node_config malt_files CLI11::CLI11)
 target_compile_definitions(malt_commands PRIVATE MALT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+# Installed, the scripts are found from the program's own place (packaging/).
+target_sources(malt_commands PRIVATE cli/scripts_dir.cpp)
+file(RELATIVE_PATH malt_scripts_from_bindir /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_DATADIR}/malt/scripts)
+target_compile_definitions(malt_commands PRIVATE MALT_SCRIPTS_FROM_BINDIR="${malt_scripts_from_bindir}")
 malt_warnings(malt_commands)
 
 add_executable(malt_cli cli/main.cpp)

@@ -8,7 +8,13 @@ add_library(malt
   src/status.cpp
   src/c_api.cpp)
 add_library(malt::malt ALIAS malt)
-target_include_directories(malt PUBLIC include PRIVATE src)
+# Installed, the headers are found under the prefix's include/ (packaging/).
+target_include_directories(malt PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                                PRIVATE src)
+# The C++ headers use std::string_view; the library's only dependency is libm.
+target_compile_features(malt PUBLIC cxx_std_17)
+target_link_libraries(malt PRIVATE m)
 target_compile_options(malt PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
 malt_firmware_warnings(malt)
 if(NOT MALT_FIRMWARE_ONLY)  # hosts may link it into shared objects; MCUs need no PIC

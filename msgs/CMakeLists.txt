@@ -19,6 +19,24 @@ add_custom_command(
   COMMENT "lcm-gen: C++ types of msgs/lcm")
 add_custom_target(malt_msgs_gen DEPENDS ${gen_headers})
 
+# The same types for Python (lcm-gen --python: plain classes that need only
+# the standard library), read by msgs/python/maltlog.py; installed by packaging/.
+set(gen_py_dir ${CMAKE_CURRENT_BINARY_DIR}/python)
+set(gen_py ${gen_py_dir}/malt_rt/__init__.py)
+foreach(type ${MALT_LCM_TYPES})
+  get_filename_component(name ${type} NAME_WE)
+  list(APPEND gen_py ${gen_py_dir}/malt_rt/${name}.py)
+endforeach()
+add_custom_command(
+  OUTPUT ${gen_py}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${gen_py_dir}/malt_rt  # no module left from a removed type
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_py_dir}
+  COMMAND ${LCM_GEN} --python --ppath ${gen_py_dir} ${MALT_LCM_TYPES}
+  DEPENDS ${MALT_LCM_TYPES}
+  COMMENT "lcm-gen: Python types of msgs/lcm")
+add_custom_target(malt_msgs_python ALL DEPENDS ${gen_py})
+set(MALT_MSGS_PYTHON_DIR ${gen_py_dir} PARENT_SCOPE)
+
 add_library(malt_msgs INTERFACE)
 add_dependencies(malt_msgs malt_msgs_gen)
 target_include_directories(malt_msgs INTERFACE ${gen_dir} ${CMAKE_CURRENT_SOURCE_DIR} ${LCM_INCLUDE_DIR})

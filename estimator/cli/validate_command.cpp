@@ -11,6 +11,7 @@
 
 #include "atomic_file.hpp"
 #include "channels.hpp"
+#include "cli/scripts_dir.hpp"
 #include "lcmlog/event_log.hpp"
 #include "malt_rt/validation_result_t.hpp"
 #include "validate/report.hpp"
@@ -109,7 +110,7 @@ int run_validate(const ValidateArgs& a) {
   }
   std::printf("wrote %svalidation.md, validation.csv, curves.csv\n", base.c_str());
   if (a.plot) {
-    const std::string cmd = std::string("/usr/bin/python3 '") + MALT_SCRIPTS_DIR + "/plot_validation.py' '" + base +
+    const std::string cmd = std::string("/usr/bin/python3 '") + scripts_dir() + "/plot_validation.py' '" + base +
                             "curves.csv' '" + base + "validation.png'";
     if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "malt validate: plotting failed (%s)\n", cmd.c_str());
   }
