@@ -11,6 +11,8 @@ cd "$(dirname "$0")/.."
 
 QEMU_TIMEOUT=60
 M4_DIR=build/cortex-m4f/firmware_lib/selftest
+M4_SYSROOT=build/cortex-m4f-sysroot
+M4_CONSUMER=build/cortex-m4f-consumer
 
 now() { date +%s.%N; }
 
@@ -55,11 +57,48 @@ negative_control_m4() {
   return 1
 }
 
+# The library installed into a sysroot prefix as a firmware project would
+# take it, and examples/consumer cross-built against it through
+# find_package(malt 0.2): a toolchain file that adds the sysroot to the
+# search roots. Linked with newlib's nosys stubs; the self-test above is
+# what runs the code.
+install_m4() {
+  rm -rf "$M4_SYSROOT"
+  cmake --install build/cortex-m4f --prefix "$PWD/$M4_SYSROOT/usr" >/dev/null
+  local f
+  for f in usr/include/malt.h usr/include/malt/malt.hpp usr/lib/libmalt.a usr/lib/cmake/malt/maltConfig.cmake \
+           usr/lib/pkgconfig/malt.pc; do
+    [ -f "$M4_SYSROOT/$f" ] || { echo "sysroot lacks $f" >&2; return 1; }
+  done
+  # Every object in the installed archive is for the M4F.
+  arm-none-eabi-readelf -h "$M4_SYSROOT/usr/lib/libmalt.a" | grep 'Machine:' | sort -u | grep -qx ' *Machine: *ARM'
+}
+
+consumer_m4() {
+  rm -rf "$M4_CONSUMER"
+  mkdir -p "$M4_CONSUMER"
+  printf 'include(%s)\nlist(APPEND CMAKE_FIND_ROOT_PATH %s)\n' \
+    "$PWD/cmake/toolchain-cortex-m4f.cmake" "$PWD/$M4_SYSROOT" >"$M4_CONSUMER/toolchain.cmake"
+  local log=$M4_CONSUMER/configure.log
+  cmake -S examples/consumer -B "$M4_CONSUMER/build" -G Ninja -DCMAKE_BUILD_TYPE=MinSizeRel \
+    -DCMAKE_TOOLCHAIN_FILE="$PWD/$M4_CONSUMER/toolchain.cmake" -DCMAKE_EXE_LINKER_FLAGS=--specs=nosys.specs \
+    >"$log" 2>&1 || { cat "$log" >&2; return 1; }
+  grep -- "^-- malt 0\.2\.[0-9]* from $PWD/$M4_SYSROOT/" "$log" || { cat "$log" >&2; return 1; }
+  cmake --build "$M4_CONSUMER/build" >"$log" 2>&1 || { cat "$log" >&2; return 1; }
+  local p
+  for p in consumer_c consumer_cpp; do
+    arm-none-eabi-readelf -h "$M4_CONSUMER/build/$p" | grep -q 'Machine:.*ARM' || return 1
+    arm-none-eabi-nm "$M4_CONSUMER/build/$p" | grep -Eq ' [TW] (malt_configure|_ZN4malt5ModelIdE9configure)' || return 1
+  done
+}
+
 check_m4() {
   step "m4: configure (cortex-m4f)" cmake --preset cortex-m4f
   step "m4: build" cmake --build --preset cortex-m4f
   step "m4: self-test under qemu-system-arm mps2-an386" selftest_m4
   step "m4: negative control" negative_control_m4
+  step "m4: install into a sysroot prefix ($M4_SYSROOT/usr)" install_m4
+  step "m4: examples/consumer against the sysroot (find_package(malt 0.2))" consumer_m4
 }
 
 check_aarch64() {

@@ -173,3 +173,28 @@ if(TARGET malt_sim_io)
     set_tests_properties(liggghts_deck_runs PROPERTIES LABELS liggghts TIMEOUT 300 SKIP_RETURN_CODE 77)
   endif()
 endif()
+
+# Packaging (packaging/, docs/packaging.md), label package: examples/consumer
+# built outside the tree against the dev component installed into a
+# temporary prefix (CMake package and pkg-config), the Debian packages'
+# names and contents (installing them is .ci/run's, as root), and the Python
+# reader of the tools' LCM logs. Host builds without sanitizers only: an
+# installed sanitized or cross-built library does not link into a plain
+# host program.
+if(NOT CMAKE_CROSSCOMPILING AND MALT_ASAN_AT EQUAL -1)
+  add_test(NAME consumer_against_install
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_against_install.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(consumer_against_install PROPERTIES LABELS package TIMEOUT 300)
+  if(TARGET malt_cli AND TARGET malt_sim)
+    # cpack installs every component: after the whole build, as ctest runs.
+    add_test(NAME debian_packages_contents
+             COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_packages.sh ${CMAKE_BINARY_DIR})
+    set_tests_properties(debian_packages_contents PROPERTIES LABELS package TIMEOUT 600)
+    # Debian's python3, which python3-malt-rt installs for (and has matplotlib).
+    find_program(MALT_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+    add_test(NAME python_maltlog COMMAND ${MALT_SYSTEM_PYTHON3} -m unittest -v test_maltlog
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python_maltlog PROPERTIES LABELS "package;unit" TIMEOUT 120
+      ENVIRONMENT "PYTHONPATH=${MALT_MSGS_PYTHON_DIR}:${PROJECT_SOURCE_DIR}/msgs/python;MALT_CLI=$<TARGET_FILE:malt_cli>;MALT_REPLAY_DATA=${CMAKE_CURRENT_SOURCE_DIR}/replay/data;MALT_DOCS=${PROJECT_SOURCE_DIR}/docs;PYTHONDONTWRITEBYTECODE=1")
+  endif()
+endif()
