@@ -6,8 +6,8 @@
 #   consumer_against_install.sh --system    against what libmalt-dev put in /usr
 # Checks: the installed files, that they name no build or source path, that
 # find_package(malt 0.2) finds the install and refuses 0.1 and 0.3, that both
-# programs build both ways and print the same model values, and that a bad
-# input is refused by name.
+# programs build both ways (and the C one from a C-only CMake project) and
+# print the same model values, and that a bad input is refused by name.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 src=$(cd "$here/../.." && pwd)
@@ -60,13 +60,22 @@ for wrong in 0.1 0.3; do
   grep -q "version" "$work/wrong.log" || { cat "$work/wrong.log" >&2; fail "refusal of $wrong does not name the version"; }
 done
 
+# A C project that enables no C++ links the C++-built archive with the C
+# driver: its only dependency is libm.
+mkdir -p "$work/c-only-src"
+printf '%s\n' 'cmake_minimum_required(VERSION 3.16)' 'project(c_only LANGUAGES C)' 'find_package(malt 0.2 REQUIRED)' \
+  "add_executable(consumer_c \"$consumer/consumer.c\")" 'target_link_libraries(consumer_c PRIVATE malt::malt)' \
+  >"$work/c-only-src/CMakeLists.txt"
+{ cmake -S "$work/c-only-src" -B "$work/c-only" "${cmake_args[@]}" && cmake --build "$work/c-only"; } \
+  >"$work/c-only.log" 2>&1 || { cat "$work/c-only.log" >&2; fail "a C-only CMake project against malt::malt"; }
+
 # Through pkg-config, from a plain Makefile.
 mkdir -p "$work/make"
 PKG_CONFIG_PATH=$pkg_path make -s -C "$consumer" OUT="$work/make" >"$work/make.log" 2>&1 ||
   { cat "$work/make.log" >&2; fail "make with pkg-config"; }
 
 # Every program prints the same double-precision values and refusal.
-for prog in cmake/consumer_c cmake/consumer_cpp make/consumer_c make/consumer_cpp; do
+for prog in cmake/consumer_c cmake/consumer_cpp c-only/consumer_c make/consumer_c make/consumer_cpp; do
   "$work/$prog" 0.03 >"$work/$(tr / _ <<<"$prog").out" || fail "$prog exited non-zero"
 done
 ref=$work/cmake_consumer_c.out
