@@ -16,11 +16,11 @@ mark_as_advanced(MALT_INSTALL_CMAKEDIR)
 # malt_install_configured(TEMPLATE DESTINATION COMPONENT): TEMPLATE (@VAR@
 # placeholders) configured at install time, so that @MALT_PREFIX@ is the
 # prefix really installed into (cmake --install --prefix, CPack's /usr),
-# not the one the build was configured with.
+# not the one the build was configured with. Each destination gets its own
+# configured copy: installs into two prefixes may run at once (ctest -j).
 function(malt_install_configured template destination component)
   get_filename_component(name ${template} NAME)
   string(REGEX REPLACE "\\.in$" "" name ${name})
-  set(out ${CMAKE_CURRENT_BINARY_DIR}/install-time/${component}/${name})
   install(CODE "
     set(MALT_PREFIX \"\${CMAKE_INSTALL_PREFIX}\")
     set(MALT_VERSION \"${PROJECT_VERSION}\")
@@ -28,9 +28,11 @@ function(malt_install_configured template destination component)
     set(MALT_LIBDIR \"${CMAKE_INSTALL_LIBDIR}\")
     set(MALT_INCLUDEDIR \"${CMAKE_INSTALL_INCLUDEDIR}\")
     set(MALT_DATADIR \"${CMAKE_INSTALL_DATADIR}\")
-    configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/${template}\" \"${out}\" @ONLY)"
+    string(MD5 _malt_key \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}\")
+    set(_malt_out \"${CMAKE_CURRENT_BINARY_DIR}/install-time/\${_malt_key}/${name}\")
+    configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/${template}\" \"\${_malt_out}\" @ONLY)
+    file(INSTALL DESTINATION \"\${CMAKE_INSTALL_PREFIX}/${destination}\" TYPE FILE FILES \"\${_malt_out}\")"
     COMPONENT ${component})
-  install(FILES ${out} DESTINATION ${destination} COMPONENT ${component})
 endfunction()
 
 # --- dev: the library, its headers, the CMake package, pkg-config ----------

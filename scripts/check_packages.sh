@@ -60,8 +60,9 @@ file_in() { dpkg-deb --fsys-tarfile "$1" | tar -xO "./$2"; }
 step "libmalt-dev: the library, headers, CMake package, pkg-config"
 has "$deb_dev" usr/include/malt.h usr/include/malt/malt.hpp usr/lib/libmalt.a \
   usr/lib/cmake/malt/maltConfig.cmake usr/lib/cmake/malt/maltConfigVersion.cmake usr/lib/pkgconfig/malt.pc
-file_in "$deb_dev" usr/lib/pkgconfig/malt.pc | grep -qx 'prefix=/usr' || fail "malt.pc: prefix is not /usr"
-file_in "$deb_dev" usr/lib/pkgconfig/malt.pc | grep -qx "Version: $version" || fail "malt.pc: version is not $version"
+pc=$(file_in "$deb_dev" usr/lib/pkgconfig/malt.pc)  # into a variable: grep -q in a pipe can SIGPIPE the writer
+grep -qx 'prefix=/usr' <<<"$pc" || fail "malt.pc: prefix is not /usr"
+grep -qx "Version: $version" <<<"$pc" || fail "malt.pc: version is not $version"
 
 step "malt-tools: programs, systemd unit, example config, dependencies"
 has "$deb_tools" usr/bin/malt usr/bin/malt-can-node usr/bin/malt-sim usr/bin/malt-sim-deck \

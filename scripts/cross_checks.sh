@@ -70,8 +70,12 @@ install_m4() {
            usr/lib/pkgconfig/malt.pc; do
     [ -f "$M4_SYSROOT/$f" ] || { echo "sysroot lacks $f" >&2; return 1; }
   done
-  # Every object in the installed archive is for the M4F.
-  arm-none-eabi-readelf -h "$M4_SYSROOT/usr/lib/libmalt.a" | grep 'Machine:' | sort -u | grep -qx ' *Machine: *ARM'
+  # Every object in the installed archive is for the M4F. (Outputs go to
+  # variables before grep: grep -q in a pipe would SIGPIPE the writer, which
+  # pipefail reports as a failure.)
+  local machines
+  machines=$(arm-none-eabi-readelf -h "$M4_SYSROOT/usr/lib/libmalt.a" | grep 'Machine:' | sort -u)
+  grep -qx ' *Machine: *ARM' <<<"$machines"
 }
 
 consumer_m4() {
@@ -85,10 +89,12 @@ consumer_m4() {
     >"$log" 2>&1 || { cat "$log" >&2; return 1; }
   grep -- "^-- malt 0\.2\.[0-9]* from $PWD/$M4_SYSROOT/" "$log" || { cat "$log" >&2; return 1; }
   cmake --build "$M4_CONSUMER/build" >"$log" 2>&1 || { cat "$log" >&2; return 1; }
-  local p
+  local p header symbols
   for p in consumer_c consumer_cpp; do
-    arm-none-eabi-readelf -h "$M4_CONSUMER/build/$p" | grep -q 'Machine:.*ARM' || return 1
-    arm-none-eabi-nm "$M4_CONSUMER/build/$p" | grep -Eq ' [TW] (malt_configure|_ZN4malt5ModelIdE9configure)' || return 1
+    header=$(arm-none-eabi-readelf -h "$M4_CONSUMER/build/$p")
+    symbols=$(arm-none-eabi-nm "$M4_CONSUMER/build/$p")
+    grep -q 'Machine:.*ARM' <<<"$header" || return 1
+    grep -Eq ' [TW] (malt_configure|_ZN4malt5ModelIdE9configure)' <<<"$symbols" || return 1
   done
 }
 
