@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config git
+  dpkg-dev file   # cpack's Debian packages: dpkg-shlibdeps, and file to find the ELF files
   libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev liblcm-dev liblcm-bin
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev
