@@ -5,6 +5,7 @@ add_library(malt
   src/geometry.cpp
   src/model.cpp
   src/validate.cpp
+  src/field_range.cpp
   src/status.cpp
   src/c_api.cpp)
 add_library(malt::malt ALIAS malt)

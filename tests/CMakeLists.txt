@@ -28,12 +28,13 @@ endfunction()
 malt_test(test_firmware_unit LABEL unit
   SOURCES firmware/test_punching.cpp firmware/test_geometry.cpp firmware/test_tip_correction.cpp
           firmware/test_interface_friction.cpp firmware/test_model.cpp firmware/test_validation.cpp
-          firmware/test_stability.cpp firmware/test_quadrature_rules.cpp
+          firmware/test_stability.cpp firmware/test_quadrature_rules.cpp firmware/test_past_tip.cpp
   LIBS malt)
 target_include_directories(test_firmware_unit PRIVATE ${PROJECT_SOURCE_DIR}/firmware_lib/src)
 
 malt_test(test_firmware_reference LABEL reference
-  SOURCES firmware/test_general_failure.cpp firmware/test_reference.cpp
+  SOURCES firmware/test_general_failure.cpp firmware/test_reference.cpp firmware/test_corners.cpp
+          firmware/test_float_accuracy.cpp
   LIBS malt_reference)
 
 # Allocation counting replaces global operator new/malloc: its own binary.

@@ -9,6 +9,20 @@
  *   malt_field bad;
  *   if (malt_configure(&soil, &tool, &opt, &model, &bad) != MALT_OK) { ...malt_field_name(bad)... }
  *   malt_force_result f = malt_force(&model, depth_m);
+ *
+ * A refused value: malt_field_range() gives the range the field had to be
+ * in, the same range that the node's configuration and `malt predict` quote
+ * for the same value (they all validate through malt::Model::validate).
+ *
+ * Cohesion rule (opt.cohesion_rule), for punching only (general failure
+ * uses C' = C under both rules):
+ *   MALT_COHESION_TABLE7 (default): soil.cohesion is the DEM's interparticle
+ *     parameter C, as in the paper's modified model (Table 7), and the model
+ *     uses C' = psi C / mu_gg: type A, C = 100 Pa, mu_gg = 0.1 -> C' = 600 Pa.
+ *   MALT_COHESION_AS_GIVEN: soil.cohesion is already the bulk cohesion C'
+ *     (a shear-box or triaxial value): C' = C.
+ *     malt_options_default(&opt); opt.cohesion_rule = MALT_COHESION_AS_GIVEN;
+ *     soil.cohesion = 450.0;  (measured bulk cohesion [Pa])
  */
 #ifndef MALT_H
 #define MALT_H
@@ -42,7 +56,11 @@ enum { MALT_CONE = 0, MALT_SQUARE_PYRAMID = 1, MALT_TRIANGULAR_PRISM = 2 };
 enum { MALT_GENERAL_FAILURE = 0, MALT_PUNCHING = 1 };
 enum { MALT_COHESION_AS_GIVEN = 0, MALT_COHESION_TABLE7 = 1 };
 enum { MALT_ACCURACY_FAST = 0, MALT_ACCURACY_LOW = 1, MALT_ACCURACY_STANDARD = 2, MALT_ACCURACY_HIGH = 3 };
-enum { MALT_FLAG_ABOVE_SURFACE = 1, MALT_FLAG_PAST_TIP = 2, MALT_FLAG_PAST_BODY = 4 };
+/* force() flags. PAST_TIP: the body above the tip is in the bed and adds
+ * K_phi rho_g psi g S(h) (z - h) without f(Theta). BEYOND_TESTED: the tip is
+ * more than 3 widths (2 l) below full burial, z > h + 6 l, far past the
+ * paper's runs (which end at z = h): the force is an extrapolation. */
+enum { MALT_FLAG_ABOVE_SURFACE = 1, MALT_FLAG_PAST_TIP = 2, MALT_FLAG_PAST_BODY = 4, MALT_FLAG_BEYOND_TESTED = 8 };
 
 typedef struct malt_soil {
   double friction_angle;   /* phi, angle of repose [rad] */
@@ -65,10 +83,22 @@ typedef struct malt_intruder {
 
 typedef struct malt_options {
   int failure_mode;       /* MALT_GENERAL_FAILURE or MALT_PUNCHING */
-  int cohesion_rule;      /* MALT_COHESION_AS_GIVEN or MALT_COHESION_TABLE7 */
+  int cohesion_rule;      /* MALT_COHESION_TABLE7 (default) or MALT_COHESION_AS_GIVEN: see above */
   int interface_friction; /* nonzero: apply Eq. 15 */
-  int accuracy;           /* MALT_ACCURACY_* */
+  int accuracy;           /* MALT_ACCURACY_*, default FAST (quickest and most accurate but HIGH in double) */
 } malt_options;
+
+/* The accepted range of one field, SI units (angles in rad). */
+typedef struct malt_range {
+  double lo, hi;      /* bounds; hi is +inf where infinity_ok */
+  int lo_open;        /* nonzero: lo itself is refused, (lo, hi] */
+  int infinity_ok;    /* nonzero: +inf is accepted (body_length) */
+  int integer;        /* nonzero: whole numbers only (counts, enum codes) */
+  int used;           /* zero: these inputs ignore the field (prism_length of a cone) */
+  int depends;        /* nonzero: the bounds depend on other fields, see note */
+  const char* unit;   /* "" when dimensionless or a code; never NULL */
+  const char* note;   /* why a dependent bound; "" otherwise; never NULL */
+} malt_range;
 
 typedef struct malt_force_result {
   double force;    /* F_p [N] */
@@ -117,6 +147,14 @@ malt_status malt_force_batch(const malt_model* model, const double* depths, malt
 malt_status malt_force_batchf(const malt_modelf* model, const float* depths, malt_force_resultf* out, size_t count);
 
 malt_status malt_coefficients_get(const malt_model* model, malt_coefficients* out);
+
+/* The range `field` must lie in, given the other inputs (mu_gg's lower bound
+ * depends on psi, C, the failure mode and the cohesion rule). soil, tool and
+ * opt may all be NULL: the field's range on its own. MALT_INCONSISTENT if
+ * out is NULL or only some of soil, tool, opt are; MALT_OUT_OF_RANGE for an
+ * unknown field. */
+malt_status malt_field_range(malt_field field, const malt_soil* soil, const malt_intruder* tool,
+                             const malt_options* opt, malt_range* out);
 
 const char* malt_status_name(malt_status status);
 const char* malt_field_name(malt_field field);

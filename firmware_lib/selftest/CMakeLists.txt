@@ -10,7 +10,7 @@ find_program(MALT_HOST_CXX NAMES c++ g++ clang++ REQUIRED DOC "host C++ compiler
 set(_lib ${PROJECT_SOURCE_DIR}/firmware_lib)
 set(_gen_sources ${PROJECT_SOURCE_DIR}/tools/gen_selftest_expected.cpp
     ${_lib}/src/coefficients.cpp ${_lib}/src/gauss_legendre.cpp ${_lib}/src/geometry.cpp
-    ${_lib}/src/model.cpp ${_lib}/src/validate.cpp ${_lib}/src/status.cpp)
+    ${_lib}/src/model.cpp ${_lib}/src/validate.cpp ${_lib}/src/field_range.cpp ${_lib}/src/status.cpp)
 file(GLOB _lib_headers CONFIGURE_DEPENDS ${_lib}/include/malt/*.hpp ${_lib}/src/*.hpp ${_lib}/src/*.inc)
 set(_expected ${CMAKE_CURRENT_BINARY_DIR}/selftest_expected.inc)
 add_custom_command(

@@ -7,6 +7,7 @@
 #include <new>  // std::launder only: nothing here allocates
 #include <type_traits>
 
+#include "malt/field_range.hpp"
 #include "malt/model.hpp"
 
 namespace {
@@ -20,6 +21,12 @@ static_assert(MALT_CONE == static_cast<int>(malt::Shape::cone), "MALT_CONE");
 static_assert(MALT_SQUARE_PYRAMID == static_cast<int>(malt::Shape::square_pyramid), "MALT_SQUARE_PYRAMID");
 static_assert(MALT_TRIANGULAR_PRISM == static_cast<int>(malt::Shape::triangular_prism), "MALT_TRIANGULAR_PRISM");
 static_assert(malt::shape_count == 3, "a new shape needs its MALT_ code in malt.h and a line above");
+constexpr int flag(malt::ForceFlag f) { return static_cast<int>(f); }
+static_assert(MALT_FLAG_BEYOND_TESTED == flag(malt::flag_beyond_tested) && MALT_FLAG_PAST_BODY == flag(malt::flag_past_body) &&
+                  MALT_FLAG_PAST_TIP == flag(malt::flag_past_tip) &&
+                  MALT_FLAG_ABOVE_SURFACE == flag(malt::flag_above_surface),
+              "malt.h's flags are malt::ForceFlag");
+static_assert(MALT_FIELD_DEPTH == static_cast<int>(malt::Field::depth), "malt.h's fields are malt::Field");
 
 template <typename T>
 malt::SoilT<T> to_soil(const malt_soil& s) {
@@ -163,6 +170,22 @@ malt_status malt_force_batch(const malt_model* model, const double* depths, malt
 
 malt_status malt_force_batchf(const malt_modelf* model, const float* depths, malt_force_resultf* out, size_t count) {
   return force_batch(model, depths, out, count);
+}
+
+malt_status malt_field_range(malt_field field, const malt_soil* soil, const malt_intruder* tool,
+                             const malt_options* opt, malt_range* out) {
+  if (out == nullptr) return MALT_INCONSISTENT;
+  const bool none = soil == nullptr && tool == nullptr && opt == nullptr;
+  const bool all = soil != nullptr && tool != nullptr && opt != nullptr;
+  if (!none && !all) return MALT_INCONSISTENT;
+  const auto f = static_cast<malt::Field>(field);
+  if (field <= MALT_FIELD_NONE || field > MALT_FIELD_DEPTH) return MALT_OUT_OF_RANGE;
+  const malt::FieldRange<double> r =
+      none ? malt::field_range<double>(f)
+           : malt::field_range(f, to_soil<double>(*soil), to_intruder<double>(*tool), to_options(*opt));
+  *out = malt_range{r.lo, r.hi, r.lo_open ? 1 : 0, r.infinity_ok ? 1 : 0, r.integer ? 1 : 0, r.used ? 1 : 0,
+                    r.depends ? 1 : 0, r.unit, r.note};
+  return MALT_OK;
 }
 
 malt_status malt_coefficients_get(const malt_model* model, malt_coefficients* out) {

@@ -14,6 +14,7 @@
 #include <limits>
 
 #include "gauss_legendre.hpp"
+#include "malt/limits.hpp"
 #include "math_util.hpp"
 
 namespace malt {
@@ -100,6 +101,9 @@ BearingFactors<T> factors_from_integral(T phi, T j_prime) noexcept {
 }
 
 #include "slip_line_chebyshev.inc"
+// Accuracy::fast (the default) is a fit over [0, φ_max]: it must cover every
+// φ configure() accepts, so that no accepted input is extrapolated.
+static_assert(kChebyshevPhiMax == limits::friction_angle_max, "refit the Chebyshev series to the accepted φ range");
 
 }  // namespace
 

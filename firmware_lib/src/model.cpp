@@ -25,6 +25,7 @@ ConfigResult Model<T>::configure(const SoilT<T>& soil, const IntruderT<T>& intru
   c.stagnant_angle = stagnant_zone_angle(phi);
   c.tip_correction = tip_correction(intruder.tip_half_angle, phi);  // Eq. 9
   // Table 7: C' = ψ C / μ_gg for punching, C' = C for general failure.
+  // validate() bounds μ_gg so that C' ≤ limits::cohesion_max (finite).
   const bool punching_rule =
       options.cohesion_rule == CohesionRule::table7 && options.failure_mode == FailureMode::punching;
   c.bulk_cohesion = (punching_rule && soil.cohesion > T(0))
@@ -40,7 +41,8 @@ ConfigResult Model<T>::configure(const SoilT<T>& soil, const IntruderT<T>& intru
   const T order = static_cast<T>(m.geometry_.section_exponent() + 1);
   c.characteristic_depth = order * cohesion_gain / friction_gain;
   const T teeth = static_cast<T>(intruder.tooth_count);
-  m.volume_gain_ = teeth * friction_gain;
+  m.tip_gain_ = teeth * friction_gain;
+  m.body_gain_ = teeth * c.K_phi * unit_weight;
   m.area_gain_ = teeth * cohesion_gain;
   m.tooth_count_ = intruder.tooth_count;
   m.configured_ = true;
@@ -64,10 +66,12 @@ ForceResult<T> Model<T>::force(T z) const noexcept {
     return out;
   }
   const Section<T> s = geometry_.at(z);
-  out.friction = volume_gain_ * s.volume;  // Eq. 4, first term
-  out.cohesion = area_gain_ * s.area;      // Eq. 4, second term
+  // Eq. 4, first term: f(Θ) V_p for the tip (Eq. 9's stagnant zone in front
+  // of it), extended past the tip by the body's S(h) (z - h) without f.
+  out.friction = tip_gain_ * s.tip_volume + body_gain_ * s.body_volume;
+  out.cohesion = area_gain_ * s.area;  // Eq. 4, second term
   out.force = out.friction + out.cohesion;
-  out.slope = volume_gain_ * s.area + area_gain_ * s.area_slope;  // dV/dz = S
+  out.slope = tip_gain_ * s.tip_rate + body_gain_ * s.body_rate + area_gain_ * s.area_slope;
   out.flags = s.flags;
   return out;
 }

@@ -1,30 +1,36 @@
-// Input validation of configure(): every field is checked for NaN/Inf and for
-// the documented domain (limits.hpp, docs/model.md), and the first bad field
-// is named.
+// Input validation of configure(): every field is checked for NaN/Inf and
+// against its range (malt/field_range.hpp, the one table every front end
+// quotes), and the first bad field is named.
 #include <cmath>
 
-#include "malt/limits.hpp"
+#include "malt/field_range.hpp"
 #include "malt/model.hpp"
 
 namespace malt {
 namespace {
 
+/// NaN or ±Inf (except +Inf where the field takes it) is not_finite; outside
+/// the field's own range out_of_range; inside it but outside the range the
+/// other fields allow, inconsistent.
 template <typename T>
-bool check(ConfigResult& r, Field field, T value, T lo, T hi) noexcept {
-  if (!r.ok()) return false;
-  if (!std::isfinite(value)) {
+void check(ConfigResult& r, Field field, T value, const SoilT<T>& soil, const IntruderT<T>& intruder,
+           const Options& options) noexcept {
+  if (!r.ok()) return;
+  const FieldRange<T> alone = field_range<T>(field);
+  if (std::isnan(value) || (std::isinf(value) && !(alone.infinity_ok && value > T(0)))) {
     r = ConfigResult{Status::not_finite, field};
-  } else if (!(value >= lo && value <= hi)) {
+  } else if (!in_range(value, alone)) {
     r = ConfigResult{Status::out_of_range, field};
+  } else if (!in_range(value, field_range(field, soil, intruder, options))) {
+    r = ConfigResult{Status::inconsistent, field};
   }
-  return r.ok();
 }
 
+/// An enum or count stored as an integer: out_of_range outside its codes.
 template <typename T>
-bool check_positive(ConfigResult& r, Field field, T value, T hi) noexcept {
-  if (!check(r, field, value, T(0), hi)) return false;
-  if (!(value > T(0))) r = ConfigResult{Status::out_of_range, field};
-  return r.ok();
+void check_code(ConfigResult& r, Field field, unsigned value) noexcept {
+  if (!r.ok()) return;
+  if (!in_range(static_cast<T>(value), field_range<T>(field))) r = ConfigResult{Status::out_of_range, field};
 }
 
 }  // namespace
@@ -33,35 +39,28 @@ template <typename T>
 ConfigResult Model<T>::validate(const SoilT<T>& soil, const IntruderT<T>& intruder,
                                 const Options& options) noexcept {
   ConfigResult r;
-  // Soil. Upper bounds keep every product of Eq. 4 finite in float.
-  check(r, Field::friction_angle, soil.friction_angle, T(0), T(limits::friction_angle_max));
-  check_positive(r, Field::grain_density, soil.grain_density, T(3e4));
-  check_positive(r, Field::packing_fraction, soil.packing_fraction, T(limits::packing_fraction_max));
-  check_positive(r, Field::gravity, soil.gravity, T(2e3));
-  check(r, Field::cohesion, soil.cohesion, T(0), T(1e9));
-  check(r, Field::grain_friction, soil.grain_friction, T(0), T(10));
+  const auto& s = soil;
+  const auto& t = intruder;
+  const auto& o = options;
+  // Soil (μ_gg last: its range depends on ψ and C).
+  check(r, Field::friction_angle, s.friction_angle, s, t, o);
+  check(r, Field::grain_density, s.grain_density, s, t, o);
+  check(r, Field::packing_fraction, s.packing_fraction, s, t, o);
+  check(r, Field::gravity, s.gravity, s, t, o);
+  check(r, Field::cohesion, s.cohesion, s, t, o);
+  // Options before μ_gg: its range depends on the failure mode and rule.
+  check_code<T>(r, Field::failure_mode, static_cast<unsigned>(o.failure_mode));
+  check_code<T>(r, Field::cohesion_rule, static_cast<unsigned>(o.cohesion_rule));
+  check_code<T>(r, Field::accuracy, static_cast<unsigned>(o.accuracy));
+  check(r, Field::grain_friction, s.grain_friction, s, t, o);
   // Intruder.
-  if (r.ok() && !is_known(intruder.shape)) r = ConfigResult{Status::out_of_range, Field::shape};
-  check(r, Field::tip_half_angle, intruder.tip_half_angle, T(limits::tip_half_angle_min),
-        T(limits::tip_half_angle_max));
-  check_positive(r, Field::base_half_width, intruder.base_half_width, T(100));
-  if (describe(intruder.shape).uses_prism_length)
-    check_positive(r, Field::prism_length, intruder.prism_length, T(1000));
-  if (r.ok()) {  // body_length may be +inf (an endless shaft), never NaN or negative
-    if (std::isnan(intruder.body_length)) r = ConfigResult{Status::not_finite, Field::body_length};
-    else if (!(intruder.body_length >= T(0))) r = ConfigResult{Status::out_of_range, Field::body_length};
-  }
-  check(r, Field::interface_friction, intruder.interface_friction, T(0), T(10));
-  if (r.ok() && (intruder.tooth_count < 1 || intruder.tooth_count > limits::tooth_count_max))
-    r = ConfigResult{Status::out_of_range, Field::tooth_count};
-  // Options.
-  if (r.ok() && static_cast<unsigned>(options.failure_mode) > 1U) r = ConfigResult{Status::out_of_range, Field::failure_mode};
-  if (r.ok() && static_cast<unsigned>(options.cohesion_rule) > 1U) r = ConfigResult{Status::out_of_range, Field::cohesion_rule};
-  if (r.ok() && static_cast<unsigned>(options.accuracy) > 3U) r = ConfigResult{Status::out_of_range, Field::accuracy};
-  // Table 7 punching divides C by μ_gg.
-  if (r.ok() && options.failure_mode == FailureMode::punching && options.cohesion_rule == CohesionRule::table7 &&
-      soil.cohesion > T(0) && !(soil.grain_friction > T(0)))
-    r = ConfigResult{Status::inconsistent, Field::grain_friction};
+  check_code<T>(r, Field::shape, static_cast<unsigned>(t.shape));
+  check(r, Field::tip_half_angle, t.tip_half_angle, s, t, o);
+  check(r, Field::base_half_width, t.base_half_width, s, t, o);
+  if (r.ok() && describe(t.shape).uses_prism_length) check(r, Field::prism_length, t.prism_length, s, t, o);
+  check(r, Field::body_length, t.body_length, s, t, o);
+  check(r, Field::interface_friction, t.interface_friction, s, t, o);
+  check_code<T>(r, Field::tooth_count, t.tooth_count);
   return r;
 }
 

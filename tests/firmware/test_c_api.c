@@ -84,6 +84,34 @@ int main(void) {
   CHECK(malt_force(NULL, 0.1).status == MALT_INCONSISTENT);
   CHECK(strcmp(malt_status_name(MALT_OUT_OF_RANGE), "out of range") == 0);
 
+  /* The range a refused field had to be in (the same table configure uses). */
+  malt_range range;
+  CHECK(malt_field_range(MALT_FIELD_TIP_HALF_ANGLE, NULL, NULL, NULL, &range) == MALT_OK);
+  CHECK(range.hi < flat.tip_half_angle && range.lo > 0.0 && strcmp(range.unit, "rad") == 0);
+  CHECK(malt_field_range(MALT_FIELD_BODY_LENGTH, NULL, NULL, NULL, &range) == MALT_OK);
+  CHECK(range.infinity_ok && isinf(range.hi));
+  CHECK(malt_field_range(MALT_FIELD_TOOTH_COUNT, NULL, NULL, NULL, &range) == MALT_OK);
+  CHECK(range.integer && range.lo == 1.0 && range.hi == 1024.0);
+  /* Punching with the table7 rule: mu_gg >= psi C / 1e9 (C' stays finite). */
+  malt_soil cohesive = soil;
+  cohesive.cohesion = 5e8;
+  cohesive.grain_friction = 1e-300;
+  malt_options punching = opt;
+  punching.failure_mode = MALT_PUNCHING;
+  CHECK(malt_configure(&cohesive, &tool, &punching, &model, &bad) == MALT_INCONSISTENT);
+  CHECK(bad == MALT_FIELD_GRAIN_FRICTION);
+  CHECK(malt_field_range(bad, &cohesive, &tool, &punching, &range) == MALT_OK);
+  CHECK(range.depends && fabs(range.lo - cohesive.packing_fraction * 5e8 / 1e9) < 1e-15 && range.note[0] != 0);
+  CHECK(malt_field_range(MALT_FIELD_GRAIN_FRICTION, &cohesive, NULL, &punching, &range) == MALT_INCONSISTENT);
+  CHECK(malt_field_range((malt_field)99, NULL, NULL, NULL, &range) == MALT_OUT_OF_RANGE);
+  /* The cohesion rule that reads C as a measured bulk cohesion. */
+  punching.cohesion_rule = MALT_COHESION_AS_GIVEN;
+  cohesive.grain_friction = 0.8;
+  CHECK(malt_configure(&cohesive, &tool, &punching, &model, &bad) == MALT_OK);
+  CHECK(malt_coefficients_get(&model, &c) == MALT_OK && c.bulk_cohesion == 5e8);
+  /* Defaults: table7 and the fast accuracy setting. */
+  CHECK(opt.cohesion_rule == MALT_COHESION_TABLE7 && opt.accuracy == MALT_ACCURACY_FAST);
+
   if (failures == 0) printf("c_api: all checks passed\n");
   return failures == 0 ? 0 : 1;
 }

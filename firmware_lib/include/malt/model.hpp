@@ -14,6 +14,7 @@
 
 #include "malt/coefficients.hpp"
 #include "malt/geometry.hpp"
+#include "malt/limits.hpp"
 #include "malt/params.hpp"
 #include "malt/status.hpp"
 
@@ -38,7 +39,7 @@ struct Coefficients {
 template <typename T>
 struct ForceResult {
   T force{};     ///< F_p [N]
-  T friction{};  ///< f K_φ ρ_g ψ g V_p [N]
+  T friction{};  ///< K_φ ρ_g ψ g (f V_tip + V_body) [N] (f V_p within the tip)
   T cohesion{};  ///< K_c C' S_p [N]
   T slope{};     ///< dF_p/dz [N/m]
   Status status{Status::ok};
@@ -49,7 +50,7 @@ template <typename T>
 class Model {
  public:
   /// Depths beyond this magnitude are rejected (keeps float results finite).
-  static constexpr T depth_limit = T(1000);  ///< [m]
+  static constexpr T depth_limit = T(limits::depth_max);  ///< [m]
 
   /// Checks every field; ok or the first bad field. Does no quadrature.
   static ConfigResult validate(const SoilT<T>& soil, const IntruderT<T>& intruder,
@@ -61,7 +62,9 @@ class Model {
                                 const Options& options, Model& out) noexcept;
 
   /// Eq. 4 at depth z [m] below the initial free surface (z < 0: above it,
-  /// F = 0). NaN, Inf or |z| > depth_limit: an error status and zeros.
+  /// F = 0). Past the tip height h the body adds K_φ ρ_g ψ g S(h) (z - h)
+  /// without f(Θ) (docs/model.md, "Past the tip"). NaN, Inf or
+  /// |z| > depth_limit: an error status and zeros.
   ForceResult<T> force(T z) const noexcept;
 
   /// force() over `count` depths. Returns the most severe status met
@@ -76,8 +79,9 @@ class Model {
  private:
   Coefficients<T> coefficients_{};
   Geometry<T> geometry_{};
-  T volume_gain_{};  // N f K_φ ρ_g ψ g [N/m³]
-  T area_gain_{};    // N K_c C' [N/m²] = [Pa]
+  T tip_gain_{};   // N f K_φ ρ_g ψ g [N/m³]: the tip with its stagnant zone
+  T body_gain_{};  // N K_φ ρ_g ψ g [N/m³]: the body above the tip, no stagnant zone
+  T area_gain_{};  // N K_c C' [N/m²] = [Pa]
   std::uint16_t tooth_count_{0};
   bool configured_{false};
 };

@@ -16,7 +16,12 @@ enum class FailureMode : std::uint8_t {
   punching = 1,  ///< Eq. 14, failure confined around the intruder
 };
 
-/// How the bulk cohesive stress C' of Eq. 4 follows from the soil's C.
+/// How the bulk cohesive stress C' of Eq. 4 follows from the soil's C. The
+/// two rules differ in punching only (general failure: C' = C in both).
+/// Default table7: C is read as the DEM's interparticle cohesion parameter,
+/// as in the paper's modified model, its simulator and its run headers. A
+/// measured bulk cohesion (shear box, triaxial) is already C': use as_given.
+/// docs/model.md, "Which cohesion rule".
 enum class CohesionRule : std::uint8_t {
   as_given = 0,  ///< C' = C: C is already a bulk stress (paper's unmodified model)
   table7 = 1,    ///< C' = C (general), C' = ψ C / μ_gg (punching): C is the DEM parameter
@@ -24,13 +29,29 @@ enum class CohesionRule : std::uint8_t {
 
 /// Accuracy of the coefficient integrals of Eq. 7-8 (set-up cost only; the
 /// per-tick force() cost is the same for all). Errors and set-up times are
-/// measured in docs/accuracy.md.
+/// measured in docs/accuracy.md. The default is `fast`: it is both the
+/// quickest and, in float and in double, more accurate than `low` and
+/// `standard`; its fit spans the whole accepted φ range [0, 60°].
 enum class Accuracy : std::uint8_t {
-  fast = 0,      ///< Chebyshev polynomial over φ (no quadrature): MCUs, hot swaps
+  fast = 0,      ///< Chebyshev polynomial over φ (no quadrature) (default)
   low = 1,       ///< Gauss-Legendre 8 x 8
-  standard = 2,  ///< Gauss-Legendre 12 x 12 (default)
-  high = 3,      ///< Gauss-Legendre 20 x 20
+  standard = 2,  ///< Gauss-Legendre 12 x 12
+  high = 3,      ///< Gauss-Legendre 20 x 20: the only setting better than fast, in double only
 };
+
+/// The name of each option value in files and on command lines, in enum
+/// order (the node's TOML, `malt predict`, docs).
+template <typename E>
+struct EnumName {
+  E value;
+  const char* name;
+};
+inline constexpr EnumName<FailureMode> kFailureModes[] = {{FailureMode::general, "general"},
+                                                          {FailureMode::punching, "punching"}};
+inline constexpr EnumName<CohesionRule> kCohesionRules[] = {{CohesionRule::as_given, "as_given"},
+                                                            {CohesionRule::table7, "table7"}};
+inline constexpr EnumName<Accuracy> kAccuracies[] = {
+    {Accuracy::fast, "fast"}, {Accuracy::low, "low"}, {Accuracy::standard, "standard"}, {Accuracy::high, "high"}};
 
 template <typename T>
 struct SoilT {
@@ -59,15 +80,20 @@ struct Options {
   FailureMode failure_mode{FailureMode::general};
   CohesionRule cohesion_rule{CohesionRule::table7};
   bool interface_friction{true};  ///< apply Eq. 15 (the paper's modification)
-  Accuracy accuracy{Accuracy::standard};
+  Accuracy accuracy{Accuracy::fast};
 
   /// The paper's unmodified model (Table 4): general failure, C' = C, no Eq. 15.
   static constexpr Options unmodified() noexcept {
-    return Options{FailureMode::general, CohesionRule::as_given, false, Accuracy::standard};
+    Options o;
+    o.cohesion_rule = CohesionRule::as_given;
+    o.interface_friction = false;
+    return o;
   }
   /// The paper's modified model (Table 7) for a given failure mode.
   static constexpr Options modified(FailureMode mode) noexcept {
-    return Options{mode, CohesionRule::table7, true, Accuracy::standard};
+    Options o;
+    o.failure_mode = mode;
+    return o;
   }
 };
 

@@ -48,8 +48,11 @@ enum class Field : std::uint8_t {
 enum ForceFlag : std::uint8_t {
   flag_none = 0,
   flag_above_surface = 1U << 0,  ///< z < 0: the tool is not in the bed, F = 0
-  flag_past_tip = 1U << 1,       ///< z > tip height: the shaft is in the bed
+  flag_past_tip = 1U << 1,       ///< z > tip height h: the body is in the bed (our extension)
   flag_past_body = 1U << 2,      ///< z > total length: held at full burial
+  /// z > h + 3 · 2 l (limits::tested_widths_past_tip): far past the paper's
+  /// runs, which end at full burial; the force is an extrapolation.
+  flag_beyond_tested = 1U << 3,
 };
 
 /// Result of configure(): a status and the field it names.
