@@ -8,12 +8,19 @@ target_include_directories(malt_paper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_paper PUBLIC malt)
 malt_warnings(malt_paper)
 
+# The model's input fields as files and command lines name them, and the
+# one message a refused value gets (node configuration, `malt predict`).
+add_library(malt_input_fields fields/input_fields.cpp)
+target_include_directories(malt_input_fields PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(malt_input_fields PUBLIC malt)
+malt_warnings(malt_input_fields)
+
 # The validation pipeline: runs from LCM in, k and R² out.
 add_library(malt_validate
   validate/run_collector.cpp validate/regression.cpp validate/validator.cpp
   validate/report.cpp validate/synthetic.cpp validate/sources.cpp)
 target_include_directories(malt_validate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(malt_validate PUBLIC malt_paper malt_msgs malt_lcmlog malt_run_header Eigen3::Eigen)
+target_link_libraries(malt_validate PUBLIC malt_paper malt_input_fields malt_msgs malt_lcmlog malt_run_header Eigen3::Eigen)
 malt_warnings(malt_validate)
 
 # The CAN node: codec (scaling from the signal table that mirrors
@@ -29,7 +36,7 @@ malt_warnings(malt_can)
 find_package(tomlplusplus QUIET)
 add_library(malt_node_config node/node_config.cpp)
 target_include_directories(malt_node_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/common)
-target_link_libraries(malt_node_config PUBLIC malt_can)
+target_link_libraries(malt_node_config PUBLIC malt_can malt_input_fields)
 if(TARGET tomlplusplus::tomlplusplus)
   target_link_libraries(malt_node_config PUBLIC tomlplusplus::tomlplusplus)
 endif()
@@ -42,7 +49,7 @@ target_include_directories(malt_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_replay PUBLIC malt_can malt_validate malt_lcmlog malt_run_header nlohmann_json::nlohmann_json)
 malt_warnings(malt_replay)
 
-add_library(malt_commands cli/predict.cpp cli/validate_command.cpp cli/replay_command.cpp)
+add_library(malt_commands cli/predict.cpp cli/model_options.cpp cli/number_option.cpp cli/validate_command.cpp cli/replay_command.cpp)
 target_include_directories(malt_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_commands PUBLIC malt_validate malt_replay malt_node_config malt_files CLI11::CLI11)
 target_compile_definitions(malt_commands PRIVATE MALT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

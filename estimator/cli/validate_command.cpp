@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "atomic_file.hpp"
+#include "cli/number_option.hpp"
 #include "channels.hpp"
 #include "lcmlog/event_log.hpp"
 #include "malt_rt/validation_result_t.hpp"
@@ -21,11 +22,25 @@
 namespace malt::cli {
 namespace {
 
+// Accepted option values (NaN, Inf, negative and absurd values are errors).
+constexpr double kLiveMaxSeconds = 600.0;                         // listen_live's overall limit
+const NumberRange kRunsRange{0, 1e6, false, true, ""};             // 0: until idle
+const NumberRange kIdleRange{0, kLiveMaxSeconds, true, false, " s"};
+/// k = F_model / F_DEM > 0: k <= 0 made negative or infinite forces that
+/// validate accepted; 1e-3 to 1e3 spans any plausible model error.
+const NumberRange kSynthK{1e-3, 1e3, false, false, ""};
+/// Relative Gaussian noise: at 0.2 a negative DEM force needs a 5-sigma draw.
+const NumberRange kSynthNoise{0, 0.2, false, false, ""};
+/// Per run; 16 runs of 10,000 samples make a 23 MB log, held in memory while written.
+const NumberRange kSynthSamples{2, 10000, false, true, ""};
+const NumberRange kSynthRate{0, 1e6, false, false, " messages/s"};
+constexpr int kNoRunsExit = 3;  ///< `malt validate` read no usable run (docs/validation.md)
+
 struct ValidateArgs {
   std::string log;
   std::string url;
-  int runs{0};
-  double idle_timeout{5.0};
+  std::string runs{"0"};
+  std::string idle_timeout{"5"};
   std::string out_dir{"out/validation"};
   std::string publish;
   bool plot{false};
@@ -60,11 +75,19 @@ int run_validate(const ValidateArgs& a) {
     std::fprintf(stderr, "malt validate: give exactly one of --log FILE or --url URL\n");
     return 2;
   }
-  validate::RunCollector collector;
   std::string error;
-  const bool ok = a.log.empty()
-                      ? validate::listen_live(validate::LiveOptions{a.url, a.runs, a.idle_timeout, 600.0}, collector, &error)
-                      : validate::read_log(a.log, collector, &error);
+  double runs = 0, idle_timeout = 0;
+  if (!checked_number("--runs", a.runs, kRunsRange, runs, error) ||
+      !checked_number("--idle-timeout", a.idle_timeout, kIdleRange, idle_timeout, error)) {
+    std::fprintf(stderr, "malt validate: %s\n", error.c_str());
+    return 2;
+  }
+  validate::RunCollector collector;
+  const bool ok =
+      a.log.empty()
+          ? validate::listen_live(validate::LiveOptions{a.url, static_cast<int>(runs), idle_timeout, kLiveMaxSeconds},
+                                  collector, &error)
+          : validate::read_log(a.log, collector, &error);
   if (!ok) {
     std::fprintf(stderr, "malt validate: %s\n", error.c_str());
     return 1;
@@ -83,10 +106,11 @@ int run_validate(const ValidateArgs& a) {
     else
       std::printf("%-48.48s %-10s rejected: %s\n", r.run_id.c_str(), validate::variant_name(r.variant), r.message.c_str());
   }
+  std::string without_runs;  // the variants no run could be used for
   for (auto v : {validate::Variant::unmodified, validate::Variant::modified}) {
     const auto s = validate::summarize(results, v);
-    std::printf("|k-1| %-10s = %.3f +- %.3f over %zu runs\n", validate::variant_name(v), s.mean_abs_k_minus_1,
-                s.std_abs_k_minus_1, s.runs);
+    std::printf("|k-1| %-10s = %s\n", validate::variant_name(v), validate::summary_text(s, "+-").c_str());
+    if (s.runs == 0) without_runs = without_runs.empty() ? std::string(validate::variant_name(v)) + " model" : "either model";
   }
   const auto& diag = collector.diagnostics();
   if (diag.total() > 0) {
@@ -117,18 +141,23 @@ int run_validate(const ValidateArgs& a) {
     std::fprintf(stderr, "malt validate: could not publish results to %s\n", a.publish.c_str());
     return 1;
   }
+  if (!without_runs.empty()) {  // the reports say why; the verdict is "nothing validated"
+    std::fprintf(stderr, "malt validate: no runs: no usable run for the %s (%zu runs read, %zu results)\n",
+                 without_runs.c_str(), collector.runs().size(), results.size());
+    return kNoRunsExit;
+  }
   return 0;
 }
 
 struct SynthArgs {
   std::string out;
   std::string url;
-  double k{1.3};
-  double noise{0.02};
+  std::string k{"1.3"};
+  std::string noise{"0.02"};
   unsigned seed{1};
-  int samples{50};
+  std::string samples{"50"};
   bool faults{false};
-  double rate_hz{0};
+  std::string rate_hz{"0"};
 };
 
 int run_synth(const SynthArgs& a) {
@@ -136,11 +165,19 @@ int run_synth(const SynthArgs& a) {
     std::fprintf(stderr, "malt synth: give exactly one of --out FILE or --url URL\n");
     return 2;
   }
+  std::string error;
+  double k = 0, noise = 0, samples = 0, rate = 0;
+  if (!checked_number("--k", a.k, kSynthK, k, error) || !checked_number("--noise", a.noise, kSynthNoise, noise, error) ||
+      !checked_number("--samples", a.samples, kSynthSamples, samples, error) ||
+      !checked_number("--rate", a.rate_hz, kSynthRate, rate, error)) {
+    std::fprintf(stderr, "malt synth: %s\n", error.c_str());
+    return 2;
+  }
   validate::SyntheticOptions opt;
-  opt.k_true = a.k;
-  opt.noise = a.noise;
+  opt.k_true = k;
+  opt.noise = noise;
   opt.seed = a.seed;
-  opt.samples_per_run = a.samples;
+  opt.samples_per_run = static_cast<int>(samples);
   opt.faults = a.faults;
   const auto stream = validate::synthetic_stream(validate::small_condition_set(), opt);
   if (!a.out.empty()) {
@@ -164,7 +201,7 @@ int run_synth(const SynthArgs& a) {
   }
   for (const auto& m : stream) {
     bus.publish(m.channel, m.bytes.data(), static_cast<unsigned>(m.bytes.size()));
-    if (a.rate_hz > 0) std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / a.rate_hz));
+    if (rate > 0) std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / rate));
   }
   std::printf("published %zu messages to %s\n", stream.size(), a.url.c_str());
   return 0;
@@ -177,8 +214,9 @@ void add_validate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("validate", "k and R^2 (Eq. 10) of DEM runs against the model");
   cmd->add_option("--log", a->log, "Read runs from this LCM log file");
   cmd->add_option("--url", a->url, "Listen live on this LCM URL (udpm://..., memq://)");
-  cmd->add_option("--runs", a->runs, "Live: stop after this many runs ended");
-  cmd->add_option("--idle-timeout", a->idle_timeout, "Live: stop after this many seconds without a message [s]")
+  cmd->add_option("--runs", a->runs, "Live: stop after this many runs ended (0: at the idle timeout)")
+      ->capture_default_str();
+  cmd->add_option("--idle-timeout", a->idle_timeout, "Live: stop after this many seconds without a message, (0, 600] [s]")
       ->capture_default_str();
   cmd->add_option("--out", a->out_dir, "Output folder (validation.md, validation.csv, curves.csv)")->capture_default_str();
   cmd->add_option("--publish", a->publish, "Publish validation_result_t on MALT_VALIDATION at this LCM URL");
@@ -194,12 +232,13 @@ void add_synth_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("synth", "Synthetic DEM runs from the model with a known k (F_DEM = F_model/k)");
   cmd->add_option("--out", a->out, "Write an LCM log file");
   cmd->add_option("--url", a->url, "Publish live on this LCM URL");
-  cmd->add_option("--k", a->k, "True k = F_model / F_DEM")->capture_default_str();
-  cmd->add_option("--noise", a->noise, "Relative Gaussian noise on F_DEM")->capture_default_str();
+  cmd->add_option("--k", a->k, "True k = F_model / F_DEM, in [0.001, 1000]")->capture_default_str();
+  cmd->add_option("--noise", a->noise, "Relative Gaussian noise on F_DEM, in [0, 0.2]")->capture_default_str();
   cmd->add_option("--seed", a->seed, "Random seed")->capture_default_str();
-  cmd->add_option("--samples", a->samples, "Samples per run")->capture_default_str();
+  cmd->add_option("--samples", a->samples, "Samples per run, 2 to 10000")->capture_default_str();
   cmd->add_flag("--faults", a->faults, "Add corrupt, duplicate, orphan, unknown and rejected input");
-  cmd->add_option("--rate", a->rate_hz, "Live: messages per second (0: as fast as possible)");
+  cmd->add_option("--rate", a->rate_hz, "Live: messages per second, in [0, 1e6] (0: as fast as possible)")
+      ->capture_default_str();
   cmd->callback([a]() {
     const int rc = run_synth(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);

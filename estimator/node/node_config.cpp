@@ -5,6 +5,7 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "fields/input_fields.hpp"
 #include "toml_reader.hpp"
 
 namespace malt::node {
@@ -16,6 +17,53 @@ struct Reader : config::TomlReader {
     if (!number(key, ms, 0.001, 3.6e6)) return false;
     out = static_cast<can::Micros>(std::llround(ms * 1000.0));
     return true;
+  }
+
+  /// A model input, read as written (NaN and Inf too): its range is the
+  /// model's (model_verdict), never a second copy here.
+  bool model_field(const fields::InputField& f, Soil& soil, Intruder& tool, Options& options) {
+    const toml::node* n = at(f.key);
+    if (n == nullptr) return true;  // optional: keep the default
+    switch (f.kind) {
+      case fields::Kind::real: {
+        if (!(n->is_floating_point() || n->is_integer())) return fail(n, f.key, "must be a number");
+        fields::set_user_value(f.field, *n->value<double>(), soil, tool);
+        return true;
+      }
+      case fields::Kind::count: {
+        if (!n->is_integer()) return fail(n, f.key, "must be an integer");
+        const long long v = *n->value<long long>();
+        if (v < 0 || v > 65535) {  // does not fit the field: refuse it as the model would
+          if (error.empty())
+            error = where(n) + fields::rejection({Status::out_of_range, f.field}, soil, tool, options, f.key,
+                                                 std::to_string(v));
+          return false;
+        }
+        tool.tooth_count = static_cast<std::uint16_t>(v);
+        return true;
+      }
+      case fields::Kind::choice: {
+        std::string name;
+        if (!text(f.key, name)) return false;
+        if (fields::set_choice(f.field, name, tool, options)) return true;
+        return fail(n, f.key, fields::allowed(f.field, soil, tool, options) + " (got \"" + name + "\")");
+      }
+      case fields::Kind::flag: return boolean(f.key, options.interface_friction);
+    }
+    return true;
+  }
+
+  /// The model has the final word on every value and combination; its
+  /// refusal names the key, its line and the allowed range.
+  bool model_verdict(const Soil& soil, const Intruder& tool, const Options& options) {
+    const ConfigResult v = Modeld::validate(soil, tool, options);
+    if (v.ok()) return true;
+    const fields::InputField* f = fields::find_field(v.field);
+    const toml::node* n = f != nullptr ? at(f->key) : nullptr;
+    if (error.empty())
+      error = (n != nullptr ? where(n) : source + ": ") + fields::rejection(v, soil, tool, options) +
+              (n != nullptr ? "" : " (the default)");
+    return false;
   }
 };
 
@@ -62,36 +110,11 @@ bool parse_node_config(const std::string& text, const std::string& source_name, 
             r.text("process.lcm_url", c.process.lcm_url) &&
             r.number("process.reconnect_min_s", c.process.reconnect_min_s, 0.001, 60) &&
             r.number("process.reconnect_max_s", c.process.reconnect_max_s, 0.001, 600) &&
-            r.degrees("soil.friction_angle_deg", c.soil.friction_angle, 0, 60) &&
-            r.number("soil.grain_density", c.soil.grain_density, 0, 3e4) &&
-            r.number("soil.packing_fraction", c.soil.packing_fraction, 0, limits::packing_fraction_max) &&
-            r.number("soil.gravity", c.soil.gravity, 0, 2000) && r.number("soil.cohesion", c.soil.cohesion, 0, 1e9) &&
-            r.number("soil.grain_friction", c.soil.grain_friction, 0, 10) &&
-            r.choice("intruder.shape", c.intruder.shape, kShapes, &ShapeInfo::name, &ShapeInfo::shape) &&
-            r.degrees("intruder.tip_half_angle_deg", c.intruder.tip_half_angle, 0.5, 89) &&
-            r.number("intruder.base_half_width", c.intruder.base_half_width, 0, 100) &&
-            r.number("intruder.prism_length", c.intruder.prism_length, 0, 1000) &&
-            r.number("intruder.body_length", c.intruder.body_length, 0, 1e9) &&
-            r.number("intruder.interface_friction", c.intruder.interface_friction, 0, 10) &&
-            r.integer("intruder.tooth_count", c.intruder.tooth_count, 1, 1024) &&
-            r.choice<FailureMode>("model.failure_mode", c.options.failure_mode,
-                                  {{"general", FailureMode::general}, {"punching", FailureMode::punching}}) &&
-            r.choice<CohesionRule>("model.cohesion_rule", c.options.cohesion_rule,
-                                   {{"as_given", CohesionRule::as_given}, {"table7", CohesionRule::table7}}) &&
-            r.boolean("model.interface_friction", c.options.interface_friction) &&
-            r.choice<Accuracy>("model.accuracy", c.options.accuracy,
-                               {{"fast", Accuracy::fast}, {"low", Accuracy::low}, {"standard", Accuracy::standard},
-                                {"high", Accuracy::high}}) &&
             r.integer("model.param_set_id", c.param_set_id, 0, 4095);
   if (ok && c.process.reconnect_max_s < c.process.reconnect_min_s)
     ok = r.fail(r.at("process.reconnect_max_s"), "process.reconnect_max_s", "must be >= process.reconnect_min_s");
-  if (ok) {  // the model has the final word on combinations
-    const ConfigResult v = Modeld::validate(c.soil, c.intruder, c.options);
-    if (!v.ok()) {
-      error = source_name + ": the model rejects " + field_name(v.field) + " (" + status_name(v.status) + ")";
-      return false;
-    }
-  }
+  for (const fields::InputField& f : fields::input_fields()) ok = ok && r.model_field(f, c.soil, c.intruder, c.options);
+  if (ok) ok = r.model_verdict(c.soil, c.intruder, c.options);
   if (!ok) {
     error = r.error;
     return false;

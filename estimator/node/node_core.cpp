@@ -113,7 +113,10 @@ void NodeCore::on_depth(const Frame& frame, Micros now, Outputs& out) noexcept {
   last_force_ = f;
   ++counters_.depth_ok;
   std::uint8_t extra = 0;
-  if (f.flags & (flag_above_surface | flag_past_body)) extra = static_cast<std::uint8_t>(extra | can::force_outside_model);
+  // "Outside model": above the surface, past the body, or beyond the tested
+  // range (the 4-bit ForceStatus has no spare bit; LCM carries all flags).
+  if (f.flags & (flag_above_surface | flag_past_body | flag_beyond_tested))
+    extra = static_cast<std::uint8_t>(extra | can::force_outside_model);
   out.push(force_frame(extra));
 }
 

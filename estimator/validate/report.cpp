@@ -56,8 +56,10 @@ std::string results_markdown(const std::vector<RunResult>& results, const Diagno
       md << "\n";
     }
     const Summary s = summarize(results, v);
-    md << "\n|k − 1| = " << fmt("%.3f ± %.3f", s.mean_abs_k_minus_1, s.std_abs_k_minus_1) << " over " << s.runs
-       << " runs (mean ± sample standard deviation).\n\n";
+    if (s.runs == 0)
+      md << "\n|k − 1|: no runs (no usable run for this model).\n\n";
+    else
+      md << "\n|k − 1| = " << summary_text(s, "±") << " (mean ± sample standard deviation).\n\n";
   }
   md << "## Input diagnostics\n\n";
   if (diagnostics.total() == 0) {

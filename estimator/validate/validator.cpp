@@ -1,6 +1,9 @@
 #include "validate/validator.hpp"
 
 #include <cmath>
+#include <cstdio>
+
+#include "fields/input_fields.hpp"
 
 #include "run_header_model.hpp"
 
@@ -32,7 +35,7 @@ std::vector<RunResult> validate_run(const Run& run, Diagnostics& diagnostics) {
     Modeld model;
     const ConfigResult cfg = Modeld::configure(soil, tool, options, model);
     if (!cfg.ok()) {
-      r.message = std::string("header rejected by the model: ") + field_name(cfg.field) + " is " + status_name(cfg.status);
+      r.message = "header rejected by the model: " + fields::rejection(cfg, soil, tool, options);
       diagnostics.note("header_rejected", "run '" + h.run_id + "': " + r.message);
       out.push_back(r);
       break;  // same inputs: the other variant would fail the same way
@@ -79,6 +82,17 @@ Summary summarize(const std::vector<RunResult>& results, Variant variant) {
     s.std_abs_k_minus_1 = std::sqrt(std::fmax(0.0, (sum2 - n * s.mean_abs_k_minus_1 * s.mean_abs_k_minus_1) / (n - 1)));
   }
   return s;
+}
+
+std::string summary_text(const Summary& s, const char* plus_minus) {
+  if (s.runs == 0) return "no runs";
+  char buf[96];
+  if (s.runs == 1)
+    std::snprintf(buf, sizeof buf, "%.3f %s n/a over 1 run", s.mean_abs_k_minus_1, plus_minus);
+  else
+    std::snprintf(buf, sizeof buf, "%.3f %s %.3f over %zu runs", s.mean_abs_k_minus_1, plus_minus, s.std_abs_k_minus_1,
+                  s.runs);
+  return buf;
 }
 
 }  // namespace malt::validate

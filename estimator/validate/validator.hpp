@@ -36,8 +36,11 @@ struct Summary {
   Variant variant{Variant::modified};
   std::size_t runs{0};
   double mean_abs_k_minus_1{0};
-  double std_abs_k_minus_1{0};  ///< sample standard deviation (n - 1)
+  double std_abs_k_minus_1{0};  ///< sample standard deviation (n - 1); undefined (0 here) below 2 runs
 };
 Summary summarize(const std::vector<RunResult>& results, Variant variant);
+/// "0.208 ± 0.155 over 56 runs", "0.300 ± n/a over 1 run" (no deviation of
+/// one value), or "no runs"; `plus_minus` is "±" or "+-".
+std::string summary_text(const Summary& s, const char* plus_minus);
 
 }  // namespace malt::validate

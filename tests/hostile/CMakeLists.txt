@@ -1,0 +1,21 @@
+# The hostile-input suite (issues 18 and 19): every case a careless or
+# hostile user found as a regression test, ctest label `hostile`
+# (ctest --preset ci -L hostile). Anyone can extend it: one file per kind of
+# input, tests named for what they refuse, each failing before its fix.
+
+# ---- modelcli_*: the model's inputs and the `malt` tool's arguments
+# (issue 18 items 2 and 4, issue 19 items 8-10 and 11's model bullet).
+if(TARGET malt_cli)
+  # Every hostile value of `malt predict`, `synth`, `validate` through the
+  # real program: refused with exit 2 and the allowed range, never a hang.
+  add_test(NAME hostile_modelcli_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/modelcli_cli.sh $<TARGET_FILE:malt_cli>)
+  set_tests_properties(hostile_modelcli_cli PROPERTIES LABELS hostile TIMEOUT 300)
+  # One validation: the same message from the node's TOML, `malt predict`
+  # and the C API; validate's "no runs" and "n/a".
+  malt_test(hostile_modelcli LABEL hostile
+    SOURCES modelcli_same_error.cpp modelcli_validate.cpp
+    LIBS malt_node_config malt_validate)
+  target_compile_definitions(hostile_modelcli PRIVATE MALT_CLI_PATH="$<TARGET_FILE:malt_cli>")
+  add_dependencies(hostile_modelcli malt_cli)
+endif()
