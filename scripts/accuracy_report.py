@@ -31,6 +31,7 @@ UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 SETTINGS = ["fast", "low", "standard", "high"]
 TYPES = ["float", "double"]
 # Goals (the user's): see the "Goals" section of the report.
+DEFAULT_SETTING = "fast"  # malt::Options{}.accuracy (firmware_lib/include/malt/params.hpp)
 GOAL_STANDARD_REL = 1e-6
 GOAL_FORCE_NS = 20.0
 GOAL_FAST_CONFIGURE_NS = 1000.0
@@ -410,18 +411,20 @@ def finish(L, parsed, md_path, png_path, runs, context):
     w("## Goals, by the numbers")
     w("")
     # (a)
-    w("**(a) The default setting (`Accuracy::standard`) within 1e-6 relative of the reference "
-      "(K_φ and K_c, every φ in [0, 60°]).**")
+    w(f"**(a) The default setting (`Accuracy::{DEFAULT_SETTING}`) within 1e-6 relative of the reference "
+      "(K_φ and K_c, every φ in [0, 60°]).** `standard`, the default before, is shown beside it; "
+      "[accuracy-pareto.md](accuracy-pareto.md) plots every setting's time against its error.")
     w("")
-    for t in TYPES:
-        if (t, "standard") not in setup:
-            continue
-        c = next(iter(setup[(t, "standard")].values())).c
-        e = c["max_rel_err"]
-        ok = e <= GOAL_STANDARD_REL
-        margin = (f"{GOAL_STANDARD_REL / e:.3g}× below the bound" if ok and e > 0 else
-                  "error 0" if ok else f"{e / GOAL_STANDARD_REL:.3g}× over the bound")
-        w(f"- {t}: worst {fmt_err(e)} at φ = {c['worst_phi_deg']:g}° → {verdict(ok)} ({margin}).")
+    for s in dict.fromkeys([DEFAULT_SETTING, "standard"]):
+        for t in TYPES:
+            if (t, s) not in setup:
+                continue
+            c = next(iter(setup[(t, s)].values())).c
+            e = c["max_rel_err"]
+            ok = e <= GOAL_STANDARD_REL
+            margin = (f"{GOAL_STANDARD_REL / e:.3g}× below the bound" if ok and e > 0 else
+                      "error 0" if ok else f"{e / GOAL_STANDARD_REL:.3g}× over the bound")
+            w(f"- `{s}`, {t}: worst {fmt_err(e)} at φ = {c['worst_phi_deg']:g}° → {verdict(ok)} ({margin}).")
     w("")
     # (b)
     w("**(b) force(z) at most 20 ns per call on the host.**")

@@ -5,8 +5,9 @@
 #   accuracy.txt      the console table of the same run
 #   lscpu.txt         the machine it ran on
 #   run_info.json     command line, preset, wall time, load average
-# and from it scripts/accuracy_report.py writes what is committed:
-#   docs/accuracy.md, docs/accuracy_vs_time.png
+# and from it scripts/accuracy_report.py and scripts/accuracy_pareto.py write
+# what is committed: docs/accuracy.md, docs/accuracy_vs_time.png,
+# docs/accuracy-pareto.md, docs/accuracy_pareto.png
 #
 # Environment (all optional):
 #   MALT_PRESET             CMake preset to build with (default: ci)
@@ -63,3 +64,5 @@ EOF
 
 "$python" scripts/accuracy_report.py --json "$raw/accuracy.json" \
   --markdown docs/accuracy.md --png docs/accuracy_vs_time.png
+"$python" scripts/accuracy_pareto.py --json "$raw/accuracy.json" \
+  --markdown docs/accuracy-pareto.md --png docs/accuracy_pareto.png

@@ -110,7 +110,8 @@ int run_validate(const ValidateArgs& a) {
   for (auto v : {validate::Variant::unmodified, validate::Variant::modified}) {
     const auto s = validate::summarize(results, v);
     std::printf("|k-1| %-10s = %s\n", validate::variant_name(v), validate::summary_text(s, "+-").c_str());
-    if (s.runs == 0) without_runs = without_runs.empty() ? std::string(validate::variant_name(v)) + " model" : "either model";
+    if (s.runs == 0)
+      without_runs = without_runs.empty() ? "the " + std::string(validate::variant_name(v)) + " model" : "either model";
   }
   const auto& diag = collector.diagnostics();
   if (diag.total() > 0) {
@@ -142,7 +143,7 @@ int run_validate(const ValidateArgs& a) {
     return 1;
   }
   if (!without_runs.empty()) {  // the reports say why; the verdict is "nothing validated"
-    std::fprintf(stderr, "malt validate: no runs: no usable run for the %s (%zu runs read, %zu results)\n",
+    std::fprintf(stderr, "malt validate: no runs: no usable run for %s (%zu runs read, %zu results)\n",
                  without_runs.c_str(), collector.runs().size(), results.size());
     return kNoRunsExit;
   }

@@ -39,7 +39,11 @@ if [ -n "$sim" ] && [ -n "$malt" ]; then
   surface=$(sed -n 's/.*surface = \([0-9.eE+-]*\) m.*/\1/p' log.liggghts | tail -1)
   [ -n "$psi" ] && [ -n "$surface" ] || { echo "no 'MALT bed: psi = ..., surface = ...' line in log.liggghts"; exit 1; }
   "$sim" import-liggghts "$scene" force.dat --packing "$psi" --surface "$surface" --out imported
-  "$malt" validate --log imported/run.lcm --out imported/validation > validate.txt
+  # Exit 3 is validate's "no runs": the tiny deck's few samples may all lie
+  # above the surface, so there is no k to fit; the run must still be read.
+  rc=0
+  "$malt" validate --log imported/run.lcm --out imported/validation > validate.txt || rc=$?
+  [ "$rc" = 0 ] || [ "$rc" = 3 ] || { cat validate.txt; echo "malt validate failed (exit $rc)"; exit 1; }
   grep -q "modified" validate.txt || { cat validate.txt; echo "validator did not report the imported run"; exit 1; }
   echo "ok: imported and validated"
 fi
