@@ -30,6 +30,7 @@
 #include "can/socketcan.hpp"
 #include "channels.hpp"
 #include "malt_rt/force_estimate_t.hpp"
+#include "fields/input_fields.hpp"
 #include "node/node_config.hpp"
 #include "node/node_core.hpp"
 
@@ -167,8 +168,8 @@ int main(int argc, char** argv) {
   malt::Modeld model;
   const malt::ConfigResult r = malt::Modeld::configure(cfg.soil, cfg.intruder, cfg.options, model);
   if (!r.ok()) {
-    std::fprintf(stderr, "malt-can-node: %s: model rejects %s (%s)\n", config_path.c_str(), malt::field_name(r.field),
-                 malt::status_name(r.status));
+    std::fprintf(stderr, "malt-can-node: %s: %s\n", config_path.c_str(),
+                 malt::fields::rejection(r, cfg.soil, cfg.intruder, cfg.options).c_str());
     return 2;
   }
   if (cfg.process.lock_memory && ::mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
@@ -268,8 +269,10 @@ int main(int argc, char** argv) {
         malt::Modeld m;
         if (worker.take(req, res, m)) {
           core.complete_param_request(req, res, m);
+          // A refusal in the words of the configuration file's (the PARAM
+          // frames carry angles in degrees, as the file's *_deg keys).
           std::fprintf(stderr, "malt-can-node: parameter set %u %s%s\n", req.set_id, res.ok() ? "accepted" : "rejected: ",
-                       res.ok() ? "" : malt::field_name(res.field));
+                       res.ok() ? "" : malt::fields::rejection(res, req.soil, req.intruder, req.options).c_str());
         }
       } else if (bus.is_open() && fd == bus.fd()) {
         for (;;) {  // drain the socket
