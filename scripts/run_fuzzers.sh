@@ -22,7 +22,8 @@ build fuzz_frame_decoder tests/fuzz/fuzz_frame_decoder.cpp "${can[@]}"
 # Link the same (release) toml++ library the node ships with: its header-only
 # form, compiled here without NDEBUG, asserts on inputs that the shipped
 # library reports as ordinary parse errors (e.g. "[# ..." as a table header).
-build fuzz_node_config tests/fuzz/fuzz_node_config.cpp estimator/node/node_config.cpp "${can[@]}" \
+build fuzz_node_config tests/fuzz/fuzz_node_config.cpp estimator/node/node_config.cpp estimator/fields/input_fields.cpp \
+  "${can[@]}" \
   -DTOML_HEADER_ONLY=0 -DTOML_SHARED_LIB=1 -ltomlplusplus
 
 for target in fuzz_frame_decoder fuzz_node_config; do
