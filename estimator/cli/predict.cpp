@@ -282,9 +282,12 @@ void add_predict_command(CLI::App& app) {
           ->group(paper),
       a->theta_option = cmd->add_option("--theta", a->theta_deg, "Tip half-angle [deg]; picks Table 2's size")
                             ->capture_default_str()
+                            ->type_name("NUMBER")
                             ->group(paper),
-      a->mu_og_option =
-          cmd->add_option("--mu-og", a->mu_og, "Intruder-grain friction mu_og")->capture_default_str()->group(paper),
+      a->mu_og_option = cmd->add_option("--mu-og", a->mu_og, "Intruder-grain friction mu_og")
+                            ->capture_default_str()
+                            ->type_name("NUMBER")
+                            ->group(paper),
       cmd->add_flag("--cohesive", a->cohesive, "Cohesive bed (C/mu_gg = 1000 Pa)")->group(paper),
       cmd->add_flag("--unmodified", a->unmodified, "Paper's unmodified model (C'=C, general failure, no Eq. 15)")
           ->group(paper),
@@ -293,8 +296,9 @@ void add_predict_command(CLI::App& app) {
   a->model.add_to(*cmd, "Any field (over the paper condition or --config)");
   a->model.option(Field::tip_half_angle)->excludes(a->theta_option);
   a->model.option(Field::interface_friction)->excludes(a->mu_og_option);
-  cmd->add_option("--depth-max", a->depth_max_mm, "Deepest depth [mm], in (0, 1e6] (default: tip height)");
-  cmd->add_option("--rows", a->rows, "Rows of the printed table, 2 to 10000")->capture_default_str();
+  cmd->add_option("--depth-max", a->depth_max_mm, "Deepest depth [mm], in (0, 1e6] (default: tip height)")
+      ->type_name("NUMBER");
+  cmd->add_option("--rows", a->rows, "Rows of the printed table, 2 to 10000")->capture_default_str()->type_name("INT");
   cmd->add_option("--csv", a->csv, "Write 201 log-spaced rows as CSV here");
   cmd->callback([a]() {
     const int rc = run(*a);

@@ -216,9 +216,11 @@ void add_validate_command(CLI::App& app) {
   cmd->add_option("--log", a->log, "Read runs from this LCM log file");
   cmd->add_option("--url", a->url, "Listen live on this LCM URL (udpm://..., memq://)");
   cmd->add_option("--runs", a->runs, "Live: stop after this many runs ended (0: at the idle timeout)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->type_name("INT");
   cmd->add_option("--idle-timeout", a->idle_timeout, "Live: stop after this many seconds without a message, (0, 600] [s]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->type_name("NUMBER");
   cmd->add_option("--out", a->out_dir, "Output folder (validation.md, validation.csv, curves.csv)")->capture_default_str();
   cmd->add_option("--publish", a->publish, "Publish validation_result_t on MALT_VALIDATION at this LCM URL");
   cmd->add_flag("--plot", a->plot, "Also write validation.png (log-log F_p against depth, DEM and model)");
@@ -233,13 +235,16 @@ void add_synth_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("synth", "Synthetic DEM runs from the model with a known k (F_DEM = F_model/k)");
   cmd->add_option("--out", a->out, "Write an LCM log file");
   cmd->add_option("--url", a->url, "Publish live on this LCM URL");
-  cmd->add_option("--k", a->k, "True k = F_model / F_DEM, in [0.001, 1000]")->capture_default_str();
-  cmd->add_option("--noise", a->noise, "Relative Gaussian noise on F_DEM, in [0, 0.2]")->capture_default_str();
+  cmd->add_option("--k", a->k, "True k = F_model / F_DEM, in [0.001, 1000]")->capture_default_str()->type_name("NUMBER");
+  cmd->add_option("--noise", a->noise, "Relative Gaussian noise on F_DEM, in [0, 0.2]")
+      ->capture_default_str()
+      ->type_name("NUMBER");
   cmd->add_option("--seed", a->seed, "Random seed")->capture_default_str();
-  cmd->add_option("--samples", a->samples, "Samples per run, 2 to 10000")->capture_default_str();
+  cmd->add_option("--samples", a->samples, "Samples per run, 2 to 10000")->capture_default_str()->type_name("INT");
   cmd->add_flag("--faults", a->faults, "Add corrupt, duplicate, orphan, unknown and rejected input");
   cmd->add_option("--rate", a->rate_hz, "Live: messages per second, in [0, 1e6] (0: as fast as possible)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->type_name("NUMBER");
   cmd->callback([a]() {
     const int rc = run_synth(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);
