@@ -28,12 +28,13 @@ endfunction()
 malt_test(test_firmware_unit LABEL unit
   SOURCES firmware/test_punching.cpp firmware/test_geometry.cpp firmware/test_tip_correction.cpp
           firmware/test_interface_friction.cpp firmware/test_model.cpp firmware/test_validation.cpp
-          firmware/test_stability.cpp firmware/test_quadrature_rules.cpp
+          firmware/test_stability.cpp firmware/test_quadrature_rules.cpp firmware/test_past_tip.cpp
   LIBS malt)
 target_include_directories(test_firmware_unit PRIVATE ${PROJECT_SOURCE_DIR}/firmware_lib/src)
 
 malt_test(test_firmware_reference LABEL reference
-  SOURCES firmware/test_general_failure.cpp firmware/test_reference.cpp
+  SOURCES firmware/test_general_failure.cpp firmware/test_reference.cpp firmware/test_corners.cpp
+          firmware/test_float_accuracy.cpp
   LIBS malt_reference)
 
 # Allocation counting replaces global operator new/malloc: its own binary.
@@ -104,6 +105,7 @@ endif()
 if(TARGET malt_validate)
   malt_test(test_validation LABEL unit
     SOURCES estimator/test_regression.cpp estimator/test_event_log.cpp estimator/test_validator.cpp
+            estimator/test_input_fields.cpp
     LIBS malt_validate)
 endif()
 
@@ -200,3 +202,6 @@ if(NOT CMAKE_CROSSCOMPILING AND MALT_ASAN_AT EQUAL -1)
       ENVIRONMENT "PYTHONPATH=${MALT_MSGS_PYTHON_DIR}:${PROJECT_SOURCE_DIR}/msgs/python;MALT_CLI=$<TARGET_FILE:malt_cli>;MALT_REPLAY_DATA=${CMAKE_CURRENT_SOURCE_DIR}/replay/data;MALT_DOCS=${PROJECT_SOURCE_DIR}/docs;PYTHONDONTWRITEBYTECODE=1")
   endif()
 endif()
+
+# The hostile-input suite (label hostile): tests/hostile/CMakeLists.txt.
+add_subdirectory(hostile)
