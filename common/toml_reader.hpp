@@ -31,9 +31,18 @@ struct TomlReader {
     return true;
   }
 
+  /// "source:line: " for a node of the file; "source: " for none (a value
+  /// that is the struct's default has no line to name).
   std::string where(const toml::node* n) const {
-    const auto line = n != nullptr ? n->source().begin.line : 0;
-    return source + ":" + std::to_string(line) + ": ";
+    if (n == nullptr) return source + ": ";
+    return source + ":" + std::to_string(n->source().begin.line) + ": ";
+  }
+  /// The first of `keys` the file sets (for an error about a combination:
+  /// the line of a key that takes part in it), or nullptr.
+  const toml::node* first_of(std::initializer_list<const char*> keys) const {
+    for (const char* k : keys)
+      if (const toml::node* n = at(k)) return n;
+    return nullptr;
   }
   bool fail(const toml::node* n, const std::string& key, const std::string& what) {
     if (error.empty()) error = where(n) + key + " " + what;

@@ -23,7 +23,7 @@ void PenetrationRun::start() {
   const std::vector<double> radii = grain_radii(scene_);
   double r_max = 0;
   for (double r : radii) r_max = std::fmax(r_max, r);
-  const double a = 2.2 * r_max;
+  const double a = kRainLatticePitch * r_max;
   const Domain& d = scene_.world.domain;
   const int nx = std::max(1, static_cast<int>(d.lx / a)), ny = std::max(1, static_cast<int>(d.ly / a));
   const double ax = d.lx / nx, ay = d.ly / ny;

@@ -1,6 +1,7 @@
 #include "scene/scene.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <random>
@@ -12,6 +13,13 @@ namespace malt::sim {
 namespace {
 
 using config::TomlReader;
+
+/// A number for a message, as short as it can be ("0.0286", "800").
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
 
 // One key of a scene file: its name, and how to read it (kind, bounds) into
 // its field. The reading and the unknown-key check both come from one table
@@ -46,6 +54,68 @@ Key shape(const char* name, Shape& field) {
   return {name, [name, &field](TomlReader& r) {
             return r.choice(name, field, kShapes, &ShapeInfo::name, &ShapeInfo::shape);
           }};
+}
+
+/// What no single key's range can say: the keys that must agree with each
+/// other. Each error names the line of a key that takes part (the first of
+/// them the file sets), or only the file when every one is a default.
+bool combinations_hold(TomlReader& r, const Scene& s, bool cohesion_on) {
+  const BedSpec& bed = s.bed;
+  const GrainInteraction& g = s.world.grains;
+  if (bed.diameters.size() != bed.number_ratio.size())
+    return r.fail(r.first_of({"bed.number_ratio", "bed.diameters"}), "bed.number_ratio",
+                  "must have one entry per bed.diameters entry (" + std::to_string(bed.number_ratio.size()) +
+                      " against " + std::to_string(bed.diameters.size()) + ")");
+  // std::discrete_distribution has no distribution to draw from when every
+  // weight is zero (undefined behaviour), so the bed would have no sizes.
+  double ratio_sum = 0;
+  for (double x : bed.number_ratio) ratio_sum += x;
+  if (!(ratio_sum > 0))
+    return r.fail(r.first_of({"bed.number_ratio"}), "bed.number_ratio", "needs at least one entry > 0");
+  if (cohesion_on && !(g.friction > 0))
+    return r.fail(r.at("grains.friction"), "grains.friction", "must be > 0 with cohesion (Eq. 3 divides C by it)");
+  if (!cohesion_on && g.cohesion > 0)
+    return r.fail(r.at("grains.cohesion"), "grains.cohesion",
+                  "is " + num(g.cohesion) + " Pa but effects.cohesion is off, so it would have no effect "
+                  "(set effects.cohesion = true, or leave grains.cohesion out)");
+  return true;
+}
+
+/// The bed's and the intruder's sizes against the periodic box.
+bool sizes_fit_the_box(TomlReader& r, const Scene& s) {
+  const BedSpec& bed = s.bed;
+  // The rain lattice (protocols/penetration_run.cpp) puts the grains
+  // kRainLatticePitch largest radii apart; a periodic box narrower than one
+  // pitch makes grains overlap each other (and their own images) from the
+  // first step, which ends in an overlap blow-up seconds later.
+  double d_max = 0;
+  for (double d : bed.diameters) d_max = std::fmax(d_max, d);
+  const double pitch = kRainLatticePitch * 0.5 * d_max * bed.diameter_scale;
+  const std::pair<const char*, double> sides[] = {{"bed.size_x", bed.size_x}, {"bed.size_y", bed.size_y}};
+  for (const auto& [key, side] : sides)
+    if (side < pitch)
+      return r.fail(r.first_of({key, "bed.diameters", "bed.diameter_scale"}), key,
+                    "= " + num(side * 1e3) + " mm cannot hold the grains: the largest (" +
+                        num(d_max * bed.diameter_scale * 1e3) + " mm) needs a box side of at least " + num(pitch * 1e3) +
+                        " mm (" + num(kRainLatticePitch) + " radii: the rain lattice's pitch)");
+  // The box is periodic in x and y: an intruder as wide as it or wider
+  // would meet its own periodic image (the LIGGGHTS deck writer refuses the
+  // same, liggghts/deck_writer.cpp).
+  const Vec3 half = IntruderSurface(s.penetration.intruder).half_extent();
+  const std::pair<const char*, double> widths[] = {{"bed.size_x", 2.0 * half.x()}, {"bed.size_y", 2.0 * half.y()}};
+  // Named at the key that sets the width: l_c along y for a prism, else R or l.
+  const bool prism_along_y = s.penetration.intruder.shape == Shape::triangular_prism;
+  for (std::size_t axis = 0; axis < 2; ++axis) {
+    const double side = axis == 0 ? bed.size_x : bed.size_y;
+    const char* width_key = axis == 1 && prism_along_y ? "intruder.prism_length" : "intruder.base_half_width";
+    if (widths[axis].second >= side)
+      return r.fail(r.first_of({width_key, "intruder.base_half_width", "intruder.shape", widths[axis].first}),
+                    "intruder", std::string("is ") + num(widths[axis].second * 1e3) + " mm wide along " +
+                                    (axis == 0 ? "x" : "y") + ", not narrower than the periodic box (" +
+                                    widths[axis].first + " = " + num(side * 1e3) +
+                                    " mm): it would meet its own periodic image");
+  }
+  return true;
 }
 
 }  // namespace
@@ -116,15 +186,12 @@ bool parse_scene(const std::string& toml_text, const std::string& source, Scene&
   for (const Key& k : keys) names.push_back(k.name);
   bool ok = r.known_keys(names);
   for (const Key& k : keys) ok = ok && k.read(r);
-  if (ok && s.bed.diameters.size() != s.bed.number_ratio.size())
-    ok = r.fail(r.at("bed.number_ratio"), "bed.number_ratio", "must have one entry per bed.diameters entry");
-  if (ok && cohesion && !(g.friction > 0))
-    ok = r.fail(r.at("grains.friction"), "grains.friction", "must be > 0 with cohesion (Eq. 3 divides C by it)");
+  tool.tip_half_angle = tip_deg * M_PI / 180.0;
+  ok = ok && combinations_hold(r, s, cohesion);
   if (!ok) {
     error = r.error;
     return false;
   }
-  tool.tip_half_angle = tip_deg * M_PI / 180.0;
   w.domain = Domain{s.bed.size_x, s.bed.size_y};
   w.effects = (damping ? kDamping : 0U) | (tangential ? kTangential : 0U) | (rolling ? kRolling : 0U) |
               (twisting ? kTwisting : 0U) | (cohesion ? kCohesion : 0U);
@@ -134,6 +201,10 @@ bool parse_scene(const std::string& toml_text, const std::string& source, Scene&
   if (!why.empty()) {
     const toml::node* n = r.at("engine.timestep");
     error = r.where(n) + why;
+    return false;
+  }
+  if (!sizes_fit_the_box(r, s)) {
+    error = r.error;
     return false;
   }
   out = s;

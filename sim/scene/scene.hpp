@@ -10,6 +10,11 @@
 
 namespace malt::sim {
 
+/// The rain lattice's pitch in largest grain radii: grains start this far
+/// apart (protocols/penetration_run.cpp), so a box side must be at least
+/// one pitch (scene files are checked against it).
+constexpr double kRainLatticePitch = 2.2;
+
 struct BedSpec {
   double size_x{0.04}, size_y{0.04};  ///< periodic extent [m]
   long particles{2000};               ///< grains rained in [-]

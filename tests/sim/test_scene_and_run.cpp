@@ -78,7 +78,9 @@ TEST(Scene, ErrorsNameTheFileLineAndKey) {
 TEST(Scene, EffectsListedInTheFileAreTheOnesTheEngineRuns) {
   Scene s;
   std::string error;
-  ASSERT_TRUE(parse_scene("[effects]\nrolling = false\ntwisting = false\ncohesion = true\n[grains]\ncohesion = 200\n",
+  // (The intruder set narrower than the default 40 mm box: the default one is wider.)
+  ASSERT_TRUE(parse_scene("[effects]\nrolling = false\ntwisting = false\ncohesion = true\n[grains]\ncohesion = 200\n"
+                          "[intruder]\nbase_half_width = 0.01\n",
                           "x.toml", s, error))
       << error;
   EXPECT_EQ(s.world.effects, static_cast<std::uint32_t>(kDamping | kTangential | kCohesion));
