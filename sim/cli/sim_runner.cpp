@@ -15,10 +15,10 @@
 #include "atomic_file.hpp"
 #include "channels.hpp"
 #include "io/checkpoint.hpp"
+#include "io/prepared_bed.hpp"
 #include "io/run_log.hpp"
 #include "io/run_messages.hpp"
 #include "io/vtk_writer.hpp"
-#include "protocols/bed_reuse.hpp"
 #include "protocols/penetration_run.hpp"
 #include "scene/scene.hpp"
 
@@ -95,22 +95,12 @@ bool fits_this_machine(const SceneOfRun& s) {
 // Pass 3 (prepared bed): the grains and preparation of the bed, the scene's
 // intruder, the penetration from its start.
 bool open_on_bed(const std::string& bed_path, const Scene& scene, PenetrationRun& run, bool quiet) {
-  std::string bed_text, error;
-  Scene bed_scene;
-  if (!read_checkpoint_scene(bed_path, bed_text, error) ||
-      !parse_scene(bed_text, bed_path + " (scene)", bed_scene, error) ||
-      !(error = bed_mismatch(bed_scene, scene)).empty() || !load_checkpoint(bed_path, run, error)) {
+  std::string bytes, error;
+  if (!read_checkpoint_file(bed_path, bytes, error) || !open_prepared_bed(bytes, bed_path, scene, run, error)) {
     std::fprintf(stderr, "malt-sim: bed %s cannot be used for %s: %s\n", bed_path.c_str(), scene.name.c_str(),
                  error.c_str());
     return false;
   }
-  if (run.state().phase != Phase::penetrate || !run.state().samples.empty()) {
-    std::fprintf(stderr, "malt-sim: %s is not a prepared bed (phase %s, %zu samples); make one with "
-                 "malt-sim prepare\n", bed_path.c_str(), phase_name(run.state().phase),
-                 run.state().samples.size());
-    return false;
-  }
-  run.restart_penetration();
   if (!quiet)
     std::fprintf(stderr, "malt-sim: penetrating the prepared bed %s (packing %.3f)\n", bed_path.c_str(),
                  run.state().bed.packing_fraction);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "atomic_file.hpp"
+#include "io/saved_run.hpp"
 
 namespace malt::sim {
 namespace {
@@ -149,18 +150,25 @@ struct In {
   }
 };
 
-/// Reads and checks the file: header, size, checksum, history layout. The
-/// payload's fields after the layout start at `body`.
-bool read_file(const std::string& path, std::string& payload, std::size_t& body, std::string& error) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) {
-    error = path + ": cannot open the checkpoint";
-    return false;
-  }
-  const std::string all((std::istreambuf_iterator<char>(f)), {});
+/// The bytes of one stored history (Out::history): its values, then one
+/// byte of flags.
+std::size_t history_bytes() {
+  std::size_t n = 1;
+  HistoryParts::each([&](auto part) {
+    using P = decltype(part);
+    if constexpr (!P::is_flag) n += sizeof(typename P::Value);
+  });
+  return n;
+}
+
+/// Checks a whole checkpoint held in memory: header, size, checksum,
+/// history layout. `name` is for messages (the file's path). The payload's
+/// fields after the layout start at `body`.
+bool open_payload(const std::string& all, const std::string& name, std::string& payload, std::size_t& body,
+                  std::string& error) {
   const std::size_t head = sizeof kMagic + 4 + 8;
   if (all.size() < head + 8 || std::memcmp(all.data(), kMagic, sizeof kMagic) != 0) {
-    error = path + ": not a MALT-RT checkpoint (bad magic or too short)";
+    error = name + ": not a MALT-RT checkpoint (bad magic or too short)";
     return false;
   }
   std::uint32_t version;
@@ -168,25 +176,25 @@ bool read_file(const std::string& path, std::string& payload, std::size_t& body,
   std::memcpy(&version, all.data() + 8, 4);
   std::memcpy(&size, all.data() + 12, 8);
   if (version != kCheckpointVersion) {
-    error = path + ": checkpoint version " + std::to_string(version) + ", this build reads version " +
+    error = name + ": checkpoint version " + std::to_string(version) + ", this build reads version " +
             std::to_string(kCheckpointVersion) + " only (make it again with this build)";
     return false;
   }
   if (size != all.size() - head - 8) {
-    error = path + ": truncated or padded checkpoint (" + std::to_string(all.size()) + " bytes, header says " +
+    error = name + ": truncated or padded checkpoint (" + std::to_string(all.size()) + " bytes, header says " +
             std::to_string(size + head + 8) + ")";
     return false;
   }
   payload = all.substr(head, size);
   std::memcpy(&sum, all.data() + head + size, 8);
   if (sum != fnv1a(payload)) {
-    error = path + ": checkpoint checksum mismatch (the file is damaged)";
+    error = name + ": checkpoint checksum mismatch (the file is damaged)";
     return false;
   }
   In in{payload};
   const std::string layout = in.text();
   if (!in.ok || layout != history_layout()) {
-    error = path + ": the checkpoint's contact histories are laid out as '" + layout + "', this build's as '" +
+    error = name + ": the checkpoint's contact histories are laid out as '" + layout + "', this build's as '" +
             history_layout() + "'";
     return false;
   }
@@ -195,6 +203,16 @@ bool read_file(const std::string& path, std::string& payload, std::size_t& body,
 }
 
 }  // namespace
+
+bool read_checkpoint_file(const std::string& path, std::string& bytes, std::string& error) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) {
+    error = path + ": cannot open the checkpoint";
+    return false;
+  }
+  bytes.assign((std::istreambuf_iterator<char>(f)), {});
+  return true;
+}
 
 std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun& run) {
   Out o;
@@ -264,105 +282,148 @@ bool write_checkpoint_bytes(const std::string& path, const std::string& file, st
   return write_file_atomically(path, file, error);
 }
 
-bool read_checkpoint_scene(const std::string& path, std::string& scene_text, std::string& error) {
+bool checkpoint_scene_from_bytes(const std::string& bytes, const std::string& name, std::string& scene_text,
+                                 std::string& error) {
   std::string payload;
   std::size_t body = 0;
-  if (!read_file(path, payload, body, error)) return false;
+  if (!open_payload(bytes, name, payload, body, error)) return false;
   In in{payload, body};
   scene_text = in.text();
-  if (!in.ok) error = path + ": damaged checkpoint (scene text)";
+  if (!in.ok) error = name + ": damaged checkpoint (scene text)";
   return in.ok;
 }
 
-bool load_checkpoint(const std::string& path, PenetrationRun& run, std::string& error) {
-  std::string payload;
-  std::size_t body = 0;
-  if (!read_file(path, payload, body, error)) return false;
-  In in{payload, body};
-  in.text();  // the scene: the caller built `run` from it
-  RunState s;
+bool read_checkpoint_scene(const std::string& path, std::string& scene_text, std::string& error) {
+  std::string bytes;
+  return read_checkpoint_file(path, bytes, error) && checkpoint_scene_from_bytes(bytes, path, scene_text, error);
+}
+
+namespace {
+
+/// The payload after the scene text, as checkpoint_bytes() wrote it. Every
+/// count is bounded by the bytes left (In::count), so a forged count cannot
+/// make it allocate more than the file's size.
+bool read_saved_run(In& in, SavedRun& s, std::string& why) {
+  RunState& st = s.state;
   const auto phase = in.pod<std::int32_t>();
   if (phase < 0 || phase > 3) {
-    error = path + ": unknown run phase " + std::to_string(phase);
+    why = "unknown run phase " + std::to_string(phase);
     return false;
   }
-  s.phase = static_cast<Phase>(phase);
-  s.phase_start = in.pod<double>();
-  s.settle_min_time = in.pod<double>();
-  s.bed.packing_fraction = in.pod<double>();
-  s.bed.surface_height = in.pod<double>();
-  s.bed.max_speed = in.pod<double>();
-  s.next_sample_depth = in.pod<double>();
-  s.force_sum = in.vec3();
-  s.force_steps = in.pod<long>();
-  s.next_snapshot_depth = in.pod<double>();
-  s.settled = in.pod<std::uint8_t>() != 0;
-  const std::size_t ns = in.count(40);
+  st.phase = static_cast<Phase>(phase);
+  st.phase_start = in.pod<double>();
+  st.settle_min_time = in.pod<double>();
+  st.bed.packing_fraction = in.pod<double>();
+  st.bed.surface_height = in.pod<double>();
+  st.bed.max_speed = in.pod<double>();
+  st.next_sample_depth = in.pod<double>();
+  st.force_sum = in.vec3();
+  st.force_steps = in.pod<long>();
+  st.next_snapshot_depth = in.pod<double>();
+  st.settled = in.pod<std::uint8_t>() != 0;
+  const std::size_t ns = in.count(5 * sizeof(double));
   for (std::size_t k = 0; k < ns && in.ok; ++k) {
     Sample x;
     x.time = in.pod<double>();
     x.depth = in.pod<double>();
     x.force = in.vec3();
-    s.samples.push_back(x);
+    st.samples.push_back(x);
   }
-  const double time = in.pod<double>();
-  const long steps = in.pod<long>();
-  IntruderState intr;
-  intr.present = in.pod<std::uint8_t>() != 0;
-  intr.apex = in.vec3();
-  intr.velocity = in.vec3();
-  intr.force = in.vec3();
-  const std::size_t n = in.count(8);
-  World& w = run.world();
-  if (!in.ok || w.particles().size() != 0) {
-    error = path + (in.ok ? ": restore into a world that already has grains" : ": damaged checkpoint (header)");
+  s.time = in.pod<double>();
+  s.steps = in.pod<long>();
+  s.intruder.present = in.pod<std::uint8_t>() != 0;
+  s.intruder.apex = in.vec3();
+  s.intruder.velocity = in.vec3();
+  s.intruder.force = in.vec3();
+  const std::size_t grain_bytes = 6 * 3 * sizeof(double) + sizeof(double) + 4 + 2 * history_bytes();
+  const std::size_t n = in.count(grain_bytes);
+  if (!in.ok) {
+    why = "damaged checkpoint (header)";
     return false;
   }
-  const double density = run.scene().world.material.density;
-  std::vector<PairHistory> floor(n), intruder(n);
-  std::vector<Vec3> at_build(n);
-  Particles& p = w.particles();
+  for (auto* v : {&s.x, &s.v, &s.w, &s.f, &s.t, &s.x_at_build}) v->resize(n);
+  s.r.resize(n);
+  s.id.resize(n);
+  s.floor.resize(n);
+  s.intruder_contact.resize(n);
   for (std::size_t i = 0; i < n && in.ok; ++i) {
-    const Vec3 x = in.vec3(), v = in.vec3(), om = in.vec3(), f = in.vec3(), t = in.vec3();
-    const double r = in.pod<double>();
-    const auto id = in.pod<std::uint32_t>();
-    p.add(x, r, density);
-    p.v.back() = v;
-    p.w.back() = om;
-    p.f.back() = f;
-    p.t.back() = t;
-    p.id.back() = id;
-    floor[i] = in.history();
-    intruder[i] = in.history();
-    at_build[i] = in.vec3();
+    s.x[i] = in.vec3();
+    s.v[i] = in.vec3();
+    s.w[i] = in.vec3();
+    s.f[i] = in.vec3();
+    s.t[i] = in.vec3();
+    s.r[i] = in.pod<double>();
+    s.id[i] = in.pod<std::uint32_t>();
+    s.floor[i] = in.history();
+    s.intruder_contact[i] = in.history();
+    s.x_at_build[i] = in.vec3();
   }
-  std::vector<std::uint32_t> offsets(in.count(4));
-  for (auto& x : offsets) x = in.pod<std::uint32_t>();
-  std::vector<NeighborEntry> entries(in.count(4));
-  for (auto& e : entries) {
+  s.offsets.resize(in.count(4));
+  for (auto& x : s.offsets) x = in.pod<std::uint32_t>();
+  s.entries.resize(in.count(4 + history_bytes()));
+  for (auto& e : s.entries) {
     e.j = in.pod<std::uint32_t>();
     e.h = in.history();
   }
-  if (!in.ok || in.at != payload.size() || offsets.size() != n + 1 || (n > 0 && offsets.back() != entries.size())) {
-    error = path + ": damaged checkpoint (grains or neighbour lists)";
+  if (!in.ok || in.at != in.b.size()) {
+    why = "damaged checkpoint (grains or neighbour lists)";
     return false;
   }
-  for (const NeighborEntry& e : entries)
-    if (e.j >= n) {
-      error = path + ": damaged checkpoint (neighbour index out of range)";
-      return false;
-    }
-  run.state() = s;
-  run.apply_phase_settings();
-  if (intr.present) run.world().set_intruder(run.scene().penetration.intruder, intr.apex, intr.velocity);
-  run.world().intruder_state().force = intr.force;
-  ParticleHistories& h = w.histories();
-  h.floor = std::move(floor);
-  h.intruder = std::move(intruder);
-  h.x_at_build = std::move(at_build);
-  w.restore_neighbors(std::move(offsets), entries);
-  w.restore_clock(time, steps);
   return true;
+}
+
+}  // namespace
+
+bool load_checkpoint_from_bytes(const std::string& bytes, const std::string& name, PenetrationRun& run,
+                                std::string& error, CheckpointUse use) {
+  std::string payload;
+  std::size_t body = 0;
+  if (!open_payload(bytes, name, payload, body, error)) return false;
+  In in{payload, body};
+  in.text();  // the scene: the caller built `run` from it
+  SavedRun s;
+  std::string why;
+  if (!read_saved_run(in, s, why) || !(why = check_saved_run(s, run.scene())).empty()) {
+    error = name + ": " + why;
+    return false;
+  }
+  if (use == CheckpointUse::prepared_bed && (s.state.phase != Phase::penetrate || !s.state.samples.empty())) {
+    error = name + " is not a prepared bed (phase " + phase_name(s.state.phase) + ", " +
+            std::to_string(s.state.samples.size()) + " samples); make one with malt-sim prepare";
+    return false;
+  }
+  World& w = run.world();
+  if (w.particles().size() != 0) {
+    error = name + ": restore into a world that already has grains";
+    return false;
+  }
+  // Checked: from here on nothing can fail.
+  const double density = run.scene().world.material.density;
+  Particles& p = w.particles();
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    p.add(s.x[i], s.r[i], density);
+    p.v.back() = s.v[i];
+    p.w.back() = s.w[i];
+    p.f.back() = s.f[i];
+    p.t.back() = s.t[i];
+    p.id.back() = s.id[i];
+  }
+  run.state() = std::move(s.state);
+  run.apply_phase_settings();
+  if (s.intruder.present) w.set_intruder(run.scene().penetration.intruder, s.intruder.apex, s.intruder.velocity);
+  w.intruder_state().force = s.intruder.force;
+  ParticleHistories& h = w.histories();
+  h.floor = std::move(s.floor);
+  h.intruder = std::move(s.intruder_contact);
+  h.x_at_build = std::move(s.x_at_build);
+  w.restore_neighbors(std::move(s.offsets), s.entries);
+  w.restore_clock(s.time, s.steps);
+  return true;
+}
+
+bool load_checkpoint(const std::string& path, PenetrationRun& run, std::string& error) {
+  std::string bytes;
+  return read_checkpoint_file(path, bytes, error) && load_checkpoint_from_bytes(bytes, path, run, error);
 }
 
 }  // namespace malt::sim

@@ -30,7 +30,24 @@ bool write_checkpoint_bytes(const std::string& path, const std::string& bytes, s
 /// Reads the scene text stored in a checkpoint (to rebuild the Scene first).
 bool read_checkpoint_scene(const std::string& path, std::string& scene_text, std::string& error);
 
-/// Restores `run` (constructed from the checkpoint's scene) to the saved state.
+/// Restores `run` (constructed from the checkpoint's scene) to the saved
+/// state. Every count, offset, index and physical value is checked before
+/// any is used (io/saved_run.hpp): a forged or damaged checkpoint is refused
+/// with the first bad field named, and `run` is then left as it was.
 bool load_checkpoint(const std::string& path, PenetrationRun& run, std::string& error);
+
+/// What a checkpoint is loaded for: resuming its run, or as a prepared bed
+/// (malt-sim prepare's bed.bin), which must be in phase penetrate with no
+/// samples yet.
+enum class CheckpointUse { resume, prepared_bed };
+
+/// The whole file's bytes (the one place checkpoints and beds are read from disk).
+bool read_checkpoint_file(const std::string& path, std::string& bytes, std::string& error);
+/// The scene text and the state from a checkpoint's bytes in memory; `name`
+/// is for messages (the file's path).
+bool checkpoint_scene_from_bytes(const std::string& bytes, const std::string& name, std::string& scene_text,
+                                 std::string& error);
+bool load_checkpoint_from_bytes(const std::string& bytes, const std::string& name, PenetrationRun& run,
+                                std::string& error, CheckpointUse use = CheckpointUse::resume);
 
 }  // namespace malt::sim
