@@ -13,13 +13,29 @@
 
 namespace malt::can {
 
+static_assert(kMaxInterfaceName == IFNAMSIZ - 1, "interface names: IFNAMSIZ - 1 characters");
+
 bool SocketCanBus::open(const std::string& interface, const std::vector<RxFilter>& filters, std::string& error) {
   close();
-  const int fd = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
-  if (fd < 0) {
-    error = std::string("socket(PF_CAN): ") + std::strerror(errno);
+  failure_ = OpenFailure::fatal;
+  if (interface.empty() || interface.size() > kMaxInterfaceName) {
+    error = "interface name '" + interface + "' must be 1 to " + std::to_string(kMaxInterfaceName) +
+            " characters (IFNAMSIZ - 1)";
     return false;
   }
+  const int fd = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
+  if (fd < 0) {
+    const int err = errno;
+    error = std::string("socket(PF_CAN): ") + std::strerror(err);
+    // No CAN in this kernel (or no CAN_RAW): retrying cannot help.
+    if (err == EAFNOSUPPORT || err == EPROTONOSUPPORT) {
+      error += " (this kernel has no SocketCAN: load the can and can_raw modules, or run on a kernel with them)";
+      return false;
+    }
+    failure_ = OpenFailure::retry;
+    return false;
+  }
+  failure_ = OpenFailure::retry;
   std::vector<can_filter> kf;
   for (const RxFilter& f : filters) {
     can_filter k{};
@@ -43,7 +59,7 @@ bool SocketCanBus::open(const std::string& interface, const std::vector<RxFilter
     return false;
   }
   ifreq ifr{};
-  std::strncpy(ifr.ifr_name, interface.c_str(), IFNAMSIZ - 1);
+  std::memcpy(ifr.ifr_name, interface.c_str(), interface.size() + 1);  // fits: checked above
   if (::ioctl(fd, SIOCGIFINDEX, &ifr) != 0) {
     error = "interface " + interface + ": " + std::strerror(errno);
     ::close(fd);
@@ -58,6 +74,7 @@ bool SocketCanBus::open(const std::string& interface, const std::vector<RxFilter
     return false;
   }
   fd_ = fd;
+  failure_ = OpenFailure::none;
   return true;
 }
 

@@ -1,6 +1,7 @@
 // A non-blocking SocketCAN CAN_RAW socket with kernel receive filters on the
 // node's ids and bus-off reporting through error frames. Linux only.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -8,6 +9,15 @@
 #include "can/frame.hpp"
 
 namespace malt::can {
+
+/// The longest interface name Linux takes (IFNAMSIZ - 1): open() refuses a
+/// longer one rather than cut it, perhaps to another interface's name.
+constexpr std::size_t kMaxInterfaceName = 15;
+
+/// Why open() failed: worth retrying (an interface that is missing or down
+/// may come up), or not (this kernel has no SocketCAN at all, or the name is
+/// too long): the caller should stop and say so.
+enum class OpenFailure { none, retry, fatal };
 
 struct RxFilter {
   std::uint32_t id;
@@ -25,6 +35,8 @@ class SocketCanBus {
   ~SocketCanBus() { close(); }
 
   bool open(const std::string& interface, const std::vector<RxFilter>& filters, std::string& error);
+  /// After a failed open(): whether trying again can help.
+  OpenFailure last_failure() const { return failure_; }
   void close();
   int fd() const { return fd_; }
   bool is_open() const { return fd_ >= 0; }
@@ -35,6 +47,7 @@ class SocketCanBus {
 
  private:
   int fd_{-1};
+  OpenFailure failure_{OpenFailure::none};
 };
 
 }  // namespace malt::can

@@ -1,10 +1,12 @@
 #include "node/node_config.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "can/socketcan.hpp"
 #include "toml_reader.hpp"
 
 namespace malt::node {
@@ -22,7 +24,7 @@ struct Reader : config::TomlReader {
 /// Keys the file may hold; anything else is a typo worth reporting.
 bool known_keys(Reader& r) {
   return r.known_keys({
-      "can.interface", "can.id_format", "can.depth_id", "can.force_id", "can.status_id", "can.param_id",
+      "can.interface", "can.id_format", "can.max_counter_delta", "can.depth_id", "can.force_id", "can.status_id", "can.param_id",
       "j1939.priority", "j1939.source_address", "j1939.peer_address", "j1939.depth_pgn", "j1939.force_pgn",
       "j1939.status_pgn", "j1939.param_pgn", "timing.depth_timeout_ms", "timing.status_period_ms",
       "timing.stale_force_period_ms", "timing.stale_policy", "process.lock_memory", "process.realtime_priority",
@@ -31,6 +33,52 @@ bool known_keys(Reader& r) {
       "intruder.shape", "intruder.tip_half_angle_deg", "intruder.base_half_width", "intruder.prism_length",
       "intruder.body_length", "intruder.interface_friction", "intruder.tooth_count", "model.failure_mode",
       "model.cohesion_rule", "model.interface_friction", "model.accuracy", "model.param_set_id"});
+}
+
+/// A Linux interface name has at most IFNAMSIZ - 1 characters: a longer
+/// one would be cut (to a different interface's name, perhaps) on its way
+/// into the kernel.
+bool interface_name_fits(Reader& r, const std::string& name) {
+  if (!name.empty() && name.size() <= can::kMaxInterfaceName) return true;
+  return r.fail(r.at("can.interface"), "can.interface",
+                "must be 1 to " + std::to_string(can::kMaxInterfaceName) + " characters (IFNAMSIZ - 1), got " +
+                    std::to_string(name.size()));
+}
+
+/// Every message of the node needs its own id (11-bit) or PGN (J1939), the
+/// load cell's MEASURED_FORCE (fixed: 0x304, PGN 0xFF14) included: two
+/// messages on one id would be taken for each other.
+bool ids_are_distinct(Reader& r, const can::IdConfig& ids) {
+  struct Use {
+    const char* key;
+    std::uint32_t value;
+  };
+  const Use standard[] = {{"can.depth_id", ids.depth_id},
+                          {"can.force_id", ids.force_id},
+                          {"can.status_id", ids.status_id},
+                          {"can.param_id", ids.param_id},
+                          {"MEASURED_FORCE (fixed)", ids.measured_force_id}};
+  const Use j1939[] = {{"j1939.depth_pgn", ids.depth_pgn},
+                       {"j1939.force_pgn", ids.force_pgn},
+                       {"j1939.status_pgn", ids.status_pgn},
+                       {"j1939.param_pgn", ids.param_pgn},
+                       {"MEASURED_FORCE (fixed)", ids.measured_force_pgn}};
+  const Use* uses = ids.j1939 ? j1939 : standard;
+  for (int a = 0; a < 5; ++a)
+    for (int b = a + 1; b < 5; ++b)
+      if (uses[a].value == uses[b].value) {
+        // Named by the key the file sets (the later one if it sets both;
+        // never the fixed MEASURED_FORCE, which is last), at its line.
+        const bool b_named = b != 4 && (r.at(uses[b].key) != nullptr || r.at(uses[a].key) == nullptr);
+        const Use& key = b_named ? uses[b] : uses[a];
+        const Use& other = b_named ? uses[a] : uses[b];
+        char what[160];
+        std::snprintf(what, sizeof what, "= 0x%X is also %s: each message needs its own %s", key.value, other.key,
+                      ids.j1939 ? "PGN" : "id");
+        const toml::node* n = r.at(key.key);
+        return r.fail(n != nullptr ? n : r.at(other.key), key.key, what);
+      }
+  return true;
 }
 
 }  // namespace
@@ -45,6 +93,7 @@ bool parse_node_config(const std::string& text, const std::string& source_name, 
             r.choice<bool>("can.id_format", ids.j1939, {{"standard", false}, {"j1939", true}}) &&
             r.integer("can.depth_id", ids.depth_id, 0, 0x7FF) && r.integer("can.force_id", ids.force_id, 0, 0x7FF) &&
             r.integer("can.status_id", ids.status_id, 0, 0x7FF) && r.integer("can.param_id", ids.param_id, 0, 0x7FF) &&
+            r.integer("can.max_counter_delta", c.node.max_counter_delta, 1, kLargestMaxCounterDelta) &&
             r.integer("j1939.priority", ids.priority, 0, 7) &&
             r.integer("j1939.source_address", ids.source_address, 0, 253) &&
             r.integer("j1939.peer_address", ids.peer_address, -1, 253) &&
@@ -83,6 +132,7 @@ bool parse_node_config(const std::string& text, const std::string& source_name, 
                                {{"fast", Accuracy::fast}, {"low", Accuracy::low}, {"standard", Accuracy::standard},
                                 {"high", Accuracy::high}}) &&
             r.integer("model.param_set_id", c.param_set_id, 0, 4095);
+  if (ok) ok = interface_name_fits(r, c.process.interface) && ids_are_distinct(r, ids);
   if (ok && c.process.reconnect_max_s < c.process.reconnect_min_s)
     ok = r.fail(r.at("process.reconnect_max_s"), "process.reconnect_max_s", "must be >= process.reconnect_min_s");
   if (ok) {  // the model has the final word on combinations

@@ -88,22 +88,29 @@ void NodeCore::on_depth(const Frame& frame, Micros now, Outputs& out) noexcept {
     count_decode_error(e);
     return;
   }
-  // Rolling counter: a repeat or a jump rejects the frame. After a jump the
-  // expectation follows the new counter, so one lost frame costs one more.
-  // After a stale period any counter starts a fresh sequence.
+  // Rolling counter (AUTOSAR E2E's rule with MaxDeltaCounter): the step from
+  // the last accepted counter, mod 16. 0 is a repeat: rejected. 1 is the
+  // next frame; 2..max_counter_delta means frames were lost on the way, and
+  // this one is fresh and valid, so it is accepted and the lost ones are
+  // counted. A larger step is a sequence error: rejected, and the
+  // expectation follows the new counter (the next frame in that sequence
+  // is accepted). After a stale period any counter starts a fresh sequence.
+  std::uint32_t lost = 0;
   if (have_counter_ && !stale(now)) {
-    const auto expected = static_cast<std::uint8_t>((last_counter_ + 1U) & 0x0FU);
-    if (m.counter != expected) {
+    const auto delta = static_cast<std::uint8_t>((m.counter - last_counter_) & 0x0FU);
+    if (delta == 0 || delta > config_.max_counter_delta) {
       ++counters_.sequence_errors;
-      if (m.counter != last_counter_) last_counter_ = m.counter;
+      if (delta != 0) last_counter_ = m.counter;
       return;
     }
+    lost = delta - 1U;
   }
   const ForceResult<double> f = model_.force(m.depth);
   if (is_error(f.status)) {  // NaN cannot arrive as an integer; |z| > limit can
     ++counters_.range_errors;
     return;
   }
+  counters_.lost_frames += lost;
   have_counter_ = true;
   last_counter_ = m.counter;
   have_depth_ = true;

@@ -25,8 +25,20 @@ enum class StalePolicy : std::uint8_t {
   stop,  ///< send no FORCE until a fresh DEPTH arrives
 };
 
+/// The largest DEPTH counter step the node accepts (see on_depth): one
+/// lost frame in a row by default, never more than 7 (half the 4-bit
+/// counter's cycle, so that an old, delayed frame is never taken for a jump
+/// forwards).
+constexpr std::uint8_t kDefaultMaxCounterDelta = 2;
+constexpr std::uint8_t kLargestMaxCounterDelta = 7;
+
 struct NodeConfig {
   can::IdConfig ids;
+  /// DEPTH counter rule, in the spirit of AUTOSAR E2E's MaxDeltaCounter: a
+  /// step of 1..max_counter_delta (mod 16) is accepted and the frames it
+  /// skipped are counted lost; a repeat (step 0) or a larger step is
+  /// rejected. 1..kLargestMaxCounterDelta [-]
+  std::uint8_t max_counter_delta{kDefaultMaxCounterDelta};
   Micros depth_timeout{100000};       ///< DEPTH older than this is stale [us]
   Micros status_period{100000};       ///< STATUS heartbeat period [us]
   Micros stale_force_period{100000};  ///< FORCE period while stale, policy flag [us]
@@ -64,6 +76,8 @@ struct Counters {
   std::uint32_t frames_in{0}, depth_ok{0}, forces_out{0};
   std::uint32_t crc_errors{0}, sequence_errors{0}, dlc_errors{0}, range_errors{0};
   std::uint32_t timeouts{0}, param_accepted{0}, param_rejected{0}, ignored{0};
+  /// DEPTH frames missing before an accepted one (counter steps of 2 and up).
+  std::uint32_t lost_frames{0};
 };
 
 class NodeCore {

@@ -17,6 +17,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <atomic>
 #include <cstdlib>
 #include <condition_variable>
@@ -132,30 +134,62 @@ struct Publisher {
   }
 };
 
-void usage() {
-  std::fprintf(stderr,
+// The longest --duration: about 31 years; anything longer is "until stopped",
+// which is what leaving --duration out says.
+constexpr double kMaxDurationS = 1e9;
+
+void usage(std::FILE* to) {
+  std::fprintf(to,
                "usage: malt-can-node --config FILE [--duration SECONDS] [--stats]\n"
-               "  Receives DEPTH frames, sends FORCE and STATUS (msgs/can/malt_node.dbc).\n");
+               "  Receives DEPTH frames, sends FORCE and STATUS (msgs/can/malt_node.dbc).\n"
+               "  --config FILE       node configuration (TOML, config/node.example.toml)\n"
+               "  --duration SECONDS  stop after this long (> 0; default: until SIGINT/SIGTERM)\n"
+               "  --stats             print the node's counters on stdout when it stops\n"
+               "  --help              this text\n"
+               "exit status: 0 stopped cleanly, 1 cannot run here (no SocketCAN, event loop),\n"
+               "  2 bad command line or configuration\n");
+}
+
+/// A strictly positive, finite number of seconds, the whole argument.
+bool parse_duration(const char* text, double& out) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || errno != 0 || !std::isfinite(v) || !(v > 0) || v > kMaxDurationS) return false;
+  out = v;
+  return true;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string config_path;
-  double duration_s = 0;
+  double duration_s = 0;  // 0: until stopped
   bool stats = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--config" && i + 1 < argc) config_path = argv[++i];
-    else if (a == "--duration" && i + 1 < argc) duration_s = std::atof(argv[++i]);
-    else if (a == "--stats") stats = true;
-    else {
-      usage();
+    if (a == "--help" || a == "-h") {
+      usage(stdout);
+      return 0;
+    }
+    if (a == "--config" && i + 1 < argc) {
+      config_path = argv[++i];
+    } else if (a == "--duration" && i + 1 < argc) {
+      if (!parse_duration(argv[++i], duration_s)) {
+        std::fprintf(stderr, "malt-can-node: --duration '%s' must be a number of seconds in (0, %.0g]\n", argv[i],
+                     kMaxDurationS);
+        return 2;
+      }
+    } else if (a == "--stats") {
+      stats = true;
+    } else {
+      std::fprintf(stderr, "malt-can-node: unknown or incomplete argument '%s'\n", a.c_str());
+      usage(stderr);
       return 2;
     }
   }
   if (config_path.empty()) {
-    usage();
+    usage(stderr);
     return 2;
   }
   malt::node::FileConfig cfg;
@@ -242,7 +276,10 @@ int main(int argc, char** argv) {
         core.set_bus_fault(false);
         backoff = cfg.process.reconnect_min_s;
         std::fprintf(stderr, "malt-can-node: %s up\n", cfg.process.interface.c_str());
-      } else {
+      } else if (bus.last_failure() == malt::can::OpenFailure::fatal) {
+        std::fprintf(stderr, "malt-can-node: %s; cannot run here, stopping\n", error.c_str());
+        return 1;
+      } else {  // missing or down: it may come up, so retry with backoff
         core.set_bus_fault(true);
         std::fprintf(stderr, "malt-can-node: %s; retry in %.2f s\n", error.c_str(), backoff);
         next_attempt = now + static_cast<Micros>(backoff * 1e6);
@@ -297,10 +334,10 @@ int main(int argc, char** argv) {
   }
   const malt::node::Counters& c = core.counters();
   if (stats)
-    std::printf("frames_in=%u depth_ok=%u forces_out=%u crc_errors=%u sequence_errors=%u dlc_errors=%u range_errors=%u "
-                "timeouts=%u param_accepted=%u param_rejected=%u param_set=%u\n",
-                c.frames_in, c.depth_ok, c.forces_out, c.crc_errors, c.sequence_errors, c.dlc_errors, c.range_errors,
-                c.timeouts, c.param_accepted, c.param_rejected, core.param_set_id());
+    std::printf("frames_in=%u depth_ok=%u forces_out=%u crc_errors=%u sequence_errors=%u lost_frames=%u "
+                "dlc_errors=%u range_errors=%u timeouts=%u param_accepted=%u param_rejected=%u param_set=%u\n",
+                c.frames_in, c.depth_ok, c.forces_out, c.crc_errors, c.sequence_errors, c.lost_frames, c.dlc_errors,
+                c.range_errors, c.timeouts, c.param_accepted, c.param_rejected, core.param_set_id());
   std::fprintf(stderr, "malt-can-node: stopped\n");
   return 0;
 }

@@ -93,6 +93,19 @@ TEST(NodeConfig, ErrorsNameTheKeyAndTheLine) {
             std::string::npos);
 }
 
+TEST(NodeConfig, TheCounterStepIsReadAndBounded) {
+  FileConfig c;
+  std::string error;
+  ASSERT_TRUE(parse_node_config("[can]\nmax_counter_delta = 4\n", "node.toml", c, error)) << error;
+  EXPECT_EQ(c.node.max_counter_delta, 4);
+  ASSERT_TRUE(parse_node_config("", "node.toml", c, error)) << error;
+  EXPECT_EQ(c.node.max_counter_delta, malt::node::kDefaultMaxCounterDelta);
+  EXPECT_EQ(parse_error("[can]\nmax_counter_delta = 0\n").rfind("node.toml:2: can.max_counter_delta must be in [1, 7]", 0),
+            0U);
+  EXPECT_EQ(parse_error("[can]\nmax_counter_delta = 8\n").rfind("node.toml:2: can.max_counter_delta must be in [1, 7]", 0),
+            0U);
+}
+
 TEST(NodeConfig, TheModelHasTheFinalWord) {
   // Each value is in range alone, but punching with cohesion needs μ_gg > 0.
   const std::string e =

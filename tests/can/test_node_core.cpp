@@ -100,6 +100,51 @@ TEST_F(NodeFixture, CounterRepeatAndJumpAreRejectedThenTheSequenceResumes) {
   EXPECT_EQ(wrap.on_frame(depth_frame(0.01, 0), 1000).count, 1);
 }
 
+// Issue 18, item 6: one lost frame on the bus must not also cost the next,
+// fresh and valid, sample. The default accepts a step of 2 and counts the
+// lost frame; a repeat is still rejected.
+TEST_F(NodeFixture, ASingleLostFrameCostsOnlyItselfAndIsCounted) {
+  ASSERT_EQ(config.max_counter_delta, 2);
+  NodeCore core = make();
+  ASSERT_EQ(core.on_frame(depth_frame(0.010, 4), 0).count, 1);
+  // counter 5 lost on the bus
+  const Outputs out = core.on_frame(depth_frame(0.012, 6), 2000);
+  ASSERT_EQ(out.count, 1);  // the fresh sample is used
+  EXPECT_NEAR(force_of(out).force, model.force(0.012).force, 0.25 + 1e-9);
+  EXPECT_EQ(core.counters().lost_frames, 1u);
+  EXPECT_EQ(core.counters().sequence_errors, 0u);
+  EXPECT_EQ(core.on_frame(depth_frame(0.013, 7), 3000).count, 1);
+  EXPECT_EQ(core.on_frame(depth_frame(0.0131, 7), 3500).count, 0);  // repeat = reject
+  EXPECT_EQ(core.counters().sequence_errors, 1u);
+  // Two lost in a row (step 3) is beyond the default: rejected, and the
+  // expectation follows it.
+  EXPECT_EQ(core.on_frame(depth_frame(0.016, 10), 6000).count, 0);
+  EXPECT_EQ(core.counters().sequence_errors, 2u);
+  EXPECT_EQ(core.on_frame(depth_frame(0.017, 11), 7000).count, 1);
+  EXPECT_EQ(core.counters().lost_frames, 1u);
+  EXPECT_EQ(core.counters().depth_ok, 4u);
+}
+
+TEST_F(NodeFixture, TheAcceptedCounterStepIsConfigurable) {
+  // 1: the strict rule, every gap rejected.
+  config.max_counter_delta = 1;
+  NodeCore strict = make();
+  ASSERT_EQ(strict.on_frame(depth_frame(0.010, 0), 0).count, 1);
+  EXPECT_EQ(strict.on_frame(depth_frame(0.012, 2), 2000).count, 0);
+  EXPECT_EQ(strict.counters().sequence_errors, 1u);
+  EXPECT_EQ(strict.counters().lost_frames, 0u);
+  // 4: up to three lost in a row, each counted, across the 15 -> 0 wrap.
+  config.max_counter_delta = 4;
+  NodeCore loose = make();
+  ASSERT_EQ(loose.on_frame(depth_frame(0.010, 13), 0).count, 1);
+  EXPECT_EQ(loose.on_frame(depth_frame(0.014, 1), 4000).count, 1);  // 14, 15, 0 lost
+  EXPECT_EQ(loose.counters().lost_frames, 3u);
+  EXPECT_EQ(loose.on_frame(depth_frame(0.019, 6), 9000).count, 0);   // step 5
+  EXPECT_EQ(loose.on_frame(depth_frame(0.019, 6), 9500).count, 0);   // and its repeat
+  EXPECT_EQ(loose.counters().sequence_errors, 2u);
+  EXPECT_EQ(loose.counters().lost_frames, 3u);
+}
+
 TEST_F(NodeFixture, AboveTheSurfaceIsFlaggedOutsideTheModel) {
   NodeCore core = make();
   // 83 m is within the DBC but the model holds past the body: fine, flagged outside model.

@@ -2,9 +2,12 @@
 //   node_scenario make-input IN.log     canplayer input for the guest
 //   node_scenario check DUMP.log        judges what candump saw in the guest
 // The scenario: valid DEPTH frames, one bad CRC, one wrong DLC, one repeated
-// counter, a PARAM set (tooth_count 2, set id 9), then a pause long enough
-// to go stale, then fresh DEPTH frames. The node runs with the guest's
-// node.toml (depth timeout 200 ms, stale FORCE every 100 ms).
+// counter, one DEPTH lost on the way (the next, a counter step of 2, must be
+// answered: the node's default max_counter_delta), one counter jump of 4
+// (rejected), a PARAM set (tooth_count 2, set id 9), then a pause long
+// enough to go stale, then fresh DEPTH frames. The node runs with the
+// guest's node.toml (depth timeout 200 ms, stale FORCE every 100 ms, the
+// default counter rule).
 #include <cmath>
 #include <deque>
 #include <cstdio>
@@ -23,6 +26,9 @@ using namespace malt;
 namespace {
 constexpr can::Micros kStart = 1000000;
 constexpr can::Micros kStep = 10000;  // 100 Hz DEPTH
+// The node's accepted counter step (node::kDefaultMaxCounterDelta; the
+// guest's node.toml leaves it at its default).
+constexpr int kMaxCounterDelta = 2;
 
 Modeld reference_model(std::uint16_t teeth) {
   Soil soil;
@@ -56,7 +62,14 @@ int make_input(const std::string& path) {
   depth(0.041);
   can::Frame repeat = node_test::depth_frame(0.042, static_cast<std::uint8_t>((counter + 15) & 15));  // repeated counter
   emit(repeat);
-  for (int i = 42; i <= 60; ++i) depth(0.001 * i);
+  for (int i = 42; i <= 60; ++i) {
+    if (i == 45) {  // lost on the bus: never sent, its counter skipped
+      counter = static_cast<std::uint8_t>((counter + 1) & 15);
+      continue;
+    }
+    if (i == 55) counter = static_cast<std::uint8_t>((counter + 3) & 15);  // a jump of 4: rejected
+    depth(0.001 * i);
+  }
   // PARAM: same soil and tool with two teeth, set id 9.
   Soil soil;
   soil.cohesion = 800;
@@ -148,7 +161,16 @@ int check(const std::string& path) {
     ++depth_frames;
     can::DepthMsg d;
     if (can::decode_depth(f, d) != can::DecodeError::none) continue;  // rejected: no answer expected
-    if (have_counter && d.counter == last_counter) continue;  // a repeated counter is rejected
+    // The counter rule (docs/can-node.md): a repeat is rejected; a step of
+    // 1..kMaxCounterDelta is accepted; a larger one is rejected and the
+    // expectation follows it. (No pause in the scenario restarts a sequence
+    // with a new counter, so staleness needs no rule here.)
+    const int step = (d.counter - last_counter) & 15;
+    if (have_counter && step == 0) continue;
+    if (have_counter && step > kMaxCounterDelta) {
+      last_counter = d.counter;
+      continue;
+    }
     have_counter = true;
     last_counter = d.counter;
     pending.push_back(Pending{d.depth, param_seen});
@@ -156,15 +178,16 @@ int check(const std::string& path) {
   unanswered_valid = static_cast<int>(pending.size());
   std::printf("check: %d DEPTH frames, %d answered, %d stale FORCE frames, %d after the new parameter set\n",
               depth_frames, answered, stale_forces, doubled);
-  expect(depth_frames == 83, "expected 83 DEPTH frames on the bus, saw " + std::to_string(depth_frames));
-  expect(answered == 80, "expected 80 answered DEPTH frames, saw " + std::to_string(answered));
+  expect(depth_frames == 82, "expected 82 DEPTH frames on the bus, saw " + std::to_string(depth_frames));
+  expect(answered == 78, "expected 78 answered DEPTH frames, saw " + std::to_string(answered));
   expect(unanswered_valid == 0, std::to_string(unanswered_valid) + " valid DEPTH frames got no FORCE");
   expect(stale_forces >= 5, "expected >= 5 stale-flagged FORCE frames during the 1 s pause");
   expect(doubled == 20, "expected 20 forces from the two-tooth parameter set, saw " + std::to_string(doubled));
   expect(have_status, "no STATUS frame seen");
-  expect(last_status.crc_errors == 1 && last_status.dlc_errors == 1 && last_status.sequence_errors == 1,
+  expect(last_status.crc_errors == 1 && last_status.dlc_errors == 1 && last_status.sequence_errors == 2,
          "STATUS counters crc/dlc/sequence = " + std::to_string(last_status.crc_errors) + "/" +
-             std::to_string(last_status.dlc_errors) + "/" + std::to_string(last_status.sequence_errors) + ", expected 1/1/1");
+             std::to_string(last_status.dlc_errors) + "/" + std::to_string(last_status.sequence_errors) +
+             ", expected 1/1/2 (the repeat and the jump; the lost frame is not an error)");
   expect(last_status.param_set_id == 9, "STATUS param set id " + std::to_string(last_status.param_set_id) + ", expected 9");
   return failures == 0 ? 0 : 1;
 }

@@ -20,6 +20,8 @@ echo "--- node stats (guest)"
 cat "$work/results/node_stats.txt"
 grep -q "node_exit=0" "$work/results/node_stats.txt" || { echo "node did not shut down cleanly on SIGTERM" >&2; exit 1; }
 grep -q "stopped" "$work/results/node_stderr.txt" || { echo "node did not report a clean stop" >&2; exit 1; }
+# The scenario loses one DEPTH frame on the way (tests/canvm/node_scenario.cpp).
+grep -q " lost_frames=1 " "$work/results/node_stats.txt" || { echo "node did not count the lost DEPTH frame" >&2; exit 1; }
 "$build/tests/node_scenario" check "$work/results/dump.log"
 echo "--- latency (guest, TCG emulation: upper bounds)"
 cat "$work/results/latency.txt"

@@ -10,9 +10,10 @@
 #include "node/node_core.hpp"
 
 namespace {
-malt::node::NodeCore make_core(bool j1939) {
+malt::node::NodeCore make_core(bool j1939, std::uint8_t max_counter_delta) {
   malt::node::NodeConfig cfg;
   cfg.ids.j1939 = j1939;
+  cfg.max_counter_delta = max_counter_delta;
   malt::Modeld model;
   malt::Soil soil;
   soil.cohesion = 500;
@@ -39,7 +40,8 @@ void check_outputs(const malt::node::Outputs& out) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  malt::node::NodeCore core = make_core(data[0] & 1);
+  // Byte 0: the id format (bit 0) and the accepted counter step, 1..7 (bits 1-3).
+  malt::node::NodeCore core = make_core(data[0] & 1, static_cast<std::uint8_t>(1 + ((data[0] >> 1) & 7) % 7));
   malt::can::Micros now = 0;
   for (std::size_t off = 1; off + 14 <= size; off += 14) {
     const std::uint8_t* r = data + off;
