@@ -37,7 +37,8 @@ malt_warnings(malt_node_config)
 
 find_package(nlohmann_json REQUIRED)
 # Replay: recorded logs through the same node core, with a report.
-add_library(malt_replay replay/replay_input.cpp replay/replay_engine.cpp replay/replay_report.cpp replay/hil.cpp replay/latency.cpp)
+add_library(malt_replay replay/replay_input.cpp replay/timeline.cpp replay/replay_engine.cpp replay/replay_report.cpp
+  replay/replay_files.cpp replay/hil.cpp replay/latency.cpp)
 target_include_directories(malt_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_replay PUBLIC malt_can malt_validate malt_lcmlog malt_run_header nlohmann_json::nlohmann_json)
 malt_warnings(malt_replay)

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 namespace malt::can {
 namespace {
@@ -38,7 +39,14 @@ LineKind parse_candump_line(const std::string& line, LogFrame& out, std::string&
       why = "timestamp has a non-digit";
       return LineKind::error;
     }
-  out.time = std::atoll(ts.substr(0, dot).c_str()) * 1000000LL + std::atoll(ts.substr(dot + 1).c_str());
+  // Seconds beyond kMaxLogSeconds would overflow a 64-bit count of
+  // microseconds (undefined behaviour): such a line is an error, not a time.
+  const std::string seconds = ts.substr(0, dot);
+  if (seconds.size() > 13 || std::atoll(seconds.c_str()) > kMaxLogSeconds) {
+    why = "timestamp out of range (more than " + std::to_string(kMaxLogSeconds) + " s)";
+    return LineKind::error;
+  }
+  out.time = std::atoll(seconds.c_str()) * 1000000LL + std::atoll(ts.substr(dot + 1).c_str());
   std::size_t p = close + 1;
   while (p < line.size() && line[p] == ' ') ++p;
   const std::size_t sp = line.find(' ', p);

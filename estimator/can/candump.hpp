@@ -18,6 +18,11 @@ struct LogFrame {
 
 enum class LineKind { frame, blank_or_comment, error };
 
+/// The latest timestamp a line may carry [s]: 9e12 s (285,000 years) in
+/// microseconds stays well inside a signed 64-bit count, with room for a
+/// replay's clock to run on past it.
+constexpr long long kMaxLogSeconds = 9000000000000LL;
+
 /// Parses one line; on error `why` says what is wrong with it.
 LineKind parse_candump_line(const std::string& line, LogFrame& out, std::string& why);
 std::string format_candump_line(const LogFrame& f);

@@ -11,6 +11,7 @@
 #include "node/node_core.hpp"
 #include "node/node_config.hpp"
 #include "replay/hil.hpp"
+#include "replay/replay_files.hpp"
 #include "replay/replay_engine.hpp"
 #include "replay/replay_input.hpp"
 #include "replay/replay_report.hpp"
@@ -27,6 +28,23 @@ struct ReplayArgs {
   std::string hil_interface;
   std::string hil_send{"outputs"};
   std::string run_id;
+  double max_gap_s{static_cast<double>(replay::kDefaultMaxGap) * 1e-6};
+};
+
+/// The replay's files, and (for the HIL stage) the frames it will send.
+class ReplayOutputs : public replay::ReplayFiles {
+ public:
+  ReplayOutputs(bool keep_for_hil, const std::string& hil_send) : keep_(keep_for_hil), send_(hil_send) {}
+  bool bus(const can::LogFrame& f) override {
+    const bool from_node = f.interface == replay::EngineOptions{}.interface;
+    if (keep_ && (send_ == "all" || (send_ == "outputs") == from_node)) hil_frames.push_back(f);
+    return ReplayFiles::bus(f);
+  }
+  std::vector<can::LogFrame> hil_frames;
+
+ private:
+  bool keep_;
+  std::string send_;
 };
 
 bool ends_with(const std::string& s, const std::string& tail) {
@@ -37,13 +55,8 @@ bool ends_with(const std::string& s, const std::string& tail) {
 //  outputs: the replayed node's answers, to feed a controller under test;
 //  inputs:  the recorded DEPTH/PARAM frames, to drive a real node (its answers captured);
 //  all:     both.
-int run_hil_stage(const ReplayArgs& a, const node::FileConfig& cfg, const replay::Result& result,
+int run_hil_stage(const ReplayArgs& a, const node::FileConfig& cfg, const std::vector<can::LogFrame>& frames,
                   const std::string& base) {
-  std::vector<can::LogFrame> frames;
-  for (const can::LogFrame& f : result.bus) {
-    const bool from_node = f.interface == replay::EngineOptions{}.interface;
-    if (a.hil_send == "all" || (a.hil_send == "outputs") == from_node) frames.push_back(f);
-  }
   replay::HilOptions hil;
   hil.interface = a.hil_interface;
   hil.speed = a.speed > 0 ? a.speed : 1.0;
@@ -77,6 +90,13 @@ int run_replay_command(const ReplayArgs& a) {
     std::fprintf(stderr, "malt replay: --hil-send must be outputs, inputs or all\n");
     return 2;
   }
+  if (!(std::isfinite(a.max_gap_s) && a.max_gap_s > 0 &&
+        a.max_gap_s <= static_cast<double>(replay::kLargestMaxGap) * 1e-6)) {
+    std::fprintf(stderr, "malt replay: --max-gap must be a number of seconds in (0, %.0f]\n",
+                 static_cast<double>(replay::kLargestMaxGap) * 1e-6);
+    return 2;
+  }
+  const auto max_gap = static_cast<can::Micros>(std::llround(a.max_gap_s * 1e6));
   const replay::OnError policy = a.on_error == "fatal" ? replay::OnError::fatal : replay::OnError::skip;
   node::FileConfig cfg;
   std::string error;
@@ -86,11 +106,23 @@ int run_replay_command(const ReplayArgs& a) {
   }
   replay::Input input;
   const bool lcm = ends_with(a.input, ".lcm");
-  const bool read = lcm ? replay::read_dem_lcm(a.input, cfg.node.ids, a.run_id, policy, input, error)
-                        : replay::read_candump(a.input, cfg.node.ids, policy, input, error);
+  const bool read = lcm ? replay::read_dem_lcm(a.input, cfg.node.ids, a.run_id, policy, input, error, max_gap)
+                        : replay::read_candump(a.input, cfg.node.ids, policy, input, error, max_gap);
   if (!read) {
     std::fprintf(stderr, "malt replay: %s\n", error.c_str());
     return 1;
+  }
+  // A DEM log's model comes from its run header. Without a usable one (none,
+  // or damaged) the node's default model would give plausible-looking but
+  // meaningless numbers: refuse, unless --config names the model to use.
+  if (lcm && !input.dem.present && a.config.empty()) {
+    for (const auto& issue : input.issues)
+      std::fprintf(stderr, "malt replay: %s: %s\n", issue.where.c_str(), issue.what.c_str());
+    std::fprintf(stderr, "malt replay: %s: %s, so the model cannot come from the run; give --config NODE.toml to "
+                 "replay it against a configured model\n", a.input.c_str(),
+                 input.damaged_headers > 0 ? "the run header is damaged (it does not decode)"
+                                           : "no run header for the replayed run");
+    return 2;
   }
   // A DEM log names its own bed and intruder; --config overrides it.
   if (input.dem.present && a.config.empty()) {
@@ -114,25 +146,30 @@ int run_replay_command(const ReplayArgs& a) {
   replay::EngineOptions opt;
   opt.node = cfg.node;
   opt.speed = a.hil_interface.empty() ? a.speed : 0;  // HIL paces on the real bus below
-  const replay::Result result = replay::run_replay(input.frames, model, cfg.param_set_id, opt);
-  const replay::Comparison cmp = replay::compare(result);
+  opt.max_gap = max_gap;
   if (!ensure_directory(a.out_dir, error)) {
     std::fprintf(stderr, "malt replay: %s\n", error.c_str());
     return 1;
   }
   const std::string base = a.out_dir + "/";
+  // bus.log, estimates.lcm and pairs.csv are streamed to disk as the replay
+  // makes them; the reports are written once it is done.
+  ReplayOutputs outputs(!a.hil_interface.empty(), a.hil_send);
+  if (!outputs.open(a.out_dir, error)) {
+    std::fprintf(stderr, "malt replay: %s\n", error.c_str());
+    return 1;
+  }
+  const replay::Result result = replay::run_replay(input.frames, model, cfg.param_set_id, opt, outputs);
+  const replay::Comparison cmp = replay::compare(result);
   const std::string text = replay::report_text(a.input, input, result, cmp);
   std::fputs(text.c_str(), stdout);
-  if (!write_file_atomically(base + "bus.log", replay::bus_candump(result), error) ||
-      !write_file_atomically(base + "report.txt", text, error) ||
-      !write_file_atomically(base + "report.json", replay::report_json(a.input, input, result, cmp), error) ||
-      !write_file_atomically(base + "pairs.csv", replay::pairs_csv(result), error) ||
-      !replay::write_estimates_lcm(result, base + "estimates.lcm", error)) {
+  if (!outputs.commit(error) || !write_file_atomically(base + "report.txt", text, error) ||
+      !write_file_atomically(base + "report.json", replay::report_json(a.input, input, result, cmp), error)) {
     std::fprintf(stderr, "malt replay: %s\n", error.c_str());
     return 1;
   }
   std::printf("wrote %sbus.log, estimates.lcm, report.txt, report.json, pairs.csv\n", base.c_str());
-  if (!a.hil_interface.empty()) return run_hil_stage(a, cfg, result, base);
+  if (!a.hil_interface.empty()) return run_hil_stage(a, cfg, outputs.hil_frames, base);
   return 0;
 }
 
@@ -272,6 +309,10 @@ void add_replay_command(CLI::App& app) {
   cmd->add_option("--on-error", a->on_error, "Bad input lines: skip (report and go on) or fatal")->capture_default_str();
   cmd->add_option("--run", a->run_id, "LCM input: the DEM run to replay (default: the first)");
   cmd->add_option("--speed", a->speed, "0: as fast as possible, 1: recorded timing, k: k times faster")->capture_default_str();
+  cmd->add_option("--max-gap", a->max_gap_s,
+                  "A timestamp jump of more than this [s], either way, is a discontinuity: reported, and the clock "
+                  "resynchronises (the node sees a silence of this length)")
+      ->capture_default_str();
   cmd->add_option("--hil", a->hil_interface, "Also put frames onto this CAN interface at recorded timing and capture the bus");
   cmd->add_option("--hil-send", a->hil_send,
                   "HIL: 'outputs' (the replayed node's answers, for a controller under test), 'inputs' (the recorded "

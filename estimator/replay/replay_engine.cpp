@@ -6,22 +6,61 @@
 #include "can/codec.hpp"
 
 namespace malt::replay {
+namespace {
+
+/// Keeps the outputs in the Result (small replays, tests).
+class MemorySink : public Sink {
+ public:
+  explicit MemorySink(Result& r) : r_(r) {}
+  bool bus(const can::LogFrame& frame) override {
+    r_.bus.push_back(frame);
+    return true;
+  }
+  bool pair(const Pair& pair) override {
+    r_.pairs.push_back(pair);
+    return true;
+  }
+
+ private:
+  Result& r_;
+};
+
+}  // namespace
 
 Result run_replay(const std::vector<can::LogFrame>& input, const Modeld& initial_model, std::uint16_t set_id,
                   const EngineOptions& options) {
+  Result r;
+  MemorySink sink(r);
+  const Result streamed = run_replay(input, initial_model, set_id, options, sink);
+  std::vector<can::LogFrame> bus = std::move(r.bus);
+  std::vector<Pair> pairs = std::move(r.pairs);
+  r = streamed;
+  r.bus = std::move(bus);
+  r.pairs = std::move(pairs);
+  return r;
+}
+
+Result run_replay(const std::vector<can::LogFrame>& input, const Modeld& initial_model, std::uint16_t set_id,
+                  const EngineOptions& options, Sink& sink) {
   Result r;
   node::NodeCore core(options.node);
   core.install_model(initial_model, set_id);
   if (input.empty()) return r;
   const can::IdConfig& ids = options.node.ids;
+  const can::Micros period = options.tick_period > 0 ? options.tick_period : 5000;
   can::Micros next_tick = input.front().time;
   double recorded = -1;
   const auto wall_start = std::chrono::steady_clock::now();
   const can::Micros t0 = input.front().time;
 
+  auto put = [&](const can::LogFrame& f) {
+    if (r.stopped) return;
+    ++r.bus_frames;
+    if (!sink.bus(f)) r.stopped = true;
+  };
   auto emit = [&](const node::Outputs& out, can::Micros t, const can::DepthMsg* answered_depth) {
     for (int i = 0; i < out.count; ++i) {
-      r.bus.push_back(can::LogFrame{t, options.interface, out.frames[i]});
+      put(can::LogFrame{t, options.interface, out.frames[i]});
       can::ForceMsg fm;
       if (out.frames[i].id != can::id_of(ids, can::Message::force) ||
           can::decode_force(out.frames[i], fm) != can::DecodeError::none)
@@ -30,19 +69,37 @@ Result run_replay(const std::vector<can::LogFrame>& input, const Modeld& initial
       if (fm.status != 0) ++r.flagged_forces;
       if (answered_depth != nullptr && !(fm.status & can::force_stale)) {
         ++r.answered;
-        r.pairs.push_back(Pair{t, answered_depth->depth, fm.force, recorded, fm.status});
+        const Pair p{t, answered_depth->depth, fm.force, recorded, fm.status};
+        if (p.recorded >= 0) {
+          r.compared_recorded.push_back(p.recorded);
+          r.compared_predicted.push_back(p.predicted);
+        }
+        ++r.pair_count;
+        if (!r.stopped && !sink.pair(p)) r.stopped = true;
       }
     }
   };
+  // Ticks up to `until`, never through more than max_gap of silence: the
+  // clock jumps the rest (a forged or damaged timestamp cannot make it step
+  // through years 5 ms at a time).
+  auto tick_until = [&](can::Micros until) {
+    if (until - next_tick > options.max_gap) {
+      ++r.clock_jumps;
+      const can::Micros skipped = (until - options.max_gap - next_tick) / period + 1;
+      next_tick += skipped * period;
+    }
+    for (; next_tick <= until && !r.stopped; next_tick += period) emit(core.tick(next_tick), next_tick, nullptr);
+  };
 
   for (const can::LogFrame& in : input) {
+    if (r.stopped) break;
     if (options.speed > 0) {  // pacing only: outputs use recorded time, never the wall clock
       const auto due = wall_start + std::chrono::microseconds(static_cast<long long>(
                                         static_cast<double>(in.time - t0) / options.speed));
       std::this_thread::sleep_until(due);
     }
-    for (; next_tick <= in.time; next_tick += options.tick_period) emit(core.tick(next_tick), next_tick, nullptr);
-    r.bus.push_back(in);  // inputs keep their recorded interface; the node's answers go on options.interface
+    tick_until(in.time);
+    put(in);  // inputs keep their recorded interface; the node's answers go on options.interface
     const auto kind = can::classify_rx(ids, in.frame);
     can::MeasuredForceMsg measured;
     if (!kind && in.frame.id == can::id_of(ids, can::Message::measured_force) &&
@@ -62,8 +119,7 @@ Result run_replay(const std::vector<can::LogFrame>& input, const Modeld& initial
     }
   }
   // Let the node see the silence after the last frame (stale handling).
-  const can::Micros end = input.back().time + 2 * options.node.depth_timeout;
-  for (; next_tick <= end; next_tick += options.tick_period) emit(core.tick(next_tick), next_tick, nullptr);
+  if (!r.stopped) tick_until(input.back().time + 2 * options.node.depth_timeout);
   r.counters = core.counters();
   r.recorded_latency = depth_to_force_latency(input, ids);
   return r;

@@ -1,6 +1,7 @@
 // Runs recorded frames through the node's pure core on a virtual clock:
-// ticks every 5 ms of recorded time, parameter sets configured at once, no
-// wall clock anywhere, so the same input gives byte-identical outputs.
+// ticks every 5 ms of recorded time (never more than max_gap of them before
+// a frame), parameter sets configured at once, no wall clock anywhere, so
+// the same input gives byte-identical outputs.
 // Pacing (as fast as possible, recorded speed, a factor) only sleeps between
 // frames; it cannot change what is produced.
 #pragma once
@@ -11,6 +12,7 @@
 #include "can/candump.hpp"
 #include "node/node_core.hpp"
 #include "replay/latency.hpp"
+#include "replay/timeline.hpp"
 
 namespace malt::replay {
 
@@ -23,13 +25,36 @@ struct Pair {
   std::uint8_t status{0};  ///< ForceStatus bits
 };
 
+/// Where a replay's outputs go as they are made: to files as they come
+/// (replay/replay_files.hpp), so that a long replay never holds them whole
+/// in memory, or into the Result (the overload without a sink).
+class Sink {
+ public:
+  virtual ~Sink() = default;
+  /// Each bus frame in order: the inputs (their own interface) and the
+  /// node's outputs. False stops the replay (e.g. a full disk).
+  virtual bool bus(const can::LogFrame& frame) = 0;
+  /// Each FORCE answering a DEPTH. False stops the replay.
+  virtual bool pair(const Pair& pair) = 0;
+};
+
 struct Result {
+  /// Filled by the overload without a sink only (small replays, tests).
   std::vector<can::LogFrame> bus;  ///< inputs (their own interface) and the node's outputs, in order
   std::vector<Pair> pairs;         ///< one per FORCE answering a DEPTH
+  long bus_frames{0}, pair_count{0};  ///< what went to the sink
+  /// The pairs that have a recorded force, as two numbers each (the report's
+  /// comparison and Eq. 10 fit need them all at once).
+  std::vector<double> compared_recorded, compared_predicted;
   long depth_frames{0}, answered{0}, stale_forces{0}, flagged_forces{0};
   node::Counters counters;
   /// A log recorded on a live node's bus carries its FORCE answers: their latency.
   LatencyStats recorded_latency;
+  /// Gaps between frames longer than EngineOptions::max_gap that the clock
+  /// jumped instead of ticking through (the readers resynchronise such
+  /// jumps already: this counts what reached the engine anyway).
+  long clock_jumps{0};
+  bool stopped{false};  ///< the sink refused an output: the replay ended early
 };
 
 struct EngineOptions {
@@ -37,8 +62,15 @@ struct EngineOptions {
   can::Micros tick_period{5000};
   double speed{0};  ///< 0: as fast as possible; 1: recorded timing; k: k times faster
   std::string interface{"replay"};  ///< interface name of the node's answers in the output log
+  /// The longest silence the node is ticked through before a frame [us]
+  /// (replay/timeline.hpp).
+  can::Micros max_gap{kDefaultMaxGap};
 };
 
+/// The replay, its outputs streamed to `sink`.
+Result run_replay(const std::vector<can::LogFrame>& input, const Modeld& initial_model, std::uint16_t set_id,
+                  const EngineOptions& options, Sink& sink);
+/// The same, its outputs kept in Result::bus and Result::pairs.
 Result run_replay(const std::vector<can::LogFrame>& input, const Modeld& initial_model, std::uint16_t set_id,
                   const EngineOptions& options);
 

@@ -9,6 +9,7 @@
 #include "lcmlog/event_log.hpp"
 #include "malt_rt/dem_run_header_t.hpp"
 #include "malt_rt/penetration_sample_t.hpp"
+#include "replay/timeline.hpp"
 #include "run_header_model.hpp"
 
 namespace malt::replay {
@@ -24,7 +25,7 @@ bool is_node_frame(const can::IdConfig& ids, const can::Frame& f) {
 }
 
 bool read_candump(const std::string& path, const can::IdConfig& ids, OnError policy, Input& out,
-                  std::string& error) {
+                  std::string& error, can::Micros max_gap) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error = path + ": cannot open";
@@ -32,7 +33,7 @@ bool read_candump(const std::string& path, const can::IdConfig& ids, OnError pol
   }
   std::string line, why;
   long number = 0;
-  can::Micros last = INT64_MIN;
+  Timeline clock(max_gap);
   std::set<std::uint32_t> unknown;
   while (std::getline(in, line)) {
     ++number;
@@ -47,15 +48,27 @@ bool read_candump(const std::string& path, const can::IdConfig& ids, OnError pol
       ++out.comment_lines;
       continue;
     }
-    if (kind == can::LineKind::error || f.time < last) {
-      out.issues.push_back({where, kind == can::LineKind::error ? why : "timestamp goes backwards; frame skipped"});
+    Timeline::Verdict when = Timeline::Verdict::in_order;
+    if (kind == can::LineKind::frame) when = clock.place(f.time, f.time);
+    if (kind == can::LineKind::error || when == Timeline::Verdict::backwards ||
+        when == Timeline::Verdict::out_of_range) {
+      out.issues.push_back({where, kind == can::LineKind::error          ? why
+                                   : when == Timeline::Verdict::backwards ? "timestamp goes backwards; frame skipped"
+                                                                          : "the replay's clock would run past its end; frame skipped"});
       if (policy == OnError::fatal) {
         out.complete = false;
         return true;
       }
       continue;
     }
-    last = f.time;
+    if (when == Timeline::Verdict::discontinuity) {
+      ++out.discontinuities;
+      out.issues.push_back({where, clock.what()});
+      if (policy == OnError::fatal) {
+        out.complete = false;
+        return true;
+      }
+    }
     if (!is_node_frame(ids, f.frame)) {
       ++out.unknown_id_frames;
       if (unknown.insert(f.frame.id | (f.frame.extended ? 0x80000000U : 0U)).second) {
@@ -77,7 +90,7 @@ bool read_candump(const std::string& path, const can::IdConfig& ids, OnError pol
 }
 
 bool read_dem_lcm(const std::string& path, const can::IdConfig& ids, const std::string& run_id, OnError policy,
-                  Input& out, std::string& error) {
+                  Input& out, std::string& error, can::Micros max_gap) {
   lcmlog::EventLogReader reader;
   if (!reader.open(path)) {
     error = reader.error();
@@ -85,7 +98,7 @@ bool read_dem_lcm(const std::string& path, const can::IdConfig& ids, const std::
   }
   lcmlog::Event ev;
   std::uint8_t counter = 0;
-  can::Micros last = INT64_MIN;
+  Timeline clock(max_gap);
   std::string run = run_id;
   long other_run_samples = 0;
   while (reader.next(ev)) {
@@ -93,6 +106,7 @@ bool read_dem_lcm(const std::string& path, const can::IdConfig& ids, const std::
     if (ev.channel == channels::dem_header && !out.dem.present) {
       malt_rt::dem_run_header_t h;
       if (h.decode(ev.data.data(), 0, static_cast<int>(ev.data.size())) < 0) {
+        ++out.damaged_headers;
         out.issues.push_back({where, "MALT_DEM_HEADER does not decode as dem_run_header_t"});
         continue;
       }
@@ -119,13 +133,21 @@ bool read_dem_lcm(const std::string& path, const can::IdConfig& ids, const std::
       ++other_run_samples;
       continue;
     }
-    if (s.utime < last) {
-      out.issues.push_back({where, "sample time goes backwards; skipped"});
+    can::Micros t = 0;
+    const Timeline::Verdict when = s.utime >= 0 && s.utime <= can::kMaxLogSeconds * 1000000LL
+                                       ? clock.place(s.utime, t)
+                                       : Timeline::Verdict::out_of_range;
+    if (when == Timeline::Verdict::backwards || when == Timeline::Verdict::out_of_range) {
+      out.issues.push_back({where, when == Timeline::Verdict::backwards ? "sample time goes backwards; skipped"
+                                                                        : "sample time out of range; skipped"});
       continue;
     }
-    last = s.utime;
+    if (when == Timeline::Verdict::discontinuity) {
+      ++out.discontinuities;
+      out.issues.push_back({where, clock.what()});
+    }
     can::LogFrame depth;
-    depth.time = s.utime;
+    depth.time = t;
     depth.interface = "dem";
     can::encode_depth(can::DepthMsg{s.depth, s.velocity, true, counter}, depth.frame);
     can::address_tx(ids, can::Message::depth, depth.frame);

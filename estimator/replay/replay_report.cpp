@@ -15,16 +15,14 @@ namespace malt::replay {
 
 Comparison compare(const Result& r) {
   Comparison c;
-  std::vector<double> recorded, predicted;
+  const std::vector<double>& recorded = r.compared_recorded;
+  const std::vector<double>& predicted = r.compared_predicted;
   double sum = 0, sum2 = 0;
-  for (const Pair& p : r.pairs) {
-    if (p.recorded < 0) continue;
-    const double e = p.predicted - p.recorded;
+  for (std::size_t i = 0; i < recorded.size(); ++i) {
+    const double e = predicted[i] - recorded[i];
     sum += e;
     sum2 += e * e;
     c.max_abs_error = std::fmax(c.max_abs_error, std::fabs(e));
-    recorded.push_back(p.recorded);
-    predicted.push_back(p.predicted);
   }
   c.pairs = static_cast<long>(recorded.size());
   if (c.pairs > 0) {
@@ -44,6 +42,9 @@ std::string report_text(const std::string& name, const Input& in, const Result& 
   t << "replay of " << name << "\n";
   std::snprintf(buf, sizeof buf, "  frames in %zu, DEPTH %ld, answered %ld, dropped (no FORCE) %ld\n", in.frames.size(),
                 r.depth_frames, r.answered, r.depth_frames - r.answered);
+  t << buf;
+  std::snprintf(buf, sizeof buf, "  DEPTH frames lost on the bus before an accepted one (counter steps): %u\n",
+                r.counters.lost_frames);
   t << buf;
   std::snprintf(buf, sizeof buf,
                 "  rejected: crc %u, dlc %u, sequence %u, range %u; stale periods %u; not for the node's input %u"
@@ -69,6 +70,12 @@ std::string report_text(const std::string& name, const Input& in, const Result& 
   } else {
     t << "  no recorded forces in the input (no MEASURED_FORCE frames or DEM samples)\n";
   }
+  if (in.discontinuities > 0 || r.clock_jumps > 0) {
+    std::snprintf(buf, sizeof buf, "  timestamp discontinuities: %ld in the input (resynchronised, see below), %ld more "
+                  "gaps jumped by the clock\n", in.discontinuities, r.clock_jumps);
+    t << buf;
+  }
+  if (r.stopped) t << "  STOPPED EARLY: an output could not be written\n";
   std::snprintf(buf, sizeof buf, "  input: %ld comment lines, %ld DROPCOUNT lines, %ld frames on unknown ids, %zu problems%s\n",
                 in.comment_lines, in.dropcount_lines, in.unknown_id_frames, in.issues.size(),
                 in.complete ? "" : " (stopped at the first: --on-error fatal)");
@@ -93,6 +100,9 @@ std::string report_json(const std::string& name, const Input& in, const Result& 
   j["stale_forces"] = r.stale_forces;
   j["rejected"] = {{"crc", r.counters.crc_errors}, {"dlc", r.counters.dlc_errors},
                    {"sequence", r.counters.sequence_errors}, {"range", r.counters.range_errors}};
+  j["lost_frames"] = r.counters.lost_frames;
+  j["discontinuities"] = in.discontinuities;
+  j["clock_jumps"] = r.clock_jumps;
   j["stale_periods"] = r.counters.timeouts;
   j["ignored_ids"] = r.counters.ignored;
   j["param_sets"] = {{"accepted", r.counters.param_accepted}, {"rejected", r.counters.param_rejected}};
@@ -120,6 +130,15 @@ std::string bus_candump(const Result& r) {
   return out;
 }
 
+int encode_estimate(const Pair& p, std::uint8_t* buf, int size) {
+  malt_rt::force_estimate_t m{};
+  m.utime = p.time;
+  m.depth = p.depth;
+  m.force = p.predicted;
+  m.status = static_cast<std::int8_t>(p.status);
+  return m.encode(buf, 0, size);
+}
+
 bool write_estimates_lcm(const Result& r, const std::string& path, std::string& error) {
   lcmlog::EventLogWriter w;
   if (!w.open(path)) {
@@ -128,14 +147,9 @@ bool write_estimates_lcm(const Result& r, const std::string& path, std::string& 
   }
   std::uint8_t buf[256];
   for (const Pair& p : r.pairs) {
-    malt_rt::force_estimate_t m{};
-    m.utime = p.time;
-    m.depth = p.depth;
-    m.force = p.predicted;
-    m.status = static_cast<std::int8_t>(p.status);
-    const int n = m.encode(buf, 0, sizeof buf);
+    const int n = encode_estimate(p, buf, sizeof buf);
     if (n < 0 || !w.write(p.time, channels::force_estimate, buf, static_cast<std::size_t>(n))) {
-      error = "cannot write " + path;
+      error = "cannot write " + path + (w.error().empty() ? "" : ": " + w.error());
       return false;
     }
   }
@@ -146,18 +160,21 @@ bool write_estimates_lcm(const Result& r, const std::string& path, std::string& 
   return true;
 }
 
-std::string pairs_csv(const Result& r) {
-  std::ostringstream csv;
-  csv << "time_s,depth_m,recorded_N,predicted_N,status\n";
+std::string pair_csv_line(const Pair& p) {
+  // Seconds with all six microsecond digits (epoch times need 16 digits).
   char time[32];
+  std::snprintf(time, sizeof time, "%lld.%06lld", static_cast<long long>(p.time / 1000000),
+                static_cast<long long>(p.time % 1000000));
+  std::ostringstream csv;
   csv.precision(10);
-  for (const Pair& p : r.pairs) {
-    // Seconds with all six microsecond digits (epoch times need 16 digits).
-    std::snprintf(time, sizeof time, "%lld.%06lld", static_cast<long long>(p.time / 1000000),
-                  static_cast<long long>(p.time % 1000000));
-    csv << time << ',' << p.depth << ',' << p.recorded << ',' << p.predicted << ',' << int(p.status) << '\n';
-  }
+  csv << time << ',' << p.depth << ',' << p.recorded << ',' << p.predicted << ',' << int(p.status) << '\n';
   return csv.str();
+}
+
+std::string pairs_csv(const Result& r) {
+  std::string csv = kPairsCsvHeader;
+  for (const Pair& p : r.pairs) csv += pair_csv_line(p);
+  return csv;
 }
 
 }  // namespace malt::replay
