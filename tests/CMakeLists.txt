@@ -173,3 +173,6 @@ if(TARGET malt_sim_io)
     set_tests_properties(liggghts_deck_runs PROPERTIES LABELS liggghts TIMEOUT 300 SKIP_RETURN_CODE 77)
   endif()
 endif()
+
+# The hostile-input suite (label hostile): tests/hostile/CMakeLists.txt.
+add_subdirectory(hostile)

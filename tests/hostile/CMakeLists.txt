@@ -1,0 +1,27 @@
+# The hostile-input suite (issues 18 and 19): every case a careless or
+# hostile user found (crashes, hangs, silent data loss, plausible wrong
+# answers) as a regression test, label `hostile`. Anyone can extend it: one
+# file per kind of input, tests named for what they refuse.
+#   inputs_*: forged checkpoints and beds, scenes, replay timestamps and run
+#             headers, the CAN node's configuration and command line.
+
+if(TARGET malt_sim_run)
+  malt_test(hostile_inputs_checkpoint LABEL hostile SOURCES inputs_checkpoint.cpp LIBS malt_sim_run)
+  malt_test(hostile_inputs_scene LABEL hostile SOURCES inputs_scene.cpp LIBS malt_sim_scene)
+endif()
+if(TARGET malt_replay)
+  malt_test(hostile_inputs_replay LABEL hostile SOURCES inputs_replay.cpp LIBS malt_replay malt_node_config)
+  target_compile_definitions(hostile_inputs_replay PRIVATE
+                             MALT_REPLAY_DATA="${PROJECT_SOURCE_DIR}/tests/replay/data/inputs")
+endif()
+if(TARGET malt_node_config)
+  malt_test(hostile_inputs_node_config LABEL hostile SOURCES inputs_node_config.cpp LIBS malt_node_config)
+endif()
+# The programs' own handling: exit statuses, messages, no hang (each case
+# runs under `timeout`, so a regression fails instead of hanging ctest).
+if(TARGET malt_cli AND TARGET malt_can_node AND TARGET malt_sim)
+  add_test(NAME hostile_inputs_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/inputs_cli.sh $<TARGET_FILE:malt_cli>
+                   $<TARGET_FILE:malt_can_node> $<TARGET_FILE:malt_sim> ${PROJECT_SOURCE_DIR}/tests/replay/data/inputs)
+  set_tests_properties(hostile_inputs_cli PROPERTIES LABELS hostile TIMEOUT 300)
+endif()
