@@ -110,10 +110,18 @@ OldLists old_lists(const std::vector<std::uint32_t>& offset, const Particles& p)
 }
 
 /// The cell grid: cells at least as large as the longest interaction + skin,
-/// periodic in x and y.
+/// periodic in x and y. At most kMaxCellsPerGrain cells per grain (plus
+/// kMinCells): a box far wider or a column far taller than its grains fill
+/// (a sparse scene, a forged checkpoint) gets larger cells instead of more
+/// of them, so that the grid never needs more memory than the grains. Larger
+/// cells find the same pairs (the reach is tested pair by pair); only the
+/// grains' sort order differs, and a real bed (about one grain per cell)
+/// never reaches the bound.
 struct CellGrid {
+  static constexpr double kMaxCellsPerGrain = 8.0;
+  static constexpr double kMinCells = 4096.0;
   int nx{1}, ny{1}, nz{1};
-  double cx{0}, cy{0}, cutoff{0}, z_min{0};
+  double cx{0}, cy{0}, cz{0}, z_min{0};
 
   CellGrid(const Particles& p, const Domain& dom, double reach, double skin) {
     double r_max = 0, z_max = 0;
@@ -122,19 +130,33 @@ struct CellGrid {
       z_min = std::min(z_min, p.x[i].z());
       z_max = std::max(z_max, p.x[i].z());
     }
-    cutoff = 2.0 * r_max * (1.0 + reach) + skin;
-    nx = std::max(1, static_cast<int>(dom.lx / cutoff));
-    ny = std::max(1, static_cast<int>(dom.ly / cutoff));
-    nz = std::max(1, static_cast<int>((z_max - z_min) / cutoff) + 1);
+    const double max_cells = kMaxCellsPerGrain * static_cast<double>(p.size()) + kMinCells;
+    double edge = 2.0 * r_max * (1.0 + reach) + skin;
+    if (!(edge > 0 && std::isfinite(edge))) edge = std::max(dom.lx, dom.ly);  // no grains: one cell
+    // Counted in doubles: a forged height would overflow an int. An
+    // infinite one is the force loop's to report (non-finite position).
+    const double z_extent = std::isfinite(z_max - z_min) ? z_max - z_min : 0.0;
+    auto count = [&](double e, double extent) { return std::max(1.0, std::floor(extent / e)); };
+    auto height = [&](double e) { return std::floor(z_extent / e) + 1.0; };
+    while (!(count(edge, dom.lx) * count(edge, dom.ly) * height(edge) <= max_cells)) edge *= 2.0;
+    nx = static_cast<int>(count(edge, dom.lx));
+    ny = static_cast<int>(count(edge, dom.ly));
+    nz = static_cast<int>(height(edge));
     cx = dom.lx / nx;
     cy = dom.ly / ny;
+    cz = edge;
   }
   std::size_t cells() const { return static_cast<std::size_t>(nx) * ny * nz; }
   int cell_of(const Vec3& x) const {
-    const int ix = std::min(nx - 1, static_cast<int>(x.x() / cx));
-    const int iy = std::min(ny - 1, static_cast<int>(x.y() / cy));
-    const int iz = std::min(nz - 1, static_cast<int>((x.z() - z_min) / cutoff));
+    const int ix = index(x.x() / cx, nx), iy = index(x.y() / cy, ny), iz = index((x.z() - z_min) / cz, nz);
     return (iz * ny + iy) * nx + ix;
+  }
+  /// Cell index along one axis, clamped to [0, n): a grain blown out of the
+  /// box (or to NaN) by a failing step, rebuilt before the force loop
+  /// reports it, lands in an end cell instead of overflowing an int.
+  static int index(double at, int n) {
+    if (at >= 0 && at < n) return static_cast<int>(at);
+    return at >= n ? n - 1 : 0;
   }
   /// Cell c's neighbour cells (itself included) into `out`, their count
   /// returned. Periodic x and y with fewer than 3 cells would list a cell

@@ -11,6 +11,9 @@ namespace {
 constexpr double kMaxLength = 1e3;
 // Nor a speed of the intruder beyond the scene's largest (penetration.velocity) [m/s].
 constexpr double kMaxIntruderSpeed = 100.0;
+// Nor a grain's speed beyond 100 times that: a grain so fast has blown up,
+// and one step would throw it far out of the box [m/s].
+constexpr double kMaxGrainSpeed = 1e4;
 
 std::string fmt(const char* format, double a, double b = 0, double c = 0) {
   char buf[256];
@@ -81,6 +84,8 @@ std::string check_grains(const SavedRun& s, const Scene& scene) {
       return who + fmt("centre (%g, %g, %g) m is outside the box", x.x(), x.y(), x.z());
     if (!finite(s.v[i]) || !finite(s.w[i]) || !finite(s.f[i]) || !finite(s.t[i]) || !finite(s.x_at_build[i]))
       return who + "velocity, spin, force, torque or last-rebuild position is not finite";
+    if (!(s.v[i].norm() <= kMaxGrainSpeed))
+      return who + fmt("speed %g m/s is beyond %g m/s", s.v[i].norm(), kMaxGrainSpeed);
     if (!finite(s.floor[i]) || !finite(s.intruder_contact[i])) return who + "a wall contact's history is not finite";
   }
   return "";

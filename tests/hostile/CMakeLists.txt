@@ -7,7 +7,7 @@
 
 if(TARGET malt_sim_run)
   malt_test(hostile_inputs_checkpoint LABEL hostile SOURCES inputs_checkpoint.cpp LIBS malt_sim_run)
-  malt_test(hostile_inputs_scene LABEL hostile SOURCES inputs_scene.cpp LIBS malt_sim_scene)
+  malt_test(hostile_inputs_scene LABEL hostile SOURCES inputs_scene.cpp LIBS malt_sim_run)
 endif()
 if(TARGET malt_replay)
   malt_test(hostile_inputs_replay LABEL hostile SOURCES inputs_replay.cpp LIBS malt_replay malt_node_config)

@@ -200,6 +200,13 @@ TEST_F(InputsForgedCheckpoint, AnInfiniteVelocityIsRefused) {
   expect_refused("not finite", "velocity.bin");
 }
 
+// Found by fuzz_checkpoint: a finite but absurd speed threw the grain out of
+// any range in one step, before the force loop could report it.
+TEST_F(InputsForgedCheckpoint, ASpeedNoRunReachesIsRefused) {
+  overwrite(file, grain_at(7) + 24, 1e100);
+  expect_refused("speed 1e+100 m/s is beyond", "speed.bin");
+}
+
 TEST_F(InputsForgedCheckpoint, AStableIdOutOfRangeOrUsedTwiceIsRefused) {
   const std::size_t id_at = grain_at(8) + 5 * 24 + 8;
   const std::string clean = file;

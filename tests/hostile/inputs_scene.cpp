@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "protocols/penetration_run.hpp"
 #include "scene/scene.hpp"
 
 namespace {
@@ -134,6 +135,32 @@ TEST(InputsScene, ABedThatCannotHoldItsGrainsIsRefusedUpFront) {
   text.replace(text.find("[engine]"), 8, "diameter_scale = 0.5\n[engine]");
   text.replace(text.find("base_half_width = 0.003"), 23, "base_half_width = 0.0009");
   EXPECT_TRUE(parse_scene(text, "hostile.toml", s, e)) << e;
+}
+
+// Found by fuzz_scene's kind of input: a box far wider than its grains
+// fill (10 m of 10 µm grains) made the neighbour grid ask for one cell per
+// grain width squared, ~2e11 cells: std::bad_alloc, an abort. The grid now
+// takes larger cells instead (engine/neighbor_list.cpp, CellGrid).
+TEST(InputsScene, ABoxFarWiderThanItsGrainsFillRainsAndSteps) {
+  const std::string text = R"([material]
+youngs_modulus = 1e7
+[bed]
+size_x = 10
+size_y = 10
+particles = 20
+diameters = [1e-5]
+number_ratio = [1]
+[engine]
+timestep = 1e-7
+)";
+  Scene s;
+  std::string error;
+  ASSERT_TRUE(parse_scene(text, "sparse.toml", s, error)) << error;
+  PenetrationRun run(s);
+  run.start();
+  StepError step_error;
+  EXPECT_TRUE(run.world().step(step_error)) << step_error.message();
+  EXPECT_EQ(run.world().particles().size(), 20U);
 }
 
 }  // namespace
