@@ -76,7 +76,8 @@ struct Counters {
   std::uint32_t frames_in{0}, depth_ok{0}, forces_out{0};
   std::uint32_t crc_errors{0}, sequence_errors{0}, dlc_errors{0}, range_errors{0};
   std::uint32_t timeouts{0}, param_accepted{0}, param_rejected{0}, ignored{0};
-  /// DEPTH frames missing before an accepted one (counter steps of 2 and up).
+  /// DEPTH frames missed before an accepted one, from its counter step (2
+  /// and up): lost on the bus, or received and rejected (a bad CRC, say).
   std::uint32_t lost_frames{0};
 };
 

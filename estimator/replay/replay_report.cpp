@@ -43,7 +43,7 @@ std::string report_text(const std::string& name, const Input& in, const Result& 
   std::snprintf(buf, sizeof buf, "  frames in %zu, DEPTH %ld, answered %ld, dropped (no FORCE) %ld\n", in.frames.size(),
                 r.depth_frames, r.answered, r.depth_frames - r.answered);
   t << buf;
-  std::snprintf(buf, sizeof buf, "  DEPTH frames lost on the bus before an accepted one (counter steps): %u\n",
+  std::snprintf(buf, sizeof buf, "  DEPTH frames missed before an accepted one (its counter step; lost on the bus or rejected): %u\n",
                 r.counters.lost_frames);
   t << buf;
   std::snprintf(buf, sizeof buf,
