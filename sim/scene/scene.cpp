@@ -84,20 +84,22 @@ bool combinations_hold(TomlReader& r, const Scene& s, bool cohesion_on) {
 /// The bed's and the intruder's sizes against the periodic box.
 bool sizes_fit_the_box(TomlReader& r, const Scene& s) {
   const BedSpec& bed = s.bed;
-  // The rain lattice (protocols/penetration_run.cpp) puts the grains
-  // kRainLatticePitch largest radii apart; a periodic box narrower than one
-  // pitch makes grains overlap each other (and their own images) from the
-  // first step, which ends in an overlap blow-up seconds later.
+  // Each box side must hold kMinGrainsAcross of the largest grains side by
+  // side. Narrower, the grains at one height cannot all keep clear of each
+  // other's periodic images: a 3 mm box of the default 1.7-2.3 mm grains
+  // ended in an overlap blow-up ("time step too large") after 1 s of
+  // simulated time, seconds into the run; below one grain, each grain
+  // overlaps its own image, which the engine does not see at all.
   double d_max = 0;
   for (double d : bed.diameters) d_max = std::fmax(d_max, d);
-  const double pitch = kRainLatticePitch * 0.5 * d_max * bed.diameter_scale;
+  d_max *= bed.diameter_scale;
+  const double least = kMinGrainsAcross * d_max;
   const std::pair<const char*, double> sides[] = {{"bed.size_x", bed.size_x}, {"bed.size_y", bed.size_y}};
   for (const auto& [key, side] : sides)
-    if (side < pitch)
+    if (side < least)
       return r.fail(r.first_of({key, "bed.diameters", "bed.diameter_scale"}), key,
-                    "= " + num(side * 1e3) + " mm cannot hold the grains: the largest (" +
-                        num(d_max * bed.diameter_scale * 1e3) + " mm) needs a box side of at least " + num(pitch * 1e3) +
-                        " mm (" + num(kRainLatticePitch) + " radii: the rain lattice's pitch)");
+                    "= " + num(side * 1e3) + " mm cannot hold the grains: " + num(kMinGrainsAcross) +
+                        " of the largest (" + num(d_max * 1e3) + " mm) side by side need " + num(least * 1e3) + " mm");
   // The box is periodic in x and y: an intruder as wide as it or wider
   // would meet its own periodic image (the LIGGGHTS deck writer refuses the
   // same, liggghts/deck_writer.cpp).

@@ -11,9 +11,11 @@
 namespace malt::sim {
 
 /// The rain lattice's pitch in largest grain radii: grains start this far
-/// apart (protocols/penetration_run.cpp), so a box side must be at least
-/// one pitch (scene files are checked against it).
+/// apart (protocols/penetration_run.cpp).
 constexpr double kRainLatticePitch = 2.2;
+/// A box side must hold this many of the largest grains side by side
+/// (scene files are checked against it; see scene.cpp for why).
+constexpr double kMinGrainsAcross = 2.0;
 
 struct BedSpec {
   double size_x{0.04}, size_y{0.04};  ///< periodic extent [m]

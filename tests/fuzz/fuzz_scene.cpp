@@ -30,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (double d : b.diameters) d_max = std::max(d_max, d * b.diameter_scale);
   const Vec3 half = IntruderSurface(s.penetration.intruder).half_extent();
   if (b.diameters.size() != b.number_ratio.size() || !(ratio > 0) ||
-      b.size_x < kRainLatticePitch * 0.5 * d_max || b.size_y < kRainLatticePitch * 0.5 * d_max ||
+      b.size_x < kMinGrainsAcross * d_max || b.size_y < kMinGrainsAcross * d_max ||
       !(2 * half.x() < b.size_x && 2 * half.y() < b.size_y))
     std::abort();
   if (b.particles > 300) return 0;  // keep each input fast

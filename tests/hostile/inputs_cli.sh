@@ -91,7 +91,7 @@ cat > narrow.toml <<'TOML'
 youngs_modulus = 1e7
 [bed]
 size_x = 0.012
-size_y = 0.002
+size_y = 0.003
 particles = 100
 [engine]
 timestep = 2e-5
@@ -101,13 +101,13 @@ base_half_width = 0.0009
 directory = "narrow_out"
 TOML
 run narrow 30 "$SIM" run narrow.toml --quiet
-expect narrow 2 "narrow.toml:5: bed.size_y = 2 mm cannot hold the grains" narrow.err \
+expect narrow 2 "narrow.toml:5: bed.size_y = 3 mm cannot hold the grains" narrow.err \
   "a bed that cannot hold its grains is refused up front"
 [ -e narrow_out ] && fail "a refused scene created its output directory"
-sed -e 's/size_y = 0.002/size_y = 0.012/' -e 's/base_half_width = 0.0009/base_half_width = 0.007/' narrow.toml > wide.toml
+sed -e 's/size_y = 0.003/size_y = 0.012/' -e 's/base_half_width = 0.0009/base_half_width = 0.007/' narrow.toml > wide.toml
 run wide 30 "$SIM" run wide.toml --quiet
 expect wide 2 "wide.toml:10: intruder is 14 mm wide along x" wide.err "an intruder wider than the box is refused"
-sed -e 's/size_y = 0.002/size_y = 0.012/' -e 's/^\[bed\]$/[bed]\nnumber_ratio = [0, 0, 0]/' narrow.toml > zero.toml
+sed -e 's/size_y = 0.003/size_y = 0.012/' -e 's/^\[bed\]$/[bed]\nnumber_ratio = [0, 0, 0]/' narrow.toml > zero.toml
 run zero 30 "$SIM" run zero.toml --quiet
 expect zero 2 "zero.toml:4: bed.number_ratio needs at least one entry > 0" zero.err "number_ratio = [0,0,0] is refused"
 

@@ -119,21 +119,22 @@ diameters = [1.7e-3, 2.0e-3]
       << error;
 }
 
-// A box narrower than the rain lattice's pitch (2.2 largest radii) made the
-// grains overlap from the first step: an "overlap blow-up ... time step too
-// large" after seconds of running, instead of a refusal.
+// A box side narrower than two of the largest grains: the grains at one
+// height cannot keep clear of each other's periodic images, and the run
+// ended in an "overlap blow-up ... time step too large" seconds in (3 mm
+// here: measured after 1 s of simulated time), instead of a refusal.
 TEST(InputsScene, ABedThatCannotHoldItsGrainsIsRefusedUpFront) {
   std::string text = kBase;
-  text.replace(text.find("size_y = 0.012"), 14, "size_y = 0.002");
+  text.replace(text.find("size_y = 0.012"), 14, "size_y = 0.003");
   const std::string error = refusal(text);
-  EXPECT_TRUE(starts_with(error, "hostile.toml:7: bed.size_y = 2 mm cannot hold the grains: the largest (2.3 mm) "
-                                 "needs a box side of at least 2.53 mm"))
+  EXPECT_TRUE(starts_with(error, "hostile.toml:7: bed.size_y = 3 mm cannot hold the grains: 2 of the largest (2.3 mm) "
+                                 "side by side need 4.6 mm"))
       << error;
   // Scaled-down grains fit the same box.
   Scene s;
   std::string e;
-  text.replace(text.find("[engine]"), 8, "diameter_scale = 0.5\n[engine]");
-  text.replace(text.find("base_half_width = 0.003"), 23, "base_half_width = 0.0009");
+  text.replace(text.find("[engine]"), 8, "diameter_scale = 0.6\n[engine]");
+  text.replace(text.find("base_half_width = 0.003"), 23, "base_half_width = 0.0012");
   EXPECT_TRUE(parse_scene(text, "hostile.toml", s, e)) << e;
 }
 
