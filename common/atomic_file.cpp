@@ -1,18 +1,38 @@
 #include "atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
+
+#include "file_kind.hpp"
 
 namespace malt {
 namespace {
 
 std::string os_reason(int err) { return std::strerror(err); }
+
+bool is_symbolic_link(const std::string& path) {
+  struct stat st {};
+  return ::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode);
+}
+
+// A write past RLIMIT_FSIZE raises SIGXFSZ, whose default action kills the
+// process mid-write and leaves PATH.tmp behind. Ignored, the write fails
+// with EFBIG instead, which commit() reports and cleans up like ENOSPC.
+// Checked at every open (a forked child may have reset it); a handler the
+// program installed itself is left alone.
+void ignore_file_size_signal() {
+  struct sigaction now {};
+  if (::sigaction(SIGXFSZ, nullptr, &now) == 0 && now.sa_handler == SIG_DFL) std::signal(SIGXFSZ, SIG_IGN);
+}
 
 // fsync of the directory makes the rename durable. Some file systems cannot
 // sync a directory (EINVAL, ENOTSUP): there the rename is as durable as the
@@ -92,24 +112,96 @@ bool AtomicFile::Buffer::drain() {
 
 bool AtomicFile::open(const std::string& path, std::string& error) {
   abandon();
+  ignore_file_size_signal();
   path_ = path;
+  target_ = path;
+  if (path.empty()) {
+    error = "an empty output file name";
+    return false;
+  }
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    if (S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode)) return open_in_place(error);
+    if (!S_ISREG(st.st_mode)) {
+      error = path + ": is " + file_kind_name(st.st_mode) + ", not a regular file; refusing to replace it";
+      return false;
+    }
+    if (is_symbolic_link(path)) {  // replace the file it points to, keep the link
+      char* real = ::realpath(path.c_str(), nullptr);
+      if (real == nullptr) {
+        error = path + ": cannot follow the symbolic link: " + os_reason(errno);
+        return false;
+      }
+      target_ = real;
+      std::free(real);
+    }
+  } else if (errno == ENOENT && is_symbolic_link(path)) {
+    error = path + ": is a symbolic link to nothing; refusing to replace it";
+    return false;
+  }  // any other reason (no such directory, permissions): opening PATH.tmp below names it
   const std::string tmp = temp_path();
-  fd_ = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  struct stat old_tmp {};
+  if (::lstat(tmp.c_str(), &old_tmp) == 0 && !S_ISREG(old_tmp.st_mode)) {
+    error = tmp + ": is " + std::string(file_kind_name(old_tmp.st_mode)) +
+            ", not a regular file; refusing to use it as the temporary file";
+    return false;
+  }
+  // O_NONBLOCK and O_NOFOLLOW: something swapped in since the check above
+  // (a FIFO, a link) can neither block this open nor redirect it.
+  fd_ = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NONBLOCK | O_NOFOLLOW | O_CLOEXEC, 0666);
   if (fd_ < 0) {
     error = tmp + ": cannot open for writing: " + os_reason(errno);
     return false;
   }
+  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    fd_ = -1;
+    error = tmp + ": is not a regular file; refusing to use it as the temporary file";
+    return false;
+  }
+  mode_ = Mode::atomic;
   buffer_.attach(fd_);
   out_.clear();
   return true;
 }
 
+bool AtomicFile::open_in_place(std::string& error) {
+  // O_NONBLOCK: a FIFO without a reader fails with ENXIO at once instead of
+  // waiting for one; blocking writes are restored below.
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd_ < 0) {
+    const int err = errno;
+    error = path_ + (err == ENXIO ? ": a FIFO that no process is reading; nothing was written"
+                                  : ": cannot open for writing: " + os_reason(err));
+    return false;
+  }
+  struct stat st {};
+  const int flags = ::fcntl(fd_, F_GETFL);
+  if (::fstat(fd_, &st) != 0 || !(S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode)) || flags < 0 ||
+      ::fcntl(fd_, F_SETFL, flags & ~O_NONBLOCK) != 0) {
+    ::close(fd_);
+    fd_ = -1;
+    error = path_ + ": cannot be written in place (it changed while being opened)";
+    return false;
+  }
+  mode_ = Mode::in_place;
+  buffer_.attach(fd_);
+  out_.clear();
+  return true;
+}
+
+void AtomicFile::detach() {
+  fd_ = -1;
+  mode_ = Mode::closed;
+  buffer_.attach(-1);
+}
+
 bool AtomicFile::commit(std::string& error) {
-  const std::string tmp = temp_path();
   if (fd_ < 0) {
     error = path_ + ": not open for writing";
     return false;
   }
+  const std::string tmp = temp_path();
   out_.flush();
   if (!out_) {
     const int err = buffer_.error();
@@ -117,36 +209,51 @@ bool AtomicFile::commit(std::string& error) {
     abandon();
     return false;
   }
+  if (mode_ == Mode::in_place) {  // a pipe or a device: nothing to sync or rename
+    const int fd = fd_;
+    detach();
+    if (::close(fd) != 0) {
+      error = path_ + ": close failed: " + os_reason(errno);
+      return false;
+    }
+    return true;
+  }
   if (::fsync(fd_) != 0) {
     error = tmp + ": fsync failed: " + os_reason(errno);
     abandon();
     return false;
   }
   const int fd = fd_;
-  fd_ = -1;
-  buffer_.attach(-1);
+  detach();
   if (::close(fd) != 0) {
     error = tmp + ": close failed: " + os_reason(errno);
     std::remove(tmp.c_str());
     return false;
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path_, ec);
-  if (ec) {
-    error = path_ + ": cannot rename " + tmp + " to it: " + ec.message();
+  // Checked again: what is at PATH now is what the rename replaces.
+  struct stat st {};
+  if (::lstat(target_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    error = target_ + ": became " + std::string(file_kind_name(st.st_mode)) + " while being written; refusing to "
+            "replace it";
     std::remove(tmp.c_str());
     return false;
   }
-  std::string dir = std::filesystem::path(path_).parent_path().string();
+  if (::rename(tmp.c_str(), target_.c_str()) != 0) {
+    error = target_ + ": cannot rename " + tmp + " to it: " + os_reason(errno);
+    std::remove(tmp.c_str());
+    return false;
+  }
+  std::string dir = std::filesystem::path(target_).parent_path().string();
   return sync_directory(dir.empty() ? "." : dir, error);
 }
 
 void AtomicFile::abandon() {
   if (fd_ < 0) return;
+  const bool remove_temp = mode_ == Mode::atomic;
+  const std::string tmp = temp_path();
   ::close(fd_);
-  fd_ = -1;
-  buffer_.attach(-1);
-  std::remove(temp_path().c_str());
+  detach();
+  if (remove_temp) std::remove(tmp.c_str());
   out_.clear();
 }
 
