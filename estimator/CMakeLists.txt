@@ -36,7 +36,7 @@ malt_warnings(malt_can)
 find_package(tomlplusplus QUIET)
 add_library(malt_node_config node/node_config.cpp)
 target_include_directories(malt_node_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/common)
-target_link_libraries(malt_node_config PUBLIC malt_can malt_input_fields)
+target_link_libraries(malt_node_config PUBLIC malt_can malt_input_fields malt_files)  # malt_files: input_file.hpp
 if(TARGET tomlplusplus::tomlplusplus)
   target_link_libraries(malt_node_config PUBLIC tomlplusplus::tomlplusplus)
 endif()

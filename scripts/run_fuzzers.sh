@@ -25,7 +25,7 @@ build fuzz_frame_decoder tests/fuzz/fuzz_frame_decoder.cpp "${can[@]}"
 # form, compiled here without NDEBUG, asserts on inputs that the shipped
 # library reports as ordinary parse errors (e.g. "[# ..." as a table header).
 build fuzz_node_config tests/fuzz/fuzz_node_config.cpp estimator/node/node_config.cpp estimator/fields/input_fields.cpp \
-  "${can[@]}" \
+  "${can[@]}" common/input_file.cpp common/file_kind.cpp \
   -DTOML_HEADER_ONLY=0 -DTOML_SHARED_LIB=1 -ltomlplusplus
 
 # The DEM simulator's inputs: scene files, checkpoints (--resume) and

@@ -2,12 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <toml++/toml.h>
 
 #include "can/socketcan.hpp"
 #include "fields/input_fields.hpp"
+#include "input_file.hpp"
 #include "toml_reader.hpp"
 
 namespace malt::node {
@@ -174,14 +173,9 @@ bool parse_node_config(const std::string& text, const std::string& source_name, 
 }
 
 bool load_node_config(const std::string& path, FileConfig& out, std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
-    error = path + ": cannot open";
-    return false;
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_node_config(ss.str(), path, out, error);
+  std::string text;  // read once: a FIFO will do
+  return read_input_file(path, "node configuration", InputKind::file_or_fifo, text, error) &&
+         parse_node_config(text, path, out, error);
 }
 
 }  // namespace malt::node

@@ -6,6 +6,7 @@
 
 #include "can/codec.hpp"
 #include "channels.hpp"
+#include "input_file.hpp"
 #include "lcmlog/event_log.hpp"
 #include "malt_rt/dem_run_header_t.hpp"
 #include "malt_rt/penetration_sample_t.hpp"
@@ -26,6 +27,8 @@ bool is_node_frame(const can::IdConfig& ids, const can::Frame& f) {
 
 bool read_candump(const std::string& path, const can::IdConfig& ids, OnError policy, Input& out,
                   std::string& error, can::Micros max_gap) {
+  // Read once, line by line: a FIFO will do.
+  if (!check_input_file(path, "candump log", InputKind::file_or_fifo, error)) return false;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error = path + ": cannot open";

@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "input_file.hpp"
+
 namespace malt::lcmlog {
 namespace {
 
@@ -29,6 +31,8 @@ EventLogReader::~EventLogReader() {
 
 bool EventLogReader::open(const std::string& path) {
   path_ = path;
+  // A regular file: resynchronising after damage seeks back.
+  if (!check_input_file(path, "LCM log", InputKind::regular_file, error_)) return false;
   file_ = std::fopen(path.c_str(), "rb");
   if (file_ == nullptr) {
     error_ = "cannot open LCM log " + path + ": " + std::strerror(errno);
@@ -67,7 +71,10 @@ bool EventLogReader::next(Event& out) {
     std::uint8_t h[kHeaderSize];
     const std::size_t got = std::fread(h, 1, kHeaderSize, file_);
     offset_ += got;
-    if (got == 0) return false;  // clean end of file
+    if (got == 0) {  // the end of the file, or a read error (reported, not taken for the end)
+      if (std::ferror(file_) != 0) issues_.push_back({start, std::string("read error: ") + std::strerror(errno)});
+      return false;
+    }
     if (got < kHeaderSize) {
       issues_.push_back({start, "truncated event header (" + std::to_string(got) + " of 28 bytes) at end of file"});
       return false;

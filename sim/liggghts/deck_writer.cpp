@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "atomic_file.hpp"
+#include "input_file.hpp"
 #include "geometry/intruder_mesh.hpp"
 
 namespace malt::sim {
@@ -413,6 +414,8 @@ bool write_liggghts_deck(const Scene& s, const std::string& dir, LiggghtsDeckPla
 
 bool read_liggghts_forces(const std::string& path, std::vector<std::array<double, 2>>& depth_force,
                           std::string& error) {
+  // Read once, line by line: a FIFO will do.
+  if (!check_input_file(path, "LIGGGHTS force file", InputKind::file_or_fifo, error)) return false;
   std::ifstream in(path);
   if (!in) {
     error = path + ": cannot open the LIGGGHTS force file";
