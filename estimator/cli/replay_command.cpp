@@ -10,6 +10,7 @@
 #include "can/param_sequence.hpp"
 #include "node/node_core.hpp"
 #include "node/node_config.hpp"
+#include "output_directory.hpp"
 #include "replay/hil.hpp"
 #include "replay/replay_files.hpp"
 #include "replay/replay_engine.hpp"
@@ -147,15 +148,16 @@ int run_replay_command(const ReplayArgs& a) {
   opt.node = cfg.node;
   opt.speed = a.hil_interface.empty() ? a.speed : 0;  // HIL paces on the real bus below
   opt.max_gap = max_gap;
-  if (!ensure_directory(a.out_dir, error)) {
+  OutputDirectory out_dir;  // created and locked: one writer at a time
+  if (!out_dir.open(a.out_dir, "malt replay", error)) {
     std::fprintf(stderr, "malt replay: %s\n", error.c_str());
     return 1;
   }
-  const std::string base = a.out_dir + "/";
+  const std::string base = out_dir.path() + "/";
   // bus.log, estimates.lcm and pairs.csv are streamed to disk as the replay
   // makes them; the reports are written once it is done.
   ReplayOutputs outputs(!a.hil_interface.empty(), a.hil_send);
-  if (!outputs.open(a.out_dir, error)) {
+  if (!outputs.open(out_dir.path(), error)) {
     std::fprintf(stderr, "malt replay: %s\n", error.c_str());
     return 1;
   }
@@ -278,7 +280,8 @@ std::string example_log(const ExampleCase& c, const node::FileConfig& cfg, const
 
 int run_examples(const std::string& dir) {
   std::string error;
-  if (!ensure_directory(dir, error)) {
+  OutputDirectory out_dir;  // created and locked: one writer at a time
+  if (!out_dir.open(dir, "malt replay-examples", error)) {
     std::fprintf(stderr, "malt replay-examples: %s\n", error.c_str());
     return 1;
   }
@@ -288,7 +291,7 @@ int run_examples(const std::string& dir) {
   Modeld model;
   Modeld::configure(defaults.soil, defaults.intruder, defaults.options, model);
   for (const ExampleCase& c : kCases) {
-    const std::string path = dir + "/" + c.name + ".log";
+    const std::string path = out_dir.file(std::string(c.name) + ".log");
     if (!write_file_atomically(path, example_log(c, defaults, model), error)) {
       std::fprintf(stderr, "malt replay-examples: %s\n", error.c_str());
       return 1;

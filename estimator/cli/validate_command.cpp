@@ -15,6 +15,7 @@
 #include "cli/scripts_dir.hpp"
 #include "lcmlog/event_log.hpp"
 #include "malt_rt/validation_result_t.hpp"
+#include "output_directory.hpp"
 #include "validate/report.hpp"
 #include "validate/sources.hpp"
 #include "validate/synthetic.hpp"
@@ -122,11 +123,12 @@ int run_validate(const ValidateArgs& a) {
     for (const auto& m : diag.messages())
       if (++shown <= 20) std::fprintf(stderr, "  - %s\n", m.c_str());
   }
-  if (!ensure_directory(a.out_dir, error)) {
+  OutputDirectory out_dir;  // created and locked: one writer at a time
+  if (!out_dir.open(a.out_dir, "malt validate", error)) {
     std::fprintf(stderr, "malt validate: %s\n", error.c_str());
     return 1;
   }
-  const std::string base = a.out_dir + "/";
+  const std::string base = out_dir.path() + "/";
   if (!write_file_atomically(base + "validation.md", validate::results_markdown(results, diag), error) ||
       !write_file_atomically(base + "validation.csv", validate::results_csv(results), error) ||
       !write_file_atomically(base + "curves.csv", validate::curves_csv(collector.runs()), error)) {
