@@ -31,7 +31,7 @@ malt_warnings(malt_sim_analysis)
 find_package(tomlplusplus REQUIRED)
 add_library(malt_sim_scene scene/scene.cpp)
 target_include_directories(malt_sim_scene PUBLIC ${PROJECT_SOURCE_DIR}/common)
-target_link_libraries(malt_sim_scene PUBLIC malt_sim_engine tomlplusplus::tomlplusplus)
+target_link_libraries(malt_sim_scene PUBLIC malt_sim_engine malt_files tomlplusplus::tomlplusplus)
 malt_warnings(malt_sim_scene)
 
 # Protocols (bed preparation, penetration), checkpoints, LCM messages and

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "atomic_file.hpp"
+#include "output_directory.hpp"
 #include "io/run_log.hpp"
 #include "io/run_messages.hpp"
 #include "liggghts/deck_writer.hpp"
@@ -41,11 +41,17 @@ ExitCode import_liggghts(const ImportOptions& o) {
     s.force = Vec3(0, 0, fz);
     st.samples.push_back(s);
   }
-  const std::string dir = o.out_dir.empty() ? scene.output.directory + "-liggghts" : o.out_dir;
-  if (!ensure_directory(dir, error)) {
-    std::fprintf(stderr, "malt-sim import-liggghts: %s\n", error.c_str());
-    return ExitCode::failed;
+  if (o.out_given && o.out_dir.empty()) {
+    std::fprintf(stderr, "malt-sim import-liggghts: --out: an empty output directory name\n");
+    return ExitCode::bad_input;
   }
+  OutputDirectory directory;  // created and locked; held to the end
+  if (!directory.open(o.out_given ? o.out_dir : scene.output.directory + "-liggghts", "malt-sim import-liggghts",
+                      error)) {
+    std::fprintf(stderr, "malt-sim import-liggghts: %s\n", error.c_str());
+    return directory.in_use() ? ExitCode::in_use : ExitCode::failed;
+  }
+  const std::string& dir = directory.path();
   if (!write_results(run, dir, run_end_status::complete, 0.0, "imported from LIGGGHTS: " + o.forces_path, error,
                      "liggghts")) {
     std::fprintf(stderr, "malt-sim import-liggghts: %s\n", error.c_str());

@@ -1,6 +1,6 @@
 // malt-sim: the DEM simulator of the paper's penetration experiments.
-//   malt-sim run SCENE.toml [--out DIR] [--lcm-url URL] [--threads N]
-//   malt-sim run --resume DIR/checkpoint.bin
+//   malt-sim run SCENE.toml [--out DIR] [--lcm-url URL] [--threads N] [--force]
+//   malt-sim run --resume DIR/checkpoint.bin     (writes into DIR again unless --out)
 //   malt-sim prepare SCENE.toml --out DIR        (then: malt-sim run OTHER.toml --bed DIR/bed.bin)
 //   malt-sim import-liggghts SCENE.toml force.dat --packing P --surface H   (a LIGGGHTS run, same outputs)
 #include <CLI/CLI.hpp>
@@ -17,15 +17,19 @@ int main(int argc, char** argv) {
   malt::sim::RunnerOptions opt;
   CLI::App* run = app.add_subcommand("run", "Prepare the bed, penetrate it, write run.lcm and samples.csv");
   run->add_option("scene", opt.scene_path, "Scene file (TOML)");
-  run->add_option("--resume", opt.resume_path, "Continue from this checkpoint instead (the scene is inside it)");
+  run->add_option("--resume", opt.resume_path,
+                  "Continue from this checkpoint instead (the scene is inside it; it writes into the folder the "
+                  "checkpoint's run wrote into, unless --out)");
   run->add_option("--bed", opt.bed_path, "Penetrate this prepared bed (malt-sim prepare) instead of making one");
-  run->add_option("--out", opt.out_dir, "Output folder (overrides output.directory)");
+  CLI::Option* run_out = run->add_option("--out", opt.out_dir, "Output folder (overrides output.directory)");
   run->add_option("--lcm-url", opt.lcm_url, "Also publish live on this LCM URL");
   run->add_option("--threads", opt.threads, "OpenMP threads (default: the scene's, 0 = all cores)");
   run->add_flag("--quiet", opt.quiet, "No progress line");
+  run->add_flag("--force", opt.force, "Write the VTK snapshots the scene asks for even beyond the bound on their number");
   run->add_option("--stop-after-steps", opt.stop_after_steps, "Act as if interrupted after N steps (tests)");
   ExitCode rc = ExitCode::done;
   run->callback([&] {
+    opt.out_given = run_out->count() > 0;
     if (opt.scene_path.empty() == opt.resume_path.empty()) {
       std::fprintf(stderr, "malt-sim run: give a scene file or --resume CHECKPOINT (one of them)\n");
       rc = ExitCode::bad_input;
@@ -36,11 +40,12 @@ int main(int argc, char** argv) {
   malt::sim::RunnerOptions prep;
   CLI::App* prepare = app.add_subcommand("prepare", "Rain, settle and relax the bed only; write <out>/bed.bin");
   prepare->add_option("scene", prep.scene_path, "Scene file (TOML)")->required();
-  prepare->add_option("--out", prep.out_dir, "Output folder (overrides output.directory)");
+  CLI::Option* prepare_out = prepare->add_option("--out", prep.out_dir, "Output folder (overrides output.directory)");
   prepare->add_option("--threads", prep.threads, "OpenMP threads");
   prepare->add_flag("--quiet", prep.quiet, "No progress line");
   prepare->callback([&] {
     prep.prepare_only = true;
+    prep.out_given = prepare_out->count() > 0;
     rc = malt::sim::run_scene(prep);
   });
   malt::sim::ImportOptions imp;
@@ -50,8 +55,12 @@ int main(int argc, char** argv) {
   import->add_option("forces", imp.forces_path, "force.dat written by the deck")->required();
   import->add_option("--packing", imp.packing, "Packing fraction the LIGGGHTS bed reached (its log prints it)")->required();
   import->add_option("--surface", imp.surface, "Surface height of that bed [m] (its log prints it)")->required();
-  import->add_option("--out", imp.out_dir, "Output folder (default: output.directory + -liggghts)");
-  import->callback([&] { rc = malt::sim::import_liggghts(imp); });
+  CLI::Option* import_out =
+      import->add_option("--out", imp.out_dir, "Output folder (default: output.directory + -liggghts)");
+  import->callback([&] {
+    imp.out_given = import_out->count() > 0;
+    rc = malt::sim::import_liggghts(imp);
+  });
   CLI11_PARSE(app, argc, argv);  // a bad command line: CLI11's own status and message
   return malt::sim::exit_status(rc);
 }

@@ -5,15 +5,19 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
+#include <system_error>
 
 #include <lcm/lcm-cpp.hpp>
 
 #include "atomic_file.hpp"
 #include "channels.hpp"
+#include "output_directory.hpp"
 #include "io/checkpoint.hpp"
 #include "io/prepared_bed.hpp"
 #include "io/run_log.hpp"
@@ -58,11 +62,43 @@ struct SceneOfRun {
   Scene scene;
 };
 
+// Resuming: the run goes on writing where it wrote (the directory the
+// checkpoint records), not into its scene's output.directory, which may
+// be another run's folder by now; --out says otherwise.
+bool resumed_output_directory(const RunnerOptions& opt, const CheckpointOrigin& origin, std::string& dir,
+                              std::string& error) {
+  if (opt.out_given) {
+    dir = opt.out_dir;
+    return true;
+  }
+  if (origin.output_dir.empty()) {
+    error = opt.resume_path + ": the checkpoint records no output directory; give --out DIR";
+    return false;
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_directory(origin.output_dir, ec)) {
+    error = opt.resume_path + ": the run wrote into " + origin.output_dir +
+            ", which is not a directory any more; give --out DIR to say where the resumed run writes";
+    return false;
+  }
+  dir = origin.output_dir;
+  return true;
+}
+
 // Pass 1: the scene from the checkpoint being resumed or from the scene file,
 // with the command line's overrides applied.
 bool load_scene_of_run(const RunnerOptions& opt, SceneOfRun& out, std::string& error) {
+  if (opt.out_given && opt.out_dir.empty()) {
+    error = "--out: an empty output directory name (\".\" is the working directory)";
+    return false;
+  }
+  std::string resumed_dir;
   if (!opt.resume_path.empty()) {
-    if (!read_checkpoint_scene(opt.resume_path, out.text, error)) return false;
+    CheckpointOrigin origin;
+    if (!read_checkpoint_origin(opt.resume_path, origin, error) ||
+        !resumed_output_directory(opt, origin, resumed_dir, error))
+      return false;
+    out.text = origin.scene_text;
     out.source = opt.resume_path + " (scene)";
   } else {
     if (!read_scene_text(opt.scene_path, out.text, error)) return false;
@@ -70,11 +106,29 @@ bool load_scene_of_run(const RunnerOptions& opt, SceneOfRun& out, std::string& e
   }
   if (!parse_scene(out.text, out.source, out.scene, error)) return false;
   Scene& scene = out.scene;
-  if (!opt.out_dir.empty()) scene.output.directory = opt.out_dir;
+  if (!resumed_dir.empty()) {
+    scene.output.directory = resumed_dir;
+  } else if (opt.out_given) {
+    scene.output.directory = opt.out_dir;
+  }
   if (!opt.lcm_url.empty()) scene.output.lcm_url = opt.lcm_url;
   if (opt.threads >= 0) scene.threads = opt.threads;
   if (scene.threads > 0) omp_set_num_threads(scene.threads);
   return true;
+}
+
+// Pass 1b: a bounded number of VTK files, unless --force.
+bool vtk_output_is_bounded(const RunnerOptions& opt, const SceneOfRun& s, std::string& error) {
+  const double files = planned_vtk_files(s.scene);
+  if (opt.force || files <= static_cast<double>(kMaxVtkFiles)) return true;
+  char what[320];
+  std::snprintf(what, sizeof what,
+                "output.vtk_every_depth = %g m writes about %.0f VTK files over penetration.target_depth = %g m, "
+                "more than %ld; take a larger value, or give --force to write them all",
+                s.scene.output.vtk_every_depth, files, s.scene.penetration.target_depth, kMaxVtkFiles);
+  const std::string& where = s.scene.output.vtk_every_depth_where;
+  error = (where.empty() ? s.source + ": " : where) + what;
+  return false;
 }
 
 // Pass 2: a scene that does not fit this machine is LIGGGHTS's (MPI, many
@@ -203,7 +257,8 @@ class ProgressLine {
 
 /// Where the run writes.
 struct Outputs {
-  std::string dir;         ///< output.directory
+  std::string dir;         ///< output.directory (or, resuming, the checkpoint's)
+  std::string absolute;    ///< the same, absolute: what checkpoints record for --resume
   std::string checkpoint;  ///< dir/checkpoint.bin: periodic, and on an interruption
 };
 
@@ -220,7 +275,7 @@ struct RunEnding {
 // Pass 5: interrupted. Checkpoint and results, the stream's end, how to resume.
 ExitCode finish_interrupted(const RunEnding& r) {
   std::string error;
-  if (!save_checkpoint(r.out.checkpoint, r.scene.text, r.run, error) ||
+  if (!save_checkpoint(r.out.checkpoint, r.scene.text, r.run, error, r.out.absolute) ||
       !write_results(r.run, r.out.dir, run_end_status::interrupted, r.wall,
                      "interrupted; resume from " + r.out.checkpoint, error)) {
     report(error);
@@ -234,19 +289,37 @@ ExitCode finish_interrupted(const RunEnding& r) {
 }
 
 // Pass 5: engine failure. The failed state for inspection, and the last
-// good one to resume from; nothing more can be promised, so their own
-// write errors are not reported.
+// good one to resume from; a file among them that cannot be written is
+// reported, and the others are still tried.
 ExitCode finish_failed(const RunEnding& r, const std::string& failure, const LastGood& last_good) {
   const std::string& dir = r.out.dir;
-  std::string e;
-  save_checkpoint(dir + "/failed_state.bin", r.scene.text, r.run, e);
-  write_results(r.run, dir, run_end_status::failed, r.wall, failure, e);
   std::fprintf(stderr, "malt-sim: engine failure: %s\n", failure.c_str());
+  std::string e;
+  const bool failed_saved = save_checkpoint(dir + "/failed_state.bin", r.scene.text, r.run, e, r.out.absolute);
+  if (!failed_saved) report(e);
+  if (!write_results(r.run, dir, run_end_status::failed, r.wall, failure, e)) report(e);
   const std::string good = dir + "/last_good.bin";
-  if (!last_good.bytes.empty() && write_checkpoint_bytes(good, last_good.bytes, e))
-    std::fprintf(stderr, "  last good state (step %ld): %s (malt-sim run --resume %s)\n", last_good.step,
-                 good.c_str(), good.c_str());
-  std::fprintf(stderr, "  failed state: %s/failed_state.bin\n", dir.c_str());
+  if (!last_good.bytes.empty()) {
+    if (write_checkpoint_bytes(good, last_good.bytes, e))
+      std::fprintf(stderr, "  last good state (step %ld): %s (malt-sim run --resume %s)\n", last_good.step,
+                   good.c_str(), good.c_str());
+    else
+      report(e);
+  }
+  if (failed_saved) std::fprintf(stderr, "  failed state: %s/failed_state.bin\n", dir.c_str());
+  return ExitCode::failed;
+}
+
+// Pass 5: an output could not be written during the run (periodic
+// checkpoint, VTK snapshot). The run stopped there rather than go on for
+// hours without a checkpoint or with holes in its outputs; the last
+// checkpoint written before, if any, is where to resume once there is room.
+ExitCode finish_output_failed(const RunEnding& r, const std::string& failure, const std::string& resume_from) {
+  std::fprintf(stderr, "malt-sim: stopped at t = %.6f s (step %ld): an output could not be written: %s\n",
+               r.run.world().time(), r.run.world().steps(), failure.c_str());
+  if (!resume_from.empty())
+    std::fprintf(stderr, "  the last checkpoint: %s (malt-sim run --resume %s)\n", resume_from.c_str(),
+                 resume_from.c_str());
   return ExitCode::failed;
 }
 
@@ -254,7 +327,7 @@ ExitCode finish_failed(const RunEnding& r, const std::string& failure, const Las
 ExitCode finish_prepared(const RunEnding& r) {
   const std::string bed = r.out.dir + "/bed.bin";
   std::string error;
-  if (!save_checkpoint(bed, r.scene.text, r.run, error)) {
+  if (!save_checkpoint(bed, r.scene.text, r.run, error, r.out.absolute)) {
     report(error);
     return ExitCode::failed;
   }
@@ -295,13 +368,19 @@ ExitCode run_scene(const RunnerOptions& opt) {
     return ExitCode::bad_input;
   }
   const Scene& scene = s.scene;
-  if (!fits_this_machine(s)) return ExitCode::bad_input;
-  const std::string dir = scene.output.directory;
-  if (!ensure_directory(dir, error)) {
-    std::fprintf(stderr, "malt-sim: %s\n", error.c_str());
-    return ExitCode::failed;
+  if (!vtk_output_is_bounded(opt, s, error)) {
+    report(error);
+    return ExitCode::bad_input;
   }
-  const Outputs out{dir, dir + "/checkpoint.bin"};
+  if (!fits_this_machine(s)) return ExitCode::bad_input;
+  // Created and locked before anything is written into it; held to the end.
+  OutputDirectory directory;
+  if (!directory.open(scene.output.directory, opt.prepare_only ? "malt-sim prepare" : "malt-sim run", error)) {
+    report(error);
+    return directory.in_use() ? ExitCode::in_use : ExitCode::failed;
+  }
+  const std::string dir = directory.path();
+  const Outputs out{dir, absolute_directory(dir), directory.file("checkpoint.bin")};
 
   PenetrationRun run(scene);
   if (!open_run(opt, scene, run)) return ExitCode::bad_input;
@@ -324,22 +403,33 @@ ExitCode run_scene(const RunnerOptions& opt) {
   last_good.keep = grains <= kMaxGrainsForLastGood;
   std::atomic<bool> stop{false};
 
+  // The first output that cannot be written stops the run (finish_output_failed).
+  std::string output_error;
+  std::string resume_from = opt.resume_path;  // the newest checkpoint on disk of this run
+  auto output_failed = [&](const std::string& e) {
+    if (output_error.empty()) output_error = e;
+    stop.store(true);
+  };
+
   RunHooks hooks;
   hooks.on_sample = [&](const Sample& sample) { stream.sample(run, sample); };
   // VTK snapshots for ParaView: grains and the intruder, every vtk_every_depth.
+  // Numbered by depth, so that a resumed run continues the numbering instead
+  // of writing over the snapshots the interrupted run made.
   const TriangleMesh mesh = intruder_mesh(scene.penetration.intruder);
-  int snapshot = 0;
-  hooks.on_depth_snapshot = [&](const World& w, const RunState&) {
+  const double vtk_every = scene.output.vtk_every_depth;
+  hooks.on_depth_snapshot = [&](const World& w, const RunState& st) {
+    const long snapshot = std::lround(st.next_snapshot_depth / vtk_every);
     char name[64];
-    std::snprintf(name, sizeof name, "/snapshot_%04d", snapshot++);
+    std::snprintf(name, sizeof name, "/snapshot_%04ld", snapshot);
     std::string e;
     if (!write_particles_vtk(w.particles(), dir + name + "_grains.vtk", e) ||
         !write_mesh_vtk(mesh, w.intruder().apex, dir + name + "_intruder.vtk", e))
-      report(e);
+      output_failed(e);
   };
   hooks.on_progress = [&](const World& w, const RunState& st) {
     if (last_good.keep) {
-      last_good.bytes = checkpoint_bytes(s.text, run);
+      last_good.bytes = checkpoint_bytes(s.text, run, out.absolute);
       last_good.step = w.steps();
     }
     if (opt.stop_after_steps > 0 && w.steps() >= opt.stop_after_steps) stop.store(true);
@@ -347,7 +437,10 @@ ExitCode run_scene(const RunnerOptions& opt) {
     const auto now = Clock::now();
     if (seconds_between(last_checkpoint, now) >= scene.output.checkpoint_every_s) {
       std::string e;
-      if (!save_checkpoint(out.checkpoint, s.text, run, e)) report(e);
+      if (save_checkpoint(out.checkpoint, s.text, run, e, out.absolute))
+        resume_from = out.checkpoint;
+      else
+        output_failed(e);
       last_checkpoint = now;
     }
     if (!opt.quiet) progress.print_if_due(w, st, run, scene.penetration, now);
@@ -358,6 +451,7 @@ ExitCode run_scene(const RunnerOptions& opt) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 
+  if (!output_error.empty()) return finish_output_failed(ending, output_error, resume_from);
   if (status == RunStatus::interrupted) return finish_interrupted(ending);
   if (status == RunStatus::failed) return finish_failed(ending, error, last_good);
   if (opt.prepare_only) return finish_prepared(ending);

@@ -2,12 +2,11 @@
 
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <type_traits>
 #include <vector>
 
 #include "atomic_file.hpp"
+#include "input_file.hpp"
 #include "io/saved_run.hpp"
 
 namespace malt::sim {
@@ -176,8 +175,12 @@ bool open_payload(const std::string& all, const std::string& name, std::string& 
   std::memcpy(&version, all.data() + 8, 4);
   std::memcpy(&size, all.data() + 12, 8);
   if (version != kCheckpointVersion) {
+    // What each older version lacks, so that the refusal says why.
+    const char* lacks = version == 1 ? "version 1 has no history layout; "
+                        : version == 2 ? "version 2 does not record its output directory; "
+                                       : "";
     error = name + ": checkpoint version " + std::to_string(version) + ", this build reads version " +
-            std::to_string(kCheckpointVersion) + " only (make it again with this build)";
+            std::to_string(kCheckpointVersion) + " only (" + lacks + "make it again with this build)";
     return false;
   }
   if (size != all.size() - head - 8) {
@@ -205,18 +208,14 @@ bool open_payload(const std::string& all, const std::string& name, std::string& 
 }  // namespace
 
 bool read_checkpoint_file(const std::string& path, std::string& bytes, std::string& error) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) {
-    error = path + ": cannot open the checkpoint";
-    return false;
-  }
-  bytes.assign((std::istreambuf_iterator<char>(f)), {});
-  return true;
+  // A regular file: a resume reads it twice (the scene, then the state).
+  return read_input_file(path, "checkpoint", InputKind::regular_file, bytes, error);
 }
 
-std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun& run) {
+std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun& run, const std::string& output_dir) {
   Out o;
   o.text(history_layout());
+  o.text(output_dir);
   o.text(scene_text);
   const RunState& s = run.state();
   o.pod(static_cast<std::int32_t>(s.phase));
@@ -274,23 +273,37 @@ std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun
 }
 
 bool save_checkpoint(const std::string& path, const std::string& scene_text, const PenetrationRun& run,
-                     std::string& error) {
-  return write_checkpoint_bytes(path, checkpoint_bytes(scene_text, run), error);
+                     std::string& error, const std::string& output_dir) {
+  return write_checkpoint_bytes(path, checkpoint_bytes(scene_text, run, output_dir), error);
 }
 
 bool write_checkpoint_bytes(const std::string& path, const std::string& file, std::string& error) {
   return write_file_atomically(path, file, error);
 }
 
-bool checkpoint_scene_from_bytes(const std::string& bytes, const std::string& name, std::string& scene_text,
-                                 std::string& error) {
+bool checkpoint_origin_from_bytes(const std::string& bytes, const std::string& name, CheckpointOrigin& origin,
+                                  std::string& error) {
   std::string payload;
   std::size_t body = 0;
   if (!open_payload(bytes, name, payload, body, error)) return false;
   In in{payload, body};
-  scene_text = in.text();
-  if (!in.ok) error = name + ": damaged checkpoint (scene text)";
+  origin.output_dir = in.text();
+  origin.scene_text = in.text();
+  if (!in.ok) error = name + ": damaged checkpoint (output directory or scene text)";
   return in.ok;
+}
+
+bool checkpoint_scene_from_bytes(const std::string& bytes, const std::string& name, std::string& scene_text,
+                                 std::string& error) {
+  CheckpointOrigin origin;
+  if (!checkpoint_origin_from_bytes(bytes, name, origin, error)) return false;
+  scene_text = std::move(origin.scene_text);
+  return true;
+}
+
+bool read_checkpoint_origin(const std::string& path, CheckpointOrigin& origin, std::string& error) {
+  std::string bytes;
+  return read_checkpoint_file(path, bytes, error) && checkpoint_origin_from_bytes(bytes, path, origin, error);
 }
 
 bool read_checkpoint_scene(const std::string& path, std::string& scene_text, std::string& error) {
@@ -380,6 +393,7 @@ bool load_checkpoint_from_bytes(const std::string& bytes, const std::string& nam
   std::size_t body = 0;
   if (!open_payload(bytes, name, payload, body, error)) return false;
   In in{payload, body};
+  in.text();  // the output directory: checkpoint_origin_from_bytes's
   in.text();  // the scene: the caller built `run` from it
   SavedRun s;
   std::string why;

@@ -2,12 +2,14 @@
 // the whole engine state (grains, contact histories, neighbour lists in their
 // current order, intruder, clock), so a resumed run continues bit for bit.
 //
-// Format (little-endian, version 2):
+// Format (little-endian, version 3):
 //   "MALTCKPT" | u32 version | u64 payload bytes | payload | u64 FNV-1a of payload
 // The payload starts with the layout of a contact history as this build
 // declares it (engine/history.hpp: "shear:3,roll:3,twist:1,bonded:flag,..."),
-// and every history in it is written in that layout. A checkpoint of another
-// version (version 1 had no layout) or layout is refused, naming both. A
+// and every history in it is written in that layout; then the absolute
+// output directory of the run that wrote it (where --resume writes) and the
+// scene text. A checkpoint of another version (version 1 had no layout,
+// version 2 no output directory) or layout is refused, naming both. A
 // wrong magic, version, size, checksum or layout is a clear error; the file is
 // written to <path>.tmp, flushed and renamed, so a crash never leaves a torn
 // checkpoint under the real name.
@@ -18,16 +20,26 @@
 
 namespace malt::sim {
 
-constexpr unsigned kCheckpointVersion = 2;
+constexpr unsigned kCheckpointVersion = 3;
 
+/// `output_dir`: the absolute output directory of the run, recorded for
+/// --resume ("": none recorded; resuming it then needs --out).
 bool save_checkpoint(const std::string& path, const std::string& scene_text, const PenetrationRun& run,
-                     std::string& error);
+                     std::string& error, const std::string& output_dir = {});
 /// The same checkpoint in memory (a snapshot of the last good state), and
 /// writing such bytes to a file atomically.
-std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun& run);
+std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun& run,
+                             const std::string& output_dir = {});
 bool write_checkpoint_bytes(const std::string& path, const std::string& bytes, std::string& error);
 
-/// Reads the scene text stored in a checkpoint (to rebuild the Scene first).
+/// Where a checkpoint came from: the scene text (to rebuild the Scene
+/// first) and the output directory of the run that wrote it.
+struct CheckpointOrigin {
+  std::string scene_text;
+  std::string output_dir;  ///< absolute; "" if none was recorded
+};
+bool read_checkpoint_origin(const std::string& path, CheckpointOrigin& origin, std::string& error);
+/// The scene text only.
 bool read_checkpoint_scene(const std::string& path, std::string& scene_text, std::string& error);
 
 /// Restores `run` (constructed from the checkpoint's scene) to the saved
@@ -41,12 +53,15 @@ bool load_checkpoint(const std::string& path, PenetrationRun& run, std::string& 
 /// samples yet.
 enum class CheckpointUse { resume, prepared_bed };
 
-/// The whole file's bytes (the one place checkpoints and beds are read from disk).
+/// The whole file's bytes (the one place checkpoints and beds are read from
+/// disk): a regular file (common/input_file.hpp), never a directory or FIFO.
 bool read_checkpoint_file(const std::string& path, std::string& bytes, std::string& error);
 /// The scene text and the state from a checkpoint's bytes in memory; `name`
 /// is for messages (the file's path).
 bool checkpoint_scene_from_bytes(const std::string& bytes, const std::string& name, std::string& scene_text,
                                  std::string& error);
+bool checkpoint_origin_from_bytes(const std::string& bytes, const std::string& name, CheckpointOrigin& origin,
+                                  std::string& error);
 bool load_checkpoint_from_bytes(const std::string& bytes, const std::string& name, PenetrationRun& run,
                                 std::string& error, CheckpointUse use = CheckpointUse::resume);
 

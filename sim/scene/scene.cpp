@@ -2,11 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <random>
 #include <sstream>
 
+#include "input_file.hpp"
 #include "toml_reader.hpp"
 
 namespace malt::sim {
@@ -78,6 +78,23 @@ bool combinations_hold(TomlReader& r, const Scene& s, bool cohesion_on) {
     return r.fail(r.at("grains.cohesion"), "grains.cohesion",
                   "is " + num(g.cohesion) + " Pa but effects.cohesion is off, so it would have no effect "
                   "(set effects.cohesion = true, or leave grains.cohesion out)");
+  return true;
+}
+
+/// The [output] keys together: a directory to write into, a checkpoint
+/// period, and where vtk_every_depth was set (the runner bounds the files
+/// it makes, and names the key).
+bool output_is_usable(TomlReader& r, Scene& s) {
+  // "" would put run.lcm, samples.csv and checkpoint.bin into the file
+  // system's root (the runner joins it with "/run.lcm"). A relative
+  // directory is taken against the working directory (docs/files.md).
+  if (s.output.directory.empty())
+    return r.fail(r.at("output.directory"), "output.directory",
+                  "must not be empty (\".\" is the working directory; a relative path is taken against it)");
+  if (s.output.checkpoint_every_s > 0 && s.output.checkpoint_every_s < 0.1)
+    return r.fail(r.at("output.checkpoint_every_s"), "output.checkpoint_every_s",
+                  "must be 0 (at every progress call, ~1000 steps) or in [0.1, 1e6]");
+  if (const toml::node* n = r.at("output.vtk_every_depth")) s.output.vtk_every_depth_where = r.where(n);
   return true;
 }
 
@@ -182,14 +199,14 @@ bool parse_scene(const std::string& toml_text, const std::string& source, Scene&
       text("output.directory", s.output.directory),
       text("output.lcm_url", s.output.lcm_url),
       number("output.vtk_every_depth", s.output.vtk_every_depth, 0, 100),
-      number("output.checkpoint_every_s", s.output.checkpoint_every_s, 0.1, 1e6),
+      number("output.checkpoint_every_s", s.output.checkpoint_every_s, 0, 1e6),
   };
   std::vector<const char*> names;
   for (const Key& k : keys) names.push_back(k.name);
   bool ok = r.known_keys(names);
   for (const Key& k : keys) ok = ok && k.read(r);
   tool.tip_half_angle = tip_deg * M_PI / 180.0;
-  ok = ok && combinations_hold(r, s, cohesion);
+  ok = ok && combinations_hold(r, s, cohesion) && output_is_usable(r, s);
   if (!ok) {
     error = r.error;
     return false;
@@ -214,20 +231,21 @@ bool parse_scene(const std::string& toml_text, const std::string& source, Scene&
 }
 
 bool read_scene_text(const std::string& path, std::string& text, std::string& error) {
-  std::ifstream in(path);
-  if (!in) {
-    error = path + ": cannot open the scene file";
-    return false;
-  }
-  std::ostringstream s;
-  s << in.rdbuf();
-  text = s.str();
-  return true;
+  return read_input_file(path, "scene file", InputKind::file_or_fifo, text, error);  // read once: a FIFO will do
 }
 
 bool load_scene(const std::string& path, Scene& out, std::string& error) {
   std::string text;
   return read_scene_text(path, text, error) && parse_scene(text, path, out, error);
+}
+
+double planned_vtk_files(const Scene& s) {
+  const double every = s.output.vtk_every_depth;
+  if (!(every > 0)) return 0;
+  const PenetrationSpec& p = s.penetration;
+  const double by_depth = std::floor(p.target_depth / every) + 1.0;
+  const double steps = std::ceil((p.target_depth + p.start_gap) / (p.velocity * s.world.timestep)) + 1.0;
+  return 2.0 * std::fmin(by_depth, steps);
 }
 
 std::vector<double> grain_radii(const Scene& s) {

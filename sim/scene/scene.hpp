@@ -44,11 +44,13 @@ struct PenetrationSpec {
 };
 
 struct OutputSpec {
-  std::string directory{"out/sim"};  ///< results, checkpoints, VTK
+  std::string directory{"out/sim"};  ///< results, checkpoints, VTK; never empty, relative to the working directory
   std::string lcm_url;               ///< also publish live (e.g. udpm://...?ttl=0), empty: log file only
   double vtk_every_depth{0};         ///< a VTK snapshot every this much depth [m] (0: none)
-  double checkpoint_every_s{60};     ///< wall-clock seconds between checkpoints [s]
+  double checkpoint_every_s{60};     ///< wall-clock seconds between checkpoints [s] (0: every ~1000 steps)
+  std::string vtk_every_depth_where; ///< "file:line: " of that key, for the runner's bound on VTK files
 };
+
 
 struct Scene {
   std::string name{"scene"};
@@ -64,6 +66,16 @@ struct Scene {
   OutputSpec output;
   int threads{0};                  ///< OpenMP threads (0: all cores)
 };
+
+/// A run writes at most this many VTK files (two per snapshot: grains and
+/// intruder) unless told --force: 1e-9 m snapshots of a 2 mm penetration
+/// once wrote 10,005 files (177 MB).
+constexpr long kMaxVtkFiles = 2000;
+
+/// The VTK files a whole penetration of `s` writes: a snapshot at depth 0
+/// and one every vtk_every_depth to penetration.target_depth, at most one
+/// per time step (0 without snapshots).
+double planned_vtk_files(const Scene& s);
 
 /// Parses a scene; errors name the file, line and key.
 bool parse_scene(const std::string& text, const std::string& source, Scene& out, std::string& error);
