@@ -166,6 +166,9 @@ bool AtomicFile::open(const std::string& path, std::string& error) {
 }
 
 bool AtomicFile::open_in_place(std::string& error) {
+  // PATH may be this program's own stdout (/dev/stdout, a pipe): what it
+  // printed before comes out before the file.
+  std::fflush(stdout);
   // O_NONBLOCK: a FIFO without a reader fails with ENXIO at once instead of
   // waiting for one; blocking writes are restored below.
   fd_ = ::open(path_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);

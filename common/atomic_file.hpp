@@ -60,6 +60,8 @@ class AtomicFile {
   /// written to a FIFO or device cannot be taken back.
   void abandon();
   bool is_open() const { return fd_ >= 0; }
+  /// The errno of the write that failed (out() is bad), or 0.
+  int write_errno() const { return buffer_.error(); }
   /// True when open() found a FIFO or character device at PATH.
   bool in_place() const { return mode_ == Mode::in_place; }
   const std::string& path() const { return path_; }

@@ -117,7 +117,8 @@ bool EventLogWriter::write(std::int64_t utime, const std::string& channel, const
   out.write(channel.data(), static_cast<std::streamsize>(channel.size()));
   if (size > 0) out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
   if (!out) {
-    error_ = "write failed on " + file_.temp_path();
+    const int err = file_.write_errno();
+    error_ = file_.temp_path() + ": write failed" + (err != 0 ? ": " + std::string(std::strerror(err)) : "");
     return false;
   }
   return true;

@@ -43,7 +43,7 @@ bool write_results(const PenetrationRun& run, const std::string& dir, int status
   const auto end = run_end(run, status, wall, message);
   ok = ok && log_message(log, end.utime, channels::dem_end, end);
   if (!ok || !log.commit()) {
-    error = dir + "/run.lcm: " + (log.error().empty() ? std::string("encode failed") : log.error());
+    error = log.error().empty() ? dir + "/run.lcm: encode failed" : log.error();  // it names the file and the reason
     return false;
   }
   const std::string text = csv.str();
