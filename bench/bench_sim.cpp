@@ -89,16 +89,11 @@ int main(int argc, char** argv) {
     }
     if (!ok) return 2;
   }
-  std::ifstream in(scene_path);
-  std::stringstream text;
-  text << in.rdbuf();
+  std::string text;
   Scene scene;
   std::string error;
-  if (!in) {  // a missing file must not benchmark a default scene
-    std::fprintf(stderr, "bench_sim: %s: cannot open the scene file\n", scene_path.c_str());
-    return 2;
-  }
-  if (!parse_scene(text.str(), scene_path, scene, error)) {
+  // A missing file, or a directory, must not benchmark a default scene.
+  if (!read_scene_text(scene_path, text, error) || !parse_scene(text, scene_path, scene, error)) {
     std::fprintf(stderr, "bench_sim: %s\n", error.c_str());
     return 2;
   }
@@ -119,7 +114,7 @@ int main(int argc, char** argv) {
       hooks.on_progress = [&](const World&, const RunState& st) {
         if (st.phase == Phase::penetrate && prep.depth() > scene.penetration.target_depth / 3) stop = true;
       };
-      if (prep.run(stop, hooks, error) == RunStatus::failed || !save_checkpoint(bed, text.str(), prep, error)) {
+      if (prep.run(stop, hooks, error) == RunStatus::failed || !save_checkpoint(bed, text, prep, error)) {
         std::fprintf(stderr, "bench_sim: %s\n", error.c_str());
         return 1;
       }

@@ -200,8 +200,17 @@ TEST(PenetrationRun, CheckpointsOfAnotherVersionOrHistoryLayoutAreRefusedNamingB
   old[8] = 1;  // u32 version after the magic: version 1, before the layout was stored
   const std::string why_version = attempt(old);
   EXPECT_EQ(why_version.find(path), 0U) << why_version;
-  EXPECT_NE(why_version.find("checkpoint version 1, this build reads version 2"), std::string::npos) << why_version;
-  ASSERT_EQ(kCheckpointVersion, 2U);
+  EXPECT_NE(why_version.find("checkpoint version 1, this build reads version 3 only (version 1 has no history "
+                             "layout"),
+            std::string::npos)
+      << why_version;
+  old[8] = 2;  // before the output directory was recorded
+  const std::string why_v2 = attempt(old);
+  EXPECT_NE(why_v2.find("checkpoint version 2, this build reads version 3 only (version 2 does not record its "
+                        "output directory"),
+            std::string::npos)
+      << why_v2;
+  ASSERT_EQ(kCheckpointVersion, 3U);
 
   // The layout is the payload's first text (u64 length, then the text); the
   // payload starts after magic, version and size, and its FNV-1a ends the file.
@@ -227,6 +236,27 @@ TEST(PenetrationRun, CheckpointsOfAnotherVersionOrHistoryLayoutAreRefusedNamingB
   PenetrationRun target(scene);
   std::string why;
   EXPECT_TRUE(load_checkpoint(path, target, why)) << why;
+}
+
+// Where the run wrote goes into its checkpoints, for --resume to write there
+// again (issue 19, item 2); none recorded reads back as "".
+TEST(PenetrationRun, CheckpointsRecordTheRunsOutputDirectory) {
+  const Scene scene = tiny();
+  PenetrationRun run(scene);
+  run.start();
+  const std::string path = ::testing::TempDir() + "origin_checkpoint.bin";
+  std::string error;
+  ASSERT_TRUE(save_checkpoint(path, kTinyScene, run, error, "/data/runs/seed-3")) << error;
+  CheckpointOrigin origin;
+  ASSERT_TRUE(read_checkpoint_origin(path, origin, error)) << error;
+  EXPECT_EQ(origin.output_dir, "/data/runs/seed-3");
+  EXPECT_EQ(origin.scene_text, kTinyScene);
+  PenetrationRun resumed(scene);
+  EXPECT_TRUE(load_checkpoint(path, resumed, error)) << error;
+  EXPECT_EQ(resumed.world().particles().size(), run.world().particles().size());
+  ASSERT_TRUE(save_checkpoint(path, kTinyScene, run, error)) << error;
+  ASSERT_TRUE(read_checkpoint_origin(path, origin, error)) << error;
+  EXPECT_EQ(origin.output_dir, "");
 }
 
 }  // namespace
