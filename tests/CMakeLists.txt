@@ -203,5 +203,5 @@ if(NOT CMAKE_CROSSCOMPILING AND MALT_ASAN_AT EQUAL -1)
   endif()
 endif()
 
-# The hostile-input suite (label hostile): tests/hostile/CMakeLists.txt.
+# The hostile-input suite (label hostile): tests/hostile/CMakeLists.txt, README.md.
 add_subdirectory(hostile)

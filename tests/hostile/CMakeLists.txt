@@ -6,6 +6,12 @@
 #   modelcli_*: the model's inputs and the `malt` tool's arguments
 #   inputs_*:   forged checkpoints and beds, scenes, replay timestamps and run
 #               headers, the CAN node's configuration and command line.
+#   files_*:    writing and reading files: devices, FIFOs and directories as
+#               outputs and inputs, full disks, --resume's folder, one writer
+#               per output directory, the VTK bound (docs/files.md).
+# Shell tests exit 77 (skipped) where the machine cannot stage a case (a
+# device node or a tmpfs needs root); tests/hostile/README.md says how to
+# add a case.
 
 # ---- modelcli_*: the model's inputs and the `malt` tool's arguments
 # (issue 18 items 2 and 4, issue 19 items 8-10 and 11's model bullet).
@@ -44,4 +50,35 @@ if(TARGET malt_cli AND TARGET malt_can_node AND TARGET malt_sim)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/inputs_cli.sh $<TARGET_FILE:malt_cli>
                    $<TARGET_FILE:malt_can_node> $<TARGET_FILE:malt_sim> ${PROJECT_SOURCE_DIR}/tests/replay/data/inputs)
   set_tests_properties(hostile_inputs_cli PROPERTIES LABELS hostile TIMEOUT 300)
+endif()
+
+# ---- files_*: writing and reading files (issue 19, items 1-5).
+if(TARGET malt_files)
+  malt_test(test_hostile_files LABEL hostile
+    SOURCES files_writer.cpp files_reader.cpp files_output_directory.cpp
+    LIBS malt_files)
+endif()
+if(TARGET malt_cli)
+  add_test(NAME hostile_files_write_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/files_write_cli.sh $<TARGET_FILE:malt_cli>)
+  add_test(NAME hostile_files_devices
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/files_devices.sh $<TARGET_FILE:malt_cli>)
+  set_tests_properties(hostile_files_write_cli hostile_files_devices PROPERTIES
+    LABELS hostile TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()
+if(TARGET malt_cli AND TARGET malt_sim AND TARGET malt_can_node AND TARGET malt-sim-deck)
+  set(MALT_HOSTILE_SCENE ${CMAKE_CURRENT_SOURCE_DIR}/data/files_tiny.toml)
+  add_test(NAME hostile_files_read_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/files_read_cli.sh $<TARGET_FILE:malt_cli> $<TARGET_FILE:malt_sim>
+                   $<TARGET_FILE:malt_can_node> $<TARGET_FILE:malt-sim-deck> ${MALT_HOSTILE_SCENE})
+  set_tests_properties(hostile_files_read_cli PROPERTIES LABELS hostile TIMEOUT 300)
+  # Whole (tiny) DEM runs: also label dem, so that the sanitizer preset leaves
+  # them out like the other whole runs; PROCESSORS 2 as they (sim_cli).
+  add_test(NAME hostile_files_sim_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/files_sim_cli.sh $<TARGET_FILE:malt_sim> ${MALT_HOSTILE_SCENE})
+  add_test(NAME hostile_files_full_disk
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/files_full_disk.sh $<TARGET_FILE:malt_cli> $<TARGET_FILE:malt_sim>
+                   ${MALT_HOSTILE_SCENE})
+  set_tests_properties(hostile_files_sim_cli hostile_files_full_disk PROPERTIES
+    LABELS "hostile;dem" PROCESSORS 2 TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
