@@ -117,10 +117,10 @@ bool load_scene_of_run(const RunnerOptions& opt, SceneOfRun& out, std::string& e
   return true;
 }
 
-// Pass 1b: a bounded number of VTK files, unless --force.
+// Pass 1b: a bounded number of VTK files, unless --force (prepare writes none).
 bool vtk_output_is_bounded(const RunnerOptions& opt, const SceneOfRun& s, std::string& error) {
   const double files = planned_vtk_files(s.scene);
-  if (opt.force || files <= static_cast<double>(kMaxVtkFiles)) return true;
+  if (opt.force || opt.prepare_only || files <= static_cast<double>(kMaxVtkFiles)) return true;
   char what[320];
   std::snprintf(what, sizeof what,
                 "output.vtk_every_depth = %g m writes about %.0f VTK files over penetration.target_depth = %g m, "
