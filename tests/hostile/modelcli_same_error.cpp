@@ -5,8 +5,10 @@
 // way, from the C API, for every numeric field and NaN, Inf, negative and
 // absurd values.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -30,10 +32,13 @@ std::string slurp(const std::string& path) {
 
 /// stderr of `malt predict ARGS` (and its exit status).
 std::string predict_error(const std::string& args, int& rc) {
-  const std::string err = ::testing::TempDir() + "modelcli_same_error.stderr";
+  // One file per process: ctest -j runs this binary's tests side by side.
+  const std::string err = ::testing::TempDir() + "modelcli_same_error." + std::to_string(::getpid()) + ".stderr";
   const int s = std::system((std::string(MALT_CLI_PATH) + " predict " + args + " > /dev/null 2> " + err).c_str());
   rc = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  return slurp(err);
+  const std::string text = slurp(err);
+  std::remove(err.c_str());
+  return text;
 }
 
 struct Row {
