@@ -5,6 +5,7 @@ namespace malt::channels {
 constexpr const char* dem_header = "MALT_DEM_HEADER";
 constexpr const char* dem_sample = "MALT_DEM_SAMPLE";
 constexpr const char* dem_end = "MALT_DEM_END";
+constexpr const char* dem_strain_rate = "MALT_DEM_STRAIN_RATE";
 constexpr const char* validation = "MALT_VALIDATION";
 constexpr const char* force_estimate = "MALT_FORCE_ESTIMATE";
 }  // namespace malt::channels

@@ -33,7 +33,8 @@ build fuzz_node_config tests/fuzz/fuzz_node_config.cpp estimator/node/node_confi
 # (clang has no target_clones for templates: the fuzzers need no widest-vector clones)
 sim_flags=(-fopenmp -Wno-pass-failed -Isim -I/usr/include/eigen3 -DMALT_SIM_NO_CLONES -DTOML_HEADER_ONLY=0 -DTOML_SHARED_LIB=1)
 sim_sources=(sim/engine/*.cpp sim/geometry/intruder_surface.cpp sim/scene/scene.cpp sim/protocols/bed_analysis.cpp
-             sim/protocols/penetration_run.cpp sim/protocols/bed_reuse.cpp sim/io/checkpoint.cpp sim/io/saved_run.cpp
+             sim/protocols/penetration_run.cpp sim/protocols/bed_reuse.cpp sim/protocols/strain_rate_probe.cpp
+             sim/analysis/strain_rate.cpp sim/analysis/failure_mode.cpp sim/io/checkpoint.cpp sim/io/saved_run.cpp
              sim/io/prepared_bed.cpp common/atomic_file.cpp common/input_file.cpp common/file_kind.cpp)
 mkdir -p "$out/sim-objects"
 sim_objects=()

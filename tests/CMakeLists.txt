@@ -148,7 +148,7 @@ if(TARGET malt_sim_engine)
     sim/test_failure_mode.cpp LIBS malt_sim_analysis)
 endif()
 if(TARGET malt_sim_run)
-  malt_test(test_sim_run LABEL unit SOURCES sim/test_scene_and_run.cpp LIBS malt_sim_run)
+  malt_test(test_sim_run LABEL unit SOURCES sim/test_scene_and_run.cpp sim/test_strain_rate_run.cpp LIBS malt_sim_run)
   # A whole DEM run (~9 s): label dem, run by the ci preset, not under sanitizers.
   # Whole runs use every core (OpenMP): PROCESSORS keeps ctest -j from
   # running anything beside them, since two OpenMP jobs on two cores spin

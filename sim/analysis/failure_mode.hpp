@@ -33,7 +33,8 @@ struct FailureVerdict {
   bool general = false;     ///< general failure (else punching)
   std::size_t region_cells = 0;  ///< cells in the region of rule 2
   /// Farthest |x − axis| of a column where the region reaches the surface,
-  /// in intruder widths beyond its edge; negative when it never does.
+  /// in intruder widths beyond its edge: in [−0.5, 0) within the
+  /// intruder's footprint, −1 when it never reaches the surface.
   double surface_reach = -1;
 };
 

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace malt::sim {
 
@@ -20,6 +21,13 @@ StrainRateAccumulator::StrainRateAccumulator(const StrainRateGrid& grid)
 void StrainRateAccumulator::clear() {
   for (CellSums& c : cells_) c = CellSums{};
   snapshots_ = 0;
+}
+
+bool StrainRateAccumulator::restore(std::vector<CellSums> sums, std::size_t snapshots) {
+  if (sums.size() != cells_.size()) return false;
+  cells_ = std::move(sums);
+  snapshots_ = snapshots;
+  return true;
 }
 
 void StrainRateAccumulator::add(const Particles& grains) {

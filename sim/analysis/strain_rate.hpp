@@ -57,6 +57,7 @@ class StrainRateAccumulator {
   /// (see valid_grid); an invalid one accumulates nothing and its field()
   /// has no cells.
   explicit StrainRateAccumulator(const StrainRateGrid& grid);
+  StrainRateAccumulator() : StrainRateAccumulator(StrainRateGrid{}) {}  ///< no cells
   static bool valid_grid(const StrainRateGrid& grid);
 
   /// Adds one snapshot of the grains (positions and velocities).
@@ -64,12 +65,21 @@ class StrainRateAccumulator {
   void clear();
   std::size_t snapshots() const { return snapshots_; }
   StrainRateField field() const;
+  const StrainRateGrid& grid() const { return grid_; }
 
- private:
+  /// A cell's sums over the window: grain samples, and the sums of their
+  /// x, z, u_x and u_z. A checkpoint stores them so that a resumed window
+  /// ends with the same field bit for bit.
   struct CellSums {
     std::uint32_t n = 0;
     double x = 0, z = 0, ux = 0, uz = 0;
   };
+  const std::vector<CellSums>& cell_sums() const { return cells_; }
+  /// Puts saved sums back; false (and nothing changed) when their count is
+  /// not this grid's.
+  bool restore(std::vector<CellSums> sums, std::size_t snapshots);
+
+ private:
   StrainRateGrid grid_;
   bool valid_;
   std::vector<CellSums> cells_;

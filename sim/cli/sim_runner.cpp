@@ -22,6 +22,7 @@
 #include "io/prepared_bed.hpp"
 #include "io/run_log.hpp"
 #include "io/run_messages.hpp"
+#include "io/strain_rate_output.hpp"
 #include "io/vtk_writer.hpp"
 #include "protocols/penetration_run.hpp"
 #include "scene/scene.hpp"
@@ -179,6 +180,12 @@ bool open_run(const RunnerOptions& opt, const Scene& scene, PenetrationRun& run)
   return true;
 }
 
+std::string fmt_widths(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", x);
+  return buf;
+}
+
 /// The live LCM stream (output.lcm_url): the header once, before the first
 /// sample or the run end, whichever comes first. Without a URL it sends nothing.
 class LiveStream {
@@ -193,6 +200,12 @@ class LiveStream {
     header(run);
     const auto m = run_sample(run, s, static_cast<int>(run.state().samples.size()) - 1);
     bus_->publish(channels::dem_sample, &m);
+  }
+  void strain_rate(const PenetrationRun& run, const StrainRateWindow& w) {
+    if (!bus_) return;
+    header(run);
+    const auto m = strain_rate_message(run, w);
+    bus_->publish(channels::dem_strain_rate, &m);
   }
   void end(const PenetrationRun& run, int status, double wall, const std::string& message) {
     if (!bus_) return;
@@ -426,6 +439,21 @@ ExitCode run_scene(const RunnerOptions& opt) {
     if (!write_particles_vtk(w.particles(), dir + name + "_grains.vtk", e) ||
         !write_mesh_vtk(mesh, w.intruder().apex, dir + name + "_intruder.vtk", e))
       output_failed(e);
+  };
+  // Each strain-rate window: its field for ParaView and, live, its message.
+  hooks.on_strain_window = [&](const StrainRateWindow& w, const StrainRateField& field) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/strain_rate_%03d.vtk", w.index);
+    std::string e;
+    if (!write_strain_rate_vtk(field, dir + name, e)) output_failed(e);
+    stream.strain_rate(run, w);
+    if (!opt.quiet)
+      std::fprintf(stderr, "malt-sim: strain-rate window %d/%d (depth %.2f-%.2f mm, %zu snapshots): %s, "
+                   "high region meets the surface %s\n", w.index + 1, strain_rate_window_count(scene),
+                   w.depth_from * 1e3, w.depth_to * 1e3, w.snapshots,
+                   !w.verdict.ok ? "no verdict" : w.verdict.general ? "general failure" : "punching",
+                   w.verdict.surface_reach <= -1 ? "nowhere"
+                                               : (fmt_widths(w.verdict.surface_reach) + " widths beyond the edge").c_str());
   };
   hooks.on_progress = [&](const World& w, const RunState& st) {
     if (last_good.keep) {

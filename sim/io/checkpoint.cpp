@@ -160,6 +160,114 @@ std::size_t history_bytes() {
   return n;
 }
 
+void write_grid(Out& o, const StrainRateGrid& g) {
+  o.pod(g.x_min);
+  o.pod(g.z_min);
+  o.pod(g.cell);
+  o.pod(static_cast<std::int32_t>(g.nx));
+  o.pod(static_cast<std::int32_t>(g.nz));
+  o.pod(g.y_plane);
+  o.pod(g.half_thickness);
+  o.pod(g.min_samples);
+}
+
+/// A grid whose nx × nz cells, at `bytes_per_cell` each, fit in what is left.
+bool read_grid(In& in, StrainRateGrid& g, std::size_t bytes_per_cell) {
+  g.x_min = in.pod<double>();
+  g.z_min = in.pod<double>();
+  g.cell = in.pod<double>();
+  g.nx = in.pod<std::int32_t>();
+  g.nz = in.pod<std::int32_t>();
+  g.y_plane = in.pod<double>();
+  g.half_thickness = in.pod<double>();
+  g.min_samples = in.pod<std::uint32_t>();
+  if (!in.ok || g.nx < 0 || g.nz < 0) return false;
+  const auto cells = static_cast<std::uint64_t>(g.nx) * static_cast<std::uint64_t>(g.nz);
+  return cells <= (in.b.size() - in.at) / bytes_per_cell;
+}
+
+/// The strain-rate probe's progress (protocols/strain_rate_probe.hpp): the
+/// current window's sums and every finished window.
+void write_strain_rate(Out& o, const StrainRateProgress& p) {
+  o.pod(static_cast<std::uint8_t>(p.active));
+  o.pod(static_cast<std::int32_t>(p.window));
+  o.pod(p.window_from);
+  o.pod(p.window_to);
+  write_grid(o, p.sums.grid());
+  o.pod(static_cast<std::uint64_t>(p.sums.snapshots()));
+  o.list(p.sums.cell_sums(), [&](const StrainRateAccumulator::CellSums& c) {
+    o.pod(c.n);
+    o.pod(c.x);
+    o.pod(c.z);
+    o.pod(c.ux);
+    o.pod(c.uz);
+  });
+  o.list(p.done, [&](const StrainRateWindow& w) {
+    o.pod(static_cast<std::int32_t>(w.index));
+    o.pod(w.depth_from);
+    o.pod(w.depth_to);
+    o.pod(w.time);
+    o.pod(static_cast<std::uint64_t>(w.snapshots));
+    write_grid(o, w.grid);
+    o.list(w.gamma_dot, [&](double g) { o.pod(g); });
+    o.list(w.samples, [&](std::uint32_t n) { o.pod(n); });
+    for (double x : {w.rule.threshold, w.rule.axis_x, w.rule.half_width, w.rule.tip_z, w.rule.reach}) o.pod(x);
+    o.pod(static_cast<std::uint8_t>(w.verdict.ok));
+    o.pod(static_cast<std::uint8_t>(w.verdict.general));
+    o.pod(static_cast<std::uint64_t>(w.verdict.region_cells));
+    o.pod(w.verdict.surface_reach);
+    o.pod(w.reach_half_threshold);
+    o.pod(w.reach_double_threshold);
+  });
+}
+
+bool read_strain_rate(In& in, StrainRateProgress& p) {
+  p = StrainRateProgress{};
+  p.active = in.pod<std::uint8_t>() != 0;
+  p.window = in.pod<std::int32_t>();
+  p.window_from = in.pod<double>();
+  p.window_to = in.pod<double>();
+  constexpr std::size_t sum_bytes = 4 + 4 * sizeof(double);
+  StrainRateGrid grid;
+  if (!read_grid(in, grid, sum_bytes)) return false;
+  const auto snapshots = in.pod<std::uint64_t>();
+  std::vector<StrainRateAccumulator::CellSums> sums(in.count(sum_bytes));
+  for (auto& c : sums) {
+    c.n = in.pod<std::uint32_t>();
+    c.x = in.pod<double>();
+    c.z = in.pod<double>();
+    c.ux = in.pod<double>();
+    c.uz = in.pod<double>();
+  }
+  if (!in.ok) return false;
+  p.sums = StrainRateAccumulator(grid);
+  if (!p.sums.restore(std::move(sums), static_cast<std::size_t>(snapshots))) return false;
+  const std::size_t windows = in.count(16 * sizeof(double));
+  for (std::size_t k = 0; k < windows && in.ok; ++k) {
+    StrainRateWindow w;
+    w.index = in.pod<std::int32_t>();
+    w.depth_from = in.pod<double>();
+    w.depth_to = in.pod<double>();
+    w.time = in.pod<double>();
+    w.snapshots = static_cast<std::size_t>(in.pod<std::uint64_t>());
+    if (!read_grid(in, w.grid, 1)) return false;
+    w.gamma_dot.resize(in.count(sizeof(double)));
+    for (double& g : w.gamma_dot) g = in.pod<double>();
+    w.samples.resize(in.count(4));
+    for (std::uint32_t& n : w.samples) n = in.pod<std::uint32_t>();
+    for (double* x : {&w.rule.threshold, &w.rule.axis_x, &w.rule.half_width, &w.rule.tip_z, &w.rule.reach})
+      *x = in.pod<double>();
+    w.verdict.ok = in.pod<std::uint8_t>() != 0;
+    w.verdict.general = in.pod<std::uint8_t>() != 0;
+    w.verdict.region_cells = static_cast<std::size_t>(in.pod<std::uint64_t>());
+    w.verdict.surface_reach = in.pod<double>();
+    w.reach_half_threshold = in.pod<double>();
+    w.reach_double_threshold = in.pod<double>();
+    p.done.push_back(std::move(w));
+  }
+  return in.ok;
+}
+
 /// Checks a whole checkpoint held in memory: header, size, checksum,
 /// history layout. `name` is for messages (the file's path). The payload's
 /// fields after the layout start at `body`.
@@ -178,6 +286,7 @@ bool open_payload(const std::string& all, const std::string& name, std::string& 
     // What each older version lacks, so that the refusal says why.
     const char* lacks = version == 1 ? "version 1 has no history layout; "
                         : version == 2 ? "version 2 does not record its output directory; "
+                        : version == 3 ? "version 3 has no strain-rate windows; "
                                        : "";
     error = name + ": checkpoint version " + std::to_string(version) + ", this build reads version " +
             std::to_string(kCheckpointVersion) + " only (" + lacks + "make it again with this build)";
@@ -234,6 +343,7 @@ std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun
     o.pod(x.depth);
     o.vec3(x.force);
   });
+  write_strain_rate(o, s.strain);
   const World& w = run.world();
   o.pod(w.time());
   o.pod(w.steps());
@@ -342,6 +452,10 @@ bool read_saved_run(In& in, SavedRun& s, std::string& why) {
     x.force = in.vec3();
     st.samples.push_back(x);
   }
+  if (!read_strain_rate(in, st.strain)) {
+    why = "damaged checkpoint (strain-rate windows)";
+    return false;
+  }
   s.time = in.pod<double>();
   s.steps = in.pod<long>();
   s.intruder.present = in.pod<std::uint8_t>() != 0;
@@ -397,7 +511,11 @@ bool load_checkpoint_from_bytes(const std::string& bytes, const std::string& nam
   in.text();  // the scene: the caller built `run` from it
   SavedRun s;
   std::string why;
-  if (!read_saved_run(in, s, why) || !(why = check_saved_run(s, run.scene())).empty()) {
+  const bool read = read_saved_run(in, s, why);
+  // A prepared bed starts its penetration (and its strain-rate windows)
+  // afresh under the run's scene: what the preparing scene's probe held is not used.
+  if (read && use == CheckpointUse::prepared_bed) s.state.strain = StrainRateProgress{};
+  if (!read || !(why = check_saved_run(s, run.scene())).empty()) {
     error = name + ": " + why;
     return false;
   }

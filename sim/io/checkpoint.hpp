@@ -2,14 +2,16 @@
 // the whole engine state (grains, contact histories, neighbour lists in their
 // current order, intruder, clock), so a resumed run continues bit for bit.
 //
-// Format (little-endian, version 3):
+// Format (little-endian, version 4):
 //   "MALTCKPT" | u32 version | u64 payload bytes | payload | u64 FNV-1a of payload
 // The payload starts with the layout of a contact history as this build
 // declares it (engine/history.hpp: "shear:3,roll:3,twist:1,bonded:flag,..."),
 // and every history in it is written in that layout; then the absolute
 // output directory of the run that wrote it (where --resume writes) and the
-// scene text. A checkpoint of another version (version 1 had no layout,
-// version 2 no output directory) or layout is refused, naming both. A
+// scene text; the run's progress includes the strain-rate windows (version
+// 4). A checkpoint of another version (version 1 had no layout, version 2
+// no output directory, version 3 no strain-rate windows) or layout is
+// refused, naming both. A
 // wrong magic, version, size, checksum or layout is a clear error; the file is
 // written to <path>.tmp, flushed and renamed, so a crash never leaves a torn
 // checkpoint under the real name.
@@ -20,7 +22,7 @@
 
 namespace malt::sim {
 
-constexpr unsigned kCheckpointVersion = 3;
+constexpr unsigned kCheckpointVersion = 4;
 
 /// `output_dir`: the absolute output directory of the run, recorded for
 /// --resume ("": none recorded; resuming it then needs --out).

@@ -7,6 +7,7 @@
 #include "atomic_file.hpp"
 #include "channels.hpp"
 #include "io/run_messages.hpp"
+#include "io/strain_rate_output.hpp"
 #include "lcmlog/event_log.hpp"
 
 namespace malt::sim {
@@ -40,6 +41,10 @@ bool write_results(const PenetrationRun& run, const std::string& dir, int status
     ok = ok && log_message(log, m.utime, channels::dem_sample, m);
     csv << s.time << ',' << s.depth << ',' << s.force.z() << ',' << s.force.x() << ',' << s.force.y() << '\n';
   }
+  for (const StrainRateWindow& w : run.state().strain.done) {
+    const auto m = strain_rate_message(run, w);
+    ok = ok && log_message(log, m.utime, channels::dem_strain_rate, m);
+  }
   const auto end = run_end(run, status, wall, message);
   ok = ok && log_message(log, end.utime, channels::dem_end, end);
   if (!ok || !log.commit()) {
@@ -48,7 +53,9 @@ bool write_results(const PenetrationRun& run, const std::string& dir, int status
   }
   const std::string text = csv.str();
   return write_file_atomically(
-      dir + "/samples.csv", [&](std::ostream& out, std::string&) { return static_cast<bool>(out << text); }, error);
+             dir + "/samples.csv", [&](std::ostream& out, std::string&) { return static_cast<bool>(out << text); },
+             error) &&
+         write_strain_rate_json(run, dir, error);
 }
 
 

@@ -1,5 +1,6 @@
 // A run's results as files: the LCM log the validator reads (header,
-// samples, end) and samples.csv, both written atomically.
+// samples, strain-rate windows, end), samples.csv and, with [strain_rate]
+// on, strain_rate.json; each written atomically.
 #pragma once
 #include <string>
 

@@ -21,7 +21,9 @@ malt_rt::dem_run_header_t run_header(const PenetrationRun& run) {
   h.cohesion = (s.world.effects & kCohesion) ? s.world.grains.cohesion : 0.0;
   h.grain_friction = s.world.grains.friction;
   h.rolling_shape = s.world.grains.rolling_shape;
-  h.failure_mode = static_cast<std::int8_t>(s.failure_mode);
+  // -1 in the scene: as measured from the strain-rate field once a window
+  // has a verdict (the results' log); still -1 before (the live header).
+  h.failure_mode = static_cast<std::int8_t>(s.failure_mode >= 0 ? s.failure_mode : measured_failure_mode(st.strain));
   h.shape = static_cast<std::int8_t>(s.penetration.intruder.shape);
   h.tip_half_angle = s.penetration.intruder.tip_half_angle;
   h.base_half_width = s.penetration.intruder.base_half_width;

@@ -121,10 +121,48 @@ std::string check_lists(const SavedRun& s) {
   return "";
 }
 
+bool same_grid(const StrainRateGrid& a, const StrainRateGrid& b) {
+  return a.x_min == b.x_min && a.z_min == b.z_min && a.cell == b.cell && a.nx == b.nx && a.nz == b.nz &&
+         a.y_plane == b.y_plane && a.half_thickness == b.half_thickness && a.min_samples == b.min_samples;
+}
+
+/// The strain-rate probe's progress: on the grid this scene and this bed
+/// give, a window the scene has, finite sums and fields of the grid's size.
+std::string check_strain_rate(const SavedRun& s, const Scene& scene) {
+  const StrainRateProgress& p = s.state.strain;
+  const bool begun = s.state.phase == Phase::penetrate || s.state.phase == Phase::done;
+  if (!scene.strain_rate.enabled || !begun) {
+    if (p.active || !p.done.empty()) return "strain-rate windows in a run whose scene has none yet";
+    return "";
+  }
+  const StrainRateGrid grid = strain_rate_grid(scene, s.state.bed.surface_height);
+  const int windows = strain_rate_window_count(scene);
+  if (p.active && (!same_grid(p.sums.grid(), grid) || p.window < 0 || p.window >= windows ||
+                   !length(p.window_from) || !length(p.window_to)))
+    return "the strain-rate window in progress does not match the scene's grid or windows";
+  for (const StrainRateAccumulator::CellSums& c : p.sums.cell_sums())
+    if (!std::isfinite(c.x) || !std::isfinite(c.z) || !std::isfinite(c.ux) || !std::isfinite(c.uz))
+      return "a strain-rate sum is not finite";
+  if (p.done.size() > static_cast<std::size_t>(windows))
+    return fmt("%g strain-rate windows, the scene has %g", static_cast<double>(p.done.size()), windows);
+  const std::size_t cells = static_cast<std::size_t>(grid.nx) * static_cast<std::size_t>(grid.nz);
+  for (std::size_t k = 0; k < p.done.size(); ++k) {
+    const StrainRateWindow& w = p.done[k];
+    if (w.index != static_cast<int>(k) || !same_grid(w.grid, grid) || w.gamma_dot.size() != cells ||
+        w.samples.size() != cells || !length(w.depth_from) || !length(w.depth_to) || !std::isfinite(w.time))
+      return fmt("strain-rate window %g does not match the scene's grid", static_cast<double>(k));
+    for (double g : w.gamma_dot)
+      if (!(std::isnan(g) || (std::isfinite(g) && g >= 0)))
+        return fmt("strain-rate window %g: a strain rate is infinite or negative", static_cast<double>(k));
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string check_saved_run(const SavedRun& saved, const Scene& scene) {
   std::string why = check_state(saved);
+  if (why.empty()) why = check_strain_rate(saved, scene);
   if (why.empty()) why = check_grains(saved, scene);
   if (why.empty()) why = check_lists(saved);
   return why;

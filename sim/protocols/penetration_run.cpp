@@ -25,15 +25,19 @@ void PenetrationRun::start() {
   for (double r : radii) r_max = std::fmax(r_max, r);
   const double a = kRainLatticePitch * r_max;
   const Domain& d = scene_.world.domain;
-  const int nx = std::max(1, static_cast<int>(d.lx / a)), ny = std::max(1, static_cast<int>(d.ly / a));
-  const double ax = d.lx / nx, ay = d.ly / ny;
+  // Counted in size_t: a box far wider than its grains has more lattice
+  // sites per layer than an int holds (the scene check bounds d/a).
+  const std::size_t nx = std::max<std::size_t>(1, static_cast<std::size_t>(d.lx / a));
+  const std::size_t ny = std::max<std::size_t>(1, static_cast<std::size_t>(d.ly / a));
+  const std::size_t per_layer = nx * ny;
+  const double ax = d.lx / static_cast<double>(nx), ay = d.ly / static_cast<double>(ny);
   std::mt19937_64 rng(scene_.seed ^ 0x5eedULL);
   std::uniform_real_distribution<double> jitter(-0.08 * a, 0.08 * a);
   double top = 0;
   for (std::size_t k = 0; k < radii.size(); ++k) {
-    const std::size_t layer = k / static_cast<std::size_t>(nx * ny), in_layer = k % static_cast<std::size_t>(nx * ny);
-    const double x = (static_cast<double>(in_layer % static_cast<std::size_t>(nx)) + 0.5) * ax + jitter(rng);
-    const double y = (static_cast<double>(in_layer / static_cast<std::size_t>(nx)) + 0.5) * ay + jitter(rng);
+    const std::size_t layer = k / per_layer, in_layer = k % per_layer;
+    const double x = (static_cast<double>(in_layer % nx) + 0.5) * ax + jitter(rng);
+    const double y = (static_cast<double>(in_layer / nx) + 0.5) * ay + jitter(rng);
     const double z = 1.1 * r_max + static_cast<double>(layer) * a + 0.5 * std::fabs(jitter(rng));
     world_.add_particle(Vec3(x, y, z), radii[k]);
     top = std::fmax(top, z);
@@ -116,6 +120,7 @@ void PenetrationRun::begin_penetration() {
   state_.force_sum.setZero();
   state_.force_steps = 0;
   state_.next_snapshot_depth = 0;
+  start_strain_rate(scene_, state_.bed.surface_height, state_.strain);
 }
 
 void PenetrationRun::restart_penetration() {
@@ -144,8 +149,19 @@ bool PenetrationRun::step_penetrate(const RunHooks& hooks) {
     if (hooks.on_depth_snapshot) hooks.on_depth_snapshot(world_, state_);
     state_.next_snapshot_depth += every;
   }
+  step_strain_rate(hooks, z);
   if (z >= scene_.penetration.target_depth) state_.phase = Phase::done;
   return true;
+}
+
+void PenetrationRun::step_strain_rate(const RunHooks& hooks, double z) {
+  StrainRateProgress& p = state_.strain;
+  if (!p.active) return;
+  // The velocities after this step, sampled on the step grid of the scene.
+  if (z >= p.window_from && world_.steps() % scene_.strain_rate.every_steps == 0) p.sums.add(world_.particles());
+  if (z < p.window_to && z < scene_.penetration.target_depth) return;
+  const StrainRateField field = close_strain_rate_window(scene_, world_.intruder().apex, z, world_.time(), p);
+  if (hooks.on_strain_window) hooks.on_strain_window(p.done.back(), field);
 }
 
 RunStatus PenetrationRun::run(const std::atomic<bool>& stop, const RunHooks& hooks, std::string& error,

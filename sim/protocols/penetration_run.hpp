@@ -4,7 +4,9 @@
 //              settle_speed;
 //   relax:     the type's μ_gg, χ, C and effects switched on, relaxed;
 //   penetrate: the intruder is driven down at constant velocity from just
-//              above the surface; the mean force over each Δz of travel is a sample;
+//              above the surface; the mean force over each Δz of travel is a
+//              sample; with [strain_rate] on, the strain-rate field is summed
+//              window by window (strain_rate_probe.hpp);
 //   done.
 // Every step can be interrupted; the state (world + this run's progress) is
 // what a checkpoint stores, so a resumed run continues bit for bit.
@@ -16,6 +18,7 @@
 
 #include "engine/world.hpp"
 #include "protocols/bed_analysis.hpp"
+#include "protocols/strain_rate_probe.hpp"
 #include "scene/scene.hpp"
 
 namespace malt::sim {
@@ -40,6 +43,7 @@ struct RunState {
   std::vector<Sample> samples;
   double next_snapshot_depth{0};  ///< next VTK snapshot [m]
   bool settled{false};            ///< false: settle_time_max reached first
+  StrainRateProgress strain;      ///< the strain-rate windows, when the scene asks for them
 };
 
 enum class RunStatus { done, interrupted, failed };
@@ -48,6 +52,8 @@ struct RunHooks {
   std::function<void(const Sample&)> on_sample;             ///< each new sample (live publication)
   std::function<void(const World&, const RunState&)> on_progress;  ///< called about every 1000 steps
   std::function<void(const World&, const RunState&)> on_depth_snapshot;  ///< every vtk_every_depth
+  /// Each finished strain-rate window, with its full field (Eq. 13's components).
+  std::function<void(const StrainRateWindow&, const StrainRateField&)> on_strain_window;
 };
 
 class PenetrationRun {
@@ -76,6 +82,7 @@ class PenetrationRun {
   bool step_settle();
   bool step_relax();
   bool step_penetrate(const RunHooks& hooks);
+  void step_strain_rate(const RunHooks& hooks, double z);
   void begin_penetration();
 
   Scene scene_;

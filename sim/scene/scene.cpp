@@ -137,6 +137,30 @@ bool sizes_fit_the_box(TomlReader& r, const Scene& s) {
   return true;
 }
 
+/// [strain_rate]: the defaults follow the paper's grid (2 mm for its 2 mm
+/// grains) scaled with the grains, and the windows must fit the run.
+bool strain_rate_is_usable(TomlReader& r, Scene& s) {
+  StrainRateSpec& sr = s.strain_rate;
+  if (sr.cell == 0) sr.cell = 2e-3 * s.bed.diameter_scale;
+  if (sr.half_thickness == 0) sr.half_thickness = sr.cell;
+  if (sr.window_depth == 0) sr.window_depth = 2 * sr.cell;
+  if (!sr.enabled) return true;
+  if (!(sr.cell > 0))
+    return r.fail(r.at("strain_rate.cell"), "strain_rate.cell", "must be > 0 (0 takes the default)");
+  const double lx = s.bed.size_x;
+  if (lx < 3 * sr.cell)
+    return r.fail(r.first_of({"strain_rate.cell", "bed.size_x"}), "strain_rate.cell",
+                  "= " + num(sr.cell * 1e3) + " mm leaves fewer than 3 cells across bed.size_x = " + num(lx * 1e3) +
+                      " mm: Eq. 13's gradients need a 3 x 3 block");
+  const double windows = std::ceil(s.penetration.target_depth / sr.window_depth - 1e-9);
+  if (windows > kMaxStrainWindows)
+    return r.fail(r.first_of({"strain_rate.window_depth", "penetration.target_depth", "strain_rate.cell"}),
+                  "strain_rate.window_depth",
+                  "= " + num(sr.window_depth * 1e3) + " mm makes " + num(windows) + " windows over penetration.target_depth = " +
+                      num(s.penetration.target_depth * 1e3) + " mm, more than " + std::to_string(kMaxStrainWindows));
+  return true;
+}
+
 }  // namespace
 
 bool parse_scene(const std::string& toml_text, const std::string& source, Scene& out, std::string& error) {
@@ -196,6 +220,13 @@ bool parse_scene(const std::string& toml_text, const std::string& source, Scene&
       number("penetration.start_gap", s.penetration.start_gap, 0, 10),
       number("penetration.target_depth", s.penetration.target_depth, 1e-5, 100),
       number("penetration.sample_dz", s.penetration.sample_dz, 1e-7, 10),
+      boolean("strain_rate.enabled", s.strain_rate.enabled),
+      number("strain_rate.cell", s.strain_rate.cell, 0, 10),
+      number("strain_rate.half_thickness", s.strain_rate.half_thickness, 0, 10),
+      number("strain_rate.window_depth", s.strain_rate.window_depth, 0, 100),
+      integer("strain_rate.every_steps", s.strain_rate.every_steps, 1, 1000000),
+      number("strain_rate.threshold_factor", s.strain_rate.threshold_factor, 1e-6, 1e6),
+      number("strain_rate.reach", s.strain_rate.reach, 0, 100),
       text("output.directory", s.output.directory),
       text("output.lcm_url", s.output.lcm_url),
       number("output.vtk_every_depth", s.output.vtk_every_depth, 0, 100),
@@ -206,7 +237,7 @@ bool parse_scene(const std::string& toml_text, const std::string& source, Scene&
   bool ok = r.known_keys(names);
   for (const Key& k : keys) ok = ok && k.read(r);
   tool.tip_half_angle = tip_deg * M_PI / 180.0;
-  ok = ok && combinations_hold(r, s, cohesion) && output_is_usable(r, s);
+  ok = ok && combinations_hold(r, s, cohesion) && output_is_usable(r, s) && strain_rate_is_usable(r, s);
   if (!ok) {
     error = r.error;
     return false;

@@ -43,6 +43,24 @@ struct PenetrationSpec {
   double sample_dz{0.0005};    ///< a sample every Δz of travel [m]
 };
 
+/// The shear strain-rate field of Sec. 3.1 (Eq. 12-13) during penetration,
+/// and the failure mode classified from it (analysis/failure_mode.hpp).
+/// Off unless the scene asks: it then costs nothing.
+struct StrainRateSpec {
+  bool enabled{false};
+  double cell{0};            ///< grid cell [m]; 0: the paper's 2 mm times bed.diameter_scale
+  double half_thickness{0};  ///< grains within this of the central xz plane are used [m]; 0: one cell
+  double window_depth{0};    ///< a field per this much tip travel, the last ending at target_depth [m]; 0: two cells
+  int every_steps{20};       ///< a velocity snapshot every this many steps [-]
+  /// A cell is "high" when γ̇ >= threshold_factor × v / (2 l): the tool's
+  /// speed over its width, the strain rate a grain beside it sees [-].
+  double threshold_factor{1.0};
+  double reach{0.5};         ///< general failure: the high region meets the surface this many widths beyond the edge [-]
+};
+
+/// A run writes at most this many strain-rate windows (one VTK file each).
+constexpr long kMaxStrainWindows = 500;
+
 struct OutputSpec {
   std::string directory{"out/sim"};  ///< results, checkpoints, VTK; never empty, relative to the working directory
   std::string lcm_url;               ///< also publish live (e.g. udpm://...?ttl=0), empty: log file only
@@ -58,11 +76,14 @@ struct Scene {
   unsigned seed{1};
   std::string bed_type{"custom"};  ///< "A".."D" (paper types) or "custom", for the run header
   double repose_angle{0.0};        ///< φ to tell the validator [rad] (0: unknown)
-  int failure_mode{-1};            ///< 0 general, 1 punching, -1 let the validator choose
+  /// 0 general, 1 punching, -1 as measured from the strain-rate field when
+  /// [strain_rate] is on, else the validator's rule (docs/validation.md)
+  int failure_mode{-1};
   WorldSettings world;
   BedSpec bed;
   PreparationSpec preparation;
   PenetrationSpec penetration;
+  StrainRateSpec strain_rate;
   OutputSpec output;
   int threads{0};                  ///< OpenMP threads (0: all cores)
 };

@@ -6,8 +6,12 @@
 //   malt-sim prepare SCENE.toml --out bed --quiet      -> corpus/beds/bed_20_grains.bin
 //   malt-sim run SCENE.toml --out run --quiet --stop-after-steps 1000
 //                                                      -> corpus/checkpoints/settle_20_grains.bin
-// and each as *.payload: the file without its 20-byte header and 8-byte
-// checksum. Make them again when the checkpoint format changes.
+// and, with "[strain_rate] enabled = true, cell = 0.0012, window_depth =
+// 0.0004, every_steps = 2" added (name "fuzz-strain") and --stop-after-steps
+// 3400, corpus/checkpoints/strain_windows_20_grains.bin (strain-rate windows
+// done and in progress); each also as *.payload: the file without its
+// 20-byte header and 8-byte checksum. Make them again when the checkpoint
+// format changes.
 #include <omp.h>
 
 #include <cstdint>

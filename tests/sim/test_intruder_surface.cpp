@@ -51,6 +51,20 @@ std::vector<Vec3> sample_surface(const IntruderGeometry& g, int n) {
   return s;
 }
 
+// Plain doubles, not Eigen expressions: the sanitizer build is unoptimised,
+// and 200 points times ~10^6 samples per shape must stay seconds there.
+double nearest_sample_distance(const std::vector<Vec3>& samples, const Vec3& p) {
+  const double px = p.x(), py = p.y(), pz = p.z();
+  double best = 1e300;
+  for (const Vec3& s : samples) {
+    const double* c = s.data();
+    const double dx = c[0] - px, dy = c[1] - py, dz = c[2] - pz;
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    if (d2 < best) best = d2;
+  }
+  return std::sqrt(best);
+}
+
 void check_shape(const IntruderGeometry& g) {
   const IntruderSurface surf(g);
   const std::vector<Vec3> samples = sample_surface(g, 250);
@@ -63,8 +77,7 @@ void check_shape(const IntruderGeometry& g) {
   int outside = 0, inside = 0;
   for (int k = 0; k < 200; ++k) {
     const Vec3 p(ux(rng), uy(rng), uz(rng));
-    double brute = 1e300;
-    for (const Vec3& s : samples) brute = std::fmin(brute, (p - s).norm());
+    const double brute = nearest_sample_distance(samples, p);
     const SurfaceQuery q = surf.query(p);
     ASSERT_NEAR(std::fabs(q.gap), brute, spacing) << "at (" << p.transpose() << ")";
     ASSERT_NEAR(q.normal.norm(), 1.0, 1e-12);

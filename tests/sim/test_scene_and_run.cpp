@@ -200,17 +200,23 @@ TEST(PenetrationRun, CheckpointsOfAnotherVersionOrHistoryLayoutAreRefusedNamingB
   old[8] = 1;  // u32 version after the magic: version 1, before the layout was stored
   const std::string why_version = attempt(old);
   EXPECT_EQ(why_version.find(path), 0U) << why_version;
-  EXPECT_NE(why_version.find("checkpoint version 1, this build reads version 3 only (version 1 has no history "
+  EXPECT_NE(why_version.find("checkpoint version 1, this build reads version 4 only (version 1 has no history "
                              "layout"),
             std::string::npos)
       << why_version;
   old[8] = 2;  // before the output directory was recorded
   const std::string why_v2 = attempt(old);
-  EXPECT_NE(why_v2.find("checkpoint version 2, this build reads version 3 only (version 2 does not record its "
+  EXPECT_NE(why_v2.find("checkpoint version 2, this build reads version 4 only (version 2 does not record its "
                         "output directory"),
             std::string::npos)
       << why_v2;
-  ASSERT_EQ(kCheckpointVersion, 3U);
+  old[8] = 3;  // before the strain-rate windows were stored
+  const std::string why_v3 = attempt(old);
+  EXPECT_NE(why_v3.find("checkpoint version 3, this build reads version 4 only (version 3 has no strain-rate "
+                        "windows"),
+            std::string::npos)
+      << why_v3;
+  ASSERT_EQ(kCheckpointVersion, 4U);
 
   // The layout is the payload's first text (u64 length, then the text); the
   // payload starts after magic, version and size, and its FNV-1a ends the file.

@@ -1,0 +1,70 @@
+#!/usr/bin/python3
+"""The shear strain rate of a DEM run's last window, like the paper's Fig. 5.
+
+usage: plot_strain_rate.py OUT.png RUN_DIR/strain_rate.json [TITLE]
+A colour map of gamma_dot (Eq. 12) in the central xz plane, the intruder's
+outline, the threshold's contour and the verdict. Cells without a fit are
+left blank. Uses Debian's python3-matplotlib (hence /usr/bin/python3).
+"""
+import json
+import math
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def outline(tool):
+    """The tool's section in the xz plane: a wedge of half-angle Theta, then the body [mm]."""
+    x0, z0 = tool["tip_x"] * 1e3, tool["tip_z"] * 1e3
+    l = tool["base_half_width"] * 1e3
+    h = l / math.tan(tool["tip_half_angle"])
+    top = tool["height"] * 1e3
+    xs = [x0 - l, x0 - l, x0, x0 + l, x0 + l]
+    zs = [z0 + top, z0 + h, z0, z0 + h, z0 + top]
+    return xs, zs
+
+
+def main(argv):
+    if len(argv) < 3:
+        print(__doc__, file=sys.stderr)
+        return 2
+    out, path = argv[1], argv[2]
+    with open(path) as fh:
+        run = json.load(fh)
+    f = run["field"]
+    nx, nz, cell = f["nx"], f["nz"], f["cell"] * 1e3
+    gamma = np.array([np.nan if g is None else g for g in f["gamma_dot"]], dtype=float).reshape(nz, nx)
+    x_edges = f["x_min"] * 1e3 + cell * np.arange(nx + 1)
+    z_edges = f["z_min"] * 1e3 + cell * np.arange(nz + 1)
+    fig, ax = plt.subplots(figsize=(6.4, 5.2))
+    mesh = ax.pcolormesh(x_edges, z_edges, np.ma.masked_invalid(gamma), cmap="jet", shading="flat",
+                         vmin=0, vmax=max(2.0 * f["threshold"], np.nanmax(gamma) if np.isfinite(gamma).any() else 1))
+    fig.colorbar(mesh, ax=ax, label=r"$\dot\gamma$ [1/s] (Eq. 12)")
+    xc = 0.5 * (x_edges[1:] + x_edges[:-1])
+    zc = 0.5 * (z_edges[1:] + z_edges[:-1])
+    if np.isfinite(gamma).any():
+        ax.contour(xc, zc, np.nan_to_num(gamma, nan=0.0), levels=[f["threshold"]], colors="white", linewidths=1.0)
+    xs, zs = outline(run["intruder"])
+    ax.fill(xs, zs, color="lightgrey", edgecolor="black", linewidth=1.2, zorder=3)
+    ax.axhline(run["surface_height"] * 1e3, color="black", linestyle=":", linewidth=0.8)
+    last = run["windows"][-1]
+    mode = {0: "general failure", 1: "punching", -1: "no verdict"}[last["failure_mode"]]
+    reach = last["surface_reach"]
+    reach_text = "never meets the surface" if reach <= -1 else f"meets the surface {reach:.2f} widths beyond the edge"
+    title = argv[3] if len(argv) > 3 else run["run_id"]
+    ax.set_title(f"{title}\ndepth {last['depth_from'] * 1e3:.1f}-{last['depth_to'] * 1e3:.1f} mm: {mode} "
+                 f"(high region {reach_text})", fontsize=9)
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("z [mm]")
+    ax.set_aspect("equal")
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
