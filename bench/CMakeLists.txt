@@ -22,9 +22,17 @@ endif()
 
 # DEM engine: cost of each effect and throughput on a fixed bed (a plain program).
 if(TARGET malt_sim_run)
+  add_library(malt_bench_bed STATIC bench_bed.cpp)
+  target_include_directories(malt_bench_bed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(malt_bench_bed PUBLIC malt_sim_run)
+  malt_warnings(malt_bench_bed)
   add_executable(bench_sim bench_sim.cpp)
-  target_link_libraries(bench_sim PRIVATE malt_sim_run)
+  target_link_libraries(bench_sim PRIVATE malt_bench_bed)
   malt_warnings(bench_sim)
+  # What the strain-rate probe (issue 14) adds to a step.
+  add_executable(bench_strain_rate bench_strain_rate.cpp)
+  target_link_libraries(bench_strain_rate PRIVATE malt_bench_bed)
+  malt_warnings(bench_strain_rate)
   if(MALT_BUILD_TESTS)  # a few steps of a tiny bed: the program works, no time is asserted
     add_test(NAME bench_sim_smoke COMMAND bash ${PROJECT_SOURCE_DIR}/tests/sim/bench_sim_smoke.sh $<TARGET_FILE:bench_sim>)
     set_tests_properties(bench_sim_smoke PROPERTIES LABELS dem PROCESSORS 2 TIMEOUT 300)

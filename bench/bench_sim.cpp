@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "atomic_file.hpp"
+#include "bench_bed.hpp"
 #include "io/checkpoint.hpp"
 #include "protocols/penetration_run.hpp"
 #include "scene/scene.hpp"
@@ -97,28 +98,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_sim: %s\n", error.c_str());
     return 2;
   }
-  if (!malt::ensure_directory("out", error)) {
+  const std::string bed = bench::prepared_bench_bed(scene, text, "bench_sim", error);
+  if (bed.empty()) {
     std::fprintf(stderr, "bench_sim: %s\n", error.c_str());
     return 1;
-  }
-  const std::string bed = "out/bench_sim_bed_" + scene.name + ".bin";  // cache, outside docs/
-  {
-    PenetrationRun probe(scene);
-    std::string why;
-    if (!load_checkpoint(bed, probe, why)) {
-      std::fprintf(stderr, "bench_sim: preparing the bed (%s)\n", why.c_str());
-      PenetrationRun prep(scene);
-      prep.start();
-      std::atomic<bool> stop{false};
-      RunHooks hooks;
-      hooks.on_progress = [&](const World&, const RunState& st) {
-        if (st.phase == Phase::penetrate && prep.depth() > scene.penetration.target_depth / 3) stop = true;
-      };
-      if (prep.run(stop, hooks, error) == RunStatus::failed || !save_checkpoint(bed, text, prep, error)) {
-        std::fprintf(stderr, "bench_sim: %s\n", error.c_str());
-        return 1;
-      }
-    }
   }
   const int cores = omp_get_num_procs();
   struct Row {

@@ -1,0 +1,50 @@
+#!/usr/bin/python3
+"""The failure modes measured by scripts/run_failure_modes.sh, one row per
+(type, cohesion): the verdict of each seed, the surface reach (mean and
+spread over seeds), its range with the threshold halved and doubled, and the
+paper's mode (Sec. 3.2: types A and B punching, C and D general).
+
+usage: failure_mode_summary.py OUT_DIR   (prints a Markdown table)
+"""
+import glob
+import json
+import os
+import re
+import statistics
+import sys
+
+PAPER = {"A": "punching", "B": "punching", "C": "general", "D": "general"}
+MODE = {0: "general", 1: "punching", -1: "none"}
+
+
+def main(argv):
+    if len(argv) != 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    rows = {}
+    for path in sorted(glob.glob(os.path.join(argv[1], "tp45-*", "strain_rate.json"))):
+        m = re.match(r"tp45-([A-D])-(dry|cohesive)-seed(\d+)$", os.path.basename(os.path.dirname(path)))
+        if not m:
+            continue
+        with open(path) as fh:
+            run = json.load(fh)
+        last = run["windows"][-1]
+        rows.setdefault((m.group(1), m.group(2)), []).append((int(m.group(3)), run["measured_failure_mode"], last))
+    print("| type | bed | paper | measured (per seed) | surface reach [widths], mean ± std | "
+          "with threshold ×0.5 / ×2 |")
+    print("|---|---|---|---|---|---|")
+    for (t, c), runs in sorted(rows.items()):
+        reach = [r[2]["surface_reach"] for r in runs]
+        spread = f"{statistics.mean(reach):.2f} ± {statistics.stdev(reach):.2f}" if len(reach) > 1 else f"{reach[0]:.2f}"
+        half = ", ".join(f"{r[2]['surface_reach_half_threshold']:.2f}" for r in runs)
+        double = ", ".join(f"{r[2]['surface_reach_double_threshold']:.2f}" for r in runs)
+        modes = ", ".join(f"{MODE[r[1]]} (seed {r[0]})" for r in runs)
+        print(f"| {t} | {c} | {PAPER[t]} | {modes} | {spread} | {half} / {double} |")
+    print()
+    print("Surface reach: how far beyond the intruder's edge, in its widths, the high-strain-rate region "
+          "meets the free surface (-1: never); general failure from 0.5 (sim/analysis/failure_mode.hpp).")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
