@@ -13,6 +13,9 @@
 //     when sliding the spring is rescaled and no dashpot is added)
 //   rolling, Eq. 2: M_r = min[0.525 |F_n| χ r*, 0.25 (χ r*)² |k_n δθ_r + γ_n ω_r|]
 //   twisting, Eq. 2: M_s = min[0.65 μ |F_n| χ r*, 0.5 (χ r*)² |k_t δθ_s + γ_t ω_s|]
+//     with μ the contact's friction (μ_gg between grains and on the floor, μ_og
+//     on the intruder: Eq. 2's "between particles or between a particle and an
+//     intruder surface") and r* as ContactMotion::r_roll says
 //   cohesion, Eq. 3: F_c = (C/μ_gg)(r_i+r_j)² towards the partner in contact;
 //     after separation (1 + δ/(Δx (r_i+r_j))) of it, for a bonded pair only,
 //     until the gap reaches Δx (r_i+r_j) and the bond breaks.
@@ -41,11 +44,20 @@ struct ContactGeometry {
 template <class T>
 struct ContactMotion {
   T r_eff;             ///< R* [m]
+  T r_roll;            ///< r* of Eq. 2 [m]: pair_rolling_radius() between grains, r_i at a wall
   T m_eff;             ///< m* [kg]
   T lever_i, lever_j;  ///< centre to contact point, r - δ/2 (LIGGGHTS) [m]
   V3<T> v;             ///< velocity of i's contact point relative to the partner's [m/s]
   V3<T> dw;            ///< ω_i - ω_j [rad/s]
 };
+
+/// r* of Eq. 2 between two grains of reduced radius R* (RollingRadius,
+/// contact_law.hpp): R* itself, or 2 R* = 2 r_i r_j/(r_i+r_j). Both are
+/// exact (a product by 1 or 2), so "reduced" keeps the bits it had.
+template <class T>
+MALT_SIM_INLINE T pair_rolling_radius(RollingRadius rolling, T r_eff) {
+  return select(rolling == RollingRadius::grain, T(2.0) * r_eff, r_eff);
+}
 
 /// Normal: the Hertz stiffnesses from √(R* δ): k_n = 4/3 E* √(R* δ), and
 /// k_t = 8 G* √(R* δ) for the tangential spring and the twisting of Eq. 2.

@@ -1,6 +1,7 @@
 // The contact law as one composition of its effects (contact_effects.hpp),
 // and its hosts for one contact at a time: grain_contact() (cohesive
-// combinations, tests) and wall_contact() (floor, intruder). The block
+// combinations, tests) and wall_contact() (floor, intruder, any analytic
+// wall: every effect but cohesion, Eq. 2's moments included). The block
 // kernel (pair_block.hpp) runs the same composition for the pairs of the
 // force loop, so an effect added to contact_law() acts everywhere.
 //
@@ -27,23 +28,29 @@ MALT_SIM_INLINE ContactGeometry<T> grain_geometry(const V3<T>& d, T dist2, T ri,
   const T rsum = ri + rj;
   return {d * (T(1.0) / dist), rsum - dist, rsum};  // one division for n, not three
 }
-/// ... and how it moves: dv = v_i - v_j.
+/// ... and how it moves: dv = v_i - v_j; `rolling` chooses r* of Eq. 2.
 template <class T>
 MALT_SIM_INLINE ContactMotion<T> grain_motion(const ContactGeometry<T>& c, const V3<T>& dv, const V3<T>& wi,
-                                              const V3<T>& wj, T ri, T rj, T mi, T mj) {
+                                              const V3<T>& wj, T ri, T rj, T mi, T mj, RollingRadius rolling) {
   // Contact point at the middle of the overlap (LIGGGHTS: r - δ/2).
   const T li = ri - 0.5 * c.overlap, lj = rj - 0.5 * c.overlap;
-  return {ri * rj / c.rsum, mi * mj / (mi + mj), li, lj, dv - cross(li * wi + lj * wj, c.n), wi - wj};
+  const T r_eff = ri * rj / c.rsum;
+  return {r_eff, pair_rolling_radius(rolling, r_eff), mi * mj / (mi + mj), li, lj,
+          dv - cross(li * wi + lj * wj, c.n), wi - wj};
 }
 
 /// Grain i against a rigid wall, a body of infinite radius and mass (R* =
-/// r_i, m* = m_i): `gap` from i's centre to the surface, dv = v_i - v_wall
-/// (the surface's velocity at the contact point).
+/// r_i, m* = m_i) that does not turn: `gap` from i's centre to the surface,
+/// dv = v_i - v_wall (the surface's velocity at the contact point). r* of
+/// Eq. 2 is the grain's radius r_i whichever RollingRadius the scene chose:
+/// the reduced radius tends to r_i as r_j grows without bound, and "grain"
+/// names the radius of the grain that touches (Jiang's 2 r_i r_j/(r_i+r_j)
+/// would tend to 2 r_i: it is written for two grains, docs/simulator.md).
 template <class T>
 MALT_SIM_INLINE ContactMotion<T> wall_motion(const ContactGeometry<T>& c, T ri, T mi, const V3<T>& dv,
                                              const V3<T>& wi) {
   const T li = ri - 0.5 * c.overlap;
-  return {ri, mi, li, T(0.0), dv - cross(li * wi, c.n), wi};
+  return {ri, ri, mi, li, T(0.0), dv - cross(li * wi, c.n), wi};
 }
 
 template <class T>
@@ -56,8 +63,9 @@ struct ContactForces {
 /// The law: every effect of E, in the order that fixes the rounding.
 /// `motion()` gives the contact's ContactMotion, asked for only in contact;
 /// `friction` is μ of this contact (μ_gg between grains and on the floor,
-/// μ_og on the intruder); `h` holds the parts of the history E uses. In
-/// contact (δ > 0) unless E has cohesion.
+/// μ_og on the intruder), for the Coulomb limit and Eq. 2's twisting limit;
+/// `h` holds the parts of the history E uses. In contact (δ > 0) unless E
+/// has cohesion.
 template <class E, Eval How, class T, class Motion>
 MALT_SIM_INLINE ContactForces<T> contact_law(const LawConstants& law, const GrainInteraction& g,
                                              const ContactGeometry<T>& c, Motion motion, T friction, T dt,
@@ -96,14 +104,14 @@ MALT_SIM_INLINE ContactForces<T> contact_law(const LawConstants& law, const Grai
     out.torque = out.torque - m.lever_i * nxf;
     out.torque_partner = out.torque_partner - m.lever_j * nxf;
   }
-  const T chi_r = g.rolling_shape * m.r_eff;
+  const T chi_r = g.rolling_shape * m.r_roll;  // χ r* of Eq. 2
   if constexpr (E::rolling) {
     V3<T> mr = rolling_torque<How>(c.n, m.dw, chi_r, k.kn, d.gn, fn_abs, dt, h.roll);
     out.torque = out.torque - mr;
     out.torque_partner = out.torque_partner + mr;
   }
   if constexpr (E::twisting) {
-    const T ms = twisting_torque<How>(dot(m.dw, c.n), chi_r, k.kt, d.gt, T(g.friction), fn_abs, dt, h.twist);
+    const T ms = twisting_torque<How>(dot(m.dw, c.n), chi_r, k.kt, d.gt, friction, fn_abs, dt, h.twist);
     out.torque = out.torque - ms * c.n;
     out.torque_partner = out.torque_partner + ms * c.n;
   }
@@ -146,7 +154,7 @@ MALT_SIM_INLINE ContactResult grain_contact_in_range(const LawConstants& law, co
                                                      const Vec3& vi, const Vec3& vj, const Vec3& wi, const Vec3& wj,
                                                      double dt, PairHistory& h) {
   ContactGeometry<double> c = grain_geometry(v3(d), dist2, ri, rj);
-  auto motion = [&] { return grain_motion(c, v3(vi - vj), v3(wi), v3(wj), ri, rj, mi, mj); };
+  auto motion = [&] { return grain_motion(c, v3(vi - vj), v3(wi), v3(wj), ri, rj, mi, mj, g.rolling_radius); };
   return contact_result(contact_law<E, Eval::kBranches>(law, g, c, motion, g.friction, dt, h), c.overlap);
 }
 
@@ -164,24 +172,33 @@ MALT_SIM_INLINE ContactResult grain_contact(const LawConstants& law, const Grain
   return grain_contact_in_range<E>(law, g, d, dist2, ri, rj, mi, mj, vi, vj, wi, wj, dt, h);
 }
 
-/// Grain i against a rigid wall (floor or intruder surface): Hertz-Mindlin
-/// (normal, damping, tangential), no rolling, twisting or cohesion. `n`
-/// points from the wall into i, `gap` is the distance from i's centre to
-/// the surface, `v_wall` the surface velocity at the contact point.
+/// The effects of E that act at a wall: all but cohesion (Eq. 3 is written
+/// for two grains, r_i + r_j). The rolling and twisting moments of Eq. 2 act
+/// there too: its μ is the friction "between particles or between a particle
+/// and an intruder surface".
 template <class E>
-MALT_SIM_INLINE ContactResult wall_contact(const LawConstants& law, const Vec3& n, double gap, double ri, double mi,
-                                           const Vec3& vi, const Vec3& wi, const Vec3& v_wall, double friction,
-                                           double dt, PairHistory& h) {
+using WallEffects = Effects<E::mask & ~std::uint32_t{kCohesion}>;
+
+/// Grain i against a rigid wall that does not turn (the floor, the intruder,
+/// any analytic wall): the law of WallEffects<E> (Hertz-Mindlin, and Eq. 2's
+/// rolling and twisting moments with χ of `g`, r* = r_i and μ = `friction`)
+/// with h, the history of this grain's contact with this wall (the same
+/// parts as a pair's, engine/history.hpp). `n` points from the wall into i,
+/// `gap` is the distance from i's centre to the surface, `v_wall` the
+/// surface velocity at the contact point; `friction` is the wall's μ
+/// (μ_gg for the floor, μ_og for the intruder).
+template <class E>
+MALT_SIM_INLINE ContactResult wall_contact(const LawConstants& law, const GrainInteraction& g, const Vec3& n,
+                                           double gap, double ri, double mi, const Vec3& vi, const Vec3& wi,
+                                           const Vec3& v_wall, double friction, double dt, PairHistory& h) {
   if (ri - gap <= 0.0) {
     forget(h);
     return {};
   }
   h.touched = 1;
-  using Wall = Effects<E::mask & (kDamping | kTangential)>;
   ContactGeometry<double> c{v3(n), ri - gap, ri};
   auto motion = [&] { return wall_motion(c, ri, mi, v3(vi - v_wall), v3(wi)); };
-  return contact_result(contact_law<Wall, Eval::kBranches>(law, GrainInteraction{}, c, motion, friction, dt, h),
-                        c.overlap);
+  return contact_result(contact_law<WallEffects<E>, Eval::kBranches>(law, g, c, motion, friction, dt, h), c.overlap);
 }
 
 }  // namespace malt::sim

@@ -9,6 +9,7 @@
 // A wall (floor, intruder) is a body of infinite radius and mass: R* = r_i, m* = m_i.
 #pragma once
 #include <cmath>
+#include <cstdint>
 
 namespace malt::sim {
 
@@ -19,6 +20,28 @@ struct Material {
   double density{2500};        ///< ρ_g of the grains [kg/m³]
 };
 
+/// r* of Eq. 2 (the "effective radius" of the rolling and twisting moments)
+/// between two grains; the paper does not define it (docs/simulator.md,
+/// "r* of Eq. 2"). At a wall (floor, intruder) r* is the grain's radius r_i
+/// in both conventions.
+enum class RollingRadius : std::uint8_t {
+  reduced,  ///< r* = R* = r_i r_j/(r_i+r_j), Hertz's reduced radius (0.5 mm for 2 mm grains)
+  grain,    ///< r* = 2 r_i r_j/(r_i+r_j) = 2 R*, the harmonic mean of the two radii: Jiang et al.
+            ///< (2015)'s common radius, the grain radius for equal grains (1.0 mm for 2 mm grains,
+            ///< what the paper's sqrt(4 r* g) = 200 mm/s of Sec. 2.1.3 needs)
+};
+/// RollingRadius by the name a scene gives it ([grains] rolling_radius).
+struct RollingRadiusName {
+  const char* name;
+  RollingRadius value;
+};
+constexpr RollingRadiusName kRollingRadii[] = {{"reduced", RollingRadius::reduced}, {"grain", RollingRadius::grain}};
+inline const char* rolling_radius_name(RollingRadius r) {
+  for (const RollingRadiusName& n : kRollingRadii)
+    if (n.value == r) return n.name;
+  return "?";
+}
+
 /// Grain interaction parameters of a bed type (paper Sec. 2.1).
 struct GrainInteraction {
   double friction{0.3};         ///< μ_gg, grain-grain (and grain-floor) Coulomb friction [-]
@@ -26,6 +49,7 @@ struct GrainInteraction {
   double cohesion{0.0};         ///< C of Eq. 3 [Pa]
   double cohesion_range{0.1};   ///< Δx of Eq. 3, tail length as a fraction of r_i + r_j [-]
   double intruder_friction{0.3};  ///< μ_og [-]
+  RollingRadius rolling_radius{RollingRadius::reduced};  ///< r* of Eq. 2 between two grains
 };
 
 /// Constants of the law that do not depend on the pair.

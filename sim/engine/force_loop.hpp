@@ -225,11 +225,11 @@ void World::grain_pass(std::uint32_t first, std::uint32_t last, const LawConstan
       bad = "overlap blow-up (overlap beyond the limit of the smaller radius: time step too large or grains too soft)";
       partner_id = mine.failures[next_failure++].partner_id;
     }
-    // Floor at z = 0 (friction μ_gg); most grains are far above it.
+    // Floor at z = 0 (friction μ_gg, also Eq. 2's twisting limit); most grains are far above it.
     if (xi.z() >= ri) {
       forget(hist_.floor[i]);
     } else {
-      const ContactResult c = wall_contact<E>(law, Vec3::UnitZ(), xi.z(), ri, mi, vi, wi, Vec3::Zero(),
+      const ContactResult c = wall_contact<E>(law, grains, Vec3::UnitZ(), xi.z(), ri, mi, vi, wi, Vec3::Zero(),
                                               grains.friction, dt, hist_.floor[i]);
       f += c.force;
       t += c.torque;
@@ -244,9 +244,9 @@ void World::grain_pass(std::uint32_t first, std::uint32_t last, const LawConstan
       if ((std::fabs(rel.x()) < box.x() + ri) & (std::fabs(rel.y()) < box.y() + ri) & (rel.z() > -ri) &
           (rel.z() < box.z() + ri)) {
         const SurfaceQuery q = surface_->query(rel);
-        // Intruder contacts: μ_og (wall_contact: no rolling, twisting or cohesion).
+        // Intruder contacts: μ_og (wall_contact: Eq. 2's moments too, no cohesion).
         const ContactResult c =
-            wall_contact<E>(law, q.normal, q.gap, ri, mi, vi, wi, v_intruder, grains.intruder_friction, dt,
+            wall_contact<E>(law, grains, q.normal, q.gap, ri, mi, vi, wi, v_intruder, grains.intruder_friction, dt,
                             hist_.intruder[i]);
         f += c.force;
         t += c.torque;

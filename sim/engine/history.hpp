@@ -3,8 +3,9 @@
 // copies, clears or saves histories is derived from that list: the neighbour
 // list's arrays (one per part) and the carry-over at a rebuild
 // (neighbor_list.*), clearing the parts of an effect switched off, forgetting
-// an ended contact (forget<E>), the block kernel's lanes (pair_block.hpp) and
-// the checkpoint layout (io/checkpoint.cpp). A new effect with a history adds
+// an ended contact (forget<E>), the block kernel's lanes (pair_block.hpp), the
+// contacts with the walls (floor, intruder: one PairHistory per grain and
+// wall, engine/world.hpp) and the checkpoint layout (io/checkpoint.cpp). A new effect with a history adds
 // a member to PairHistory and its part to HistoryParts, nothing else.
 #pragma once
 #include <cstdint>
@@ -130,5 +131,15 @@ MALT_SIM_INLINE void forget(PairHistory& h) {
 }
 /// Forgets every part.
 MALT_SIM_INLINE void forget(PairHistory& h) { forget<Effects<kAllEffects>>(h); }
+
+/// Clears the parts whose effect is not in `mask` (an effect switched off
+/// forgets its history, so that switched on again it starts from nothing):
+/// a wall contact's history, as NeighborList::clear_unused_parts does a pair's.
+inline void clear_unused_parts(PairHistory& h, std::uint32_t mask) {
+  HistoryParts::each([&](auto part) {
+    using P = decltype(part);
+    if (P::owner != kTheContact && !(mask & P::owner)) h.*P::member = {};
+  });
+}
 
 }  // namespace malt::sim

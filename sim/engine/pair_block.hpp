@@ -171,7 +171,8 @@ MALT_SIM_INLINE void evaluate_pair(PairBlock& b, std::uint32_t q, const LawConst
   const double ri = b.ri.get(q), rj = b.rj.get(q);
   ContactGeometry<double> c = grain_geometry(b.d.get(q), b.dist2.get(q), ri, rj);
   auto motion = [&] {
-    return grain_motion(c, b.dv.get(q), b.wi.get(q), b.wj.get(q), ri, rj, b.mi.get(q), b.mj.get(q));
+    return grain_motion(c, b.dv.get(q), b.wi.get(q), b.wj.get(q), ri, rj, b.mi.get(q), b.mj.get(q),
+                        g.rolling_radius);
   };
   PairHistory h = b.history_of<E>(q);
   ContactForces<double> f = contact_law<E, Eval::kLanes>(law, g, c, motion, g.friction, dt, h);

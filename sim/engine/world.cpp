@@ -44,7 +44,11 @@ World::World(const WorldSettings& s) : s_(s), law_(LawConstants::of(s.material))
 void World::set_effects(std::uint32_t mask) {
   const std::uint32_t dropped = s_.effects & ~mask;
   s_.effects = mask & kAllEffects;
-  if (dropped != 0) list_.clear_unused_parts(s_.effects);  // an effect switched off forgets its history
+  if (dropped != 0) {  // an effect switched off forgets its history, at the grain pairs and at the walls
+    list_.clear_unused_parts(s_.effects);
+    for (PairHistory& h : hist_.floor) clear_unused_parts(h, s_.effects);
+    for (PairHistory& h : hist_.intruder) clear_unused_parts(h, s_.effects);
+  }
   law_ = LawConstants::of(s_.material);
   if (!(s_.effects & kDamping)) law_.set_damping(0.0);
   forces_ = force_function(s_.effects);

@@ -107,6 +107,7 @@ struct DeckLaw {
   bool cohesion{false};         ///< ... with C > 0: the deck has sjkr
   double restitution{1};
   double roll_mu{0}, rain_roll_mu{0};  ///< epsd2's mu_r: bed type, rain
+  bool grain_rolling_radius{false};    ///< r* = 2 r_i r_j/(r_i+r_j) between grains (mu_r doubled)
   double friction{0}, rain_friction{0}, intruder_friction{0};
   double k_cohesion{0}, f_c{0}, delta_c{0};  ///< sjkr k [J/m³]; Eq. 3's F_c [N]; its Hertz overlap [m]
   std::string models;       ///< the walls' model keywords
@@ -125,9 +126,12 @@ DeckLaw law_of(const Scene& s, const Sizes& z) {
   l.cohesion_effect = (w.effects & kCohesion) != 0;
   l.cohesion = l.cohesion_effect && gi.cohesion > 0;
   l.restitution = l.damping ? mat.restitution : 1.0;
-  // Eq. 2 caps M_r at 0.525 |F_n| χ r*; epsd2 caps it at μ_r |F_n| r*.
-  l.roll_mu = 0.525 * gi.rolling_shape;
-  l.rain_roll_mu = 0.525 * s.preparation.rain_rolling_shape;
+  // Eq. 2 caps M_r at 0.525 |F_n| χ r*; epsd2 caps it at μ_r |F_n| R*, R*
+  // the reduced radius: r* = 2 R* ("grain", contact_law.hpp) doubles μ_r.
+  const double r_factor = gi.rolling_radius == RollingRadius::grain ? 2.0 : 1.0;
+  l.grain_rolling_radius = gi.rolling_radius == RollingRadius::grain;
+  l.roll_mu = 0.525 * r_factor * gi.rolling_shape;
+  l.rain_roll_mu = 0.525 * r_factor * s.preparation.rain_rolling_shape;
   l.friction = l.tangential ? gi.friction : 0.0;
   l.rain_friction = l.tangential ? s.preparation.rain_friction : 0.0;
   l.intruder_friction = l.tangential ? gi.intruder_friction : 0.0;
@@ -177,6 +181,9 @@ void write_header(std::ostream& o, const Scene& s, const DeckLaw& l) {
     o << "#  - rolling: LIGGGHTS's rolling models are NOT Eq. 2. epsd2 is an elastic-plastic spring with\n"
          "#    the same kind of cap (mu_r = 0.525 chi gives Eq. 2's 0.525 |F_n| chi r*), but its stiffness\n"
          "#    is k_t r*^2, not 0.25 (chi r*)^2 k_n, and it has no viscous term (Eq. 2 has gamma_n omega_r).\n";
+  if (l.rolling && l.grain_rolling_radius)
+    o << "#    grains.rolling_radius = \"grain\": r* = 2 r_i r_j/(r_i+r_j), twice LIGGGHTS's reduced radius,\n"
+         "#    so mu_r = 1.05 chi here.\n";
   if (l.twisting)
     o << "#  - twisting (M_s of Eq. 2): no LIGGGHTS 3.8 PUBLIC model; LEFT OUT.\n";
   if (l.cohesion_effect)
@@ -188,7 +195,8 @@ void write_header(std::ostream& o, const Scene& s, const DeckLaw& l) {
   o << "#  - the intruder: a triangle mesh ("
     << (s.penetration.intruder.shape == Shape::cone ? "64-facet inscribed cone, volume -0.16 %" : "exact faces")
     << ") instead of our exact analytic surface.\n"
-       "#  - the floor and the intruder: Hertz-Mindlin only (as ours: no rolling, twisting or cohesion).\n"
+       "#  - the floor and the intruder: Hertz-Mindlin only here; ours adds Eq. 2's rolling and twisting\n"
+       "#    moments there when the scene has them (r* = the grain's radius); LEFT OUT here.\n"
        "#  - settling is checked every settle_chunk steps (ours: every 200 steps).\n"
        "# The same: surface height from the packing of a slab (sim/protocols/bed_analysis.cpp), depth\n"
        "# zero there, force samples as window means, periodic x y, fixed floor at z = 0.\n\n";

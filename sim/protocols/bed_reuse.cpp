@@ -21,6 +21,8 @@ std::string bed_mismatch(const Scene& bed, const Scene& run) {
       {"material.density", {a.material.density, b.material.density}},
       {"grains.friction", {a.grains.friction, b.grains.friction}},
       {"grains.rolling_shape", {a.grains.rolling_shape, b.grains.rolling_shape}},
+      {"grains.rolling_radius (0 reduced, 1 grain)",
+       {static_cast<double>(a.grains.rolling_radius), static_cast<double>(b.grains.rolling_radius)}},
       {"grains.cohesion", {a.grains.cohesion, b.grains.cohesion}},
       {"grains.cohesion_range", {a.grains.cohesion_range, b.grains.cohesion_range}},
       {"effects (bit mask)", {static_cast<double>(a.effects), static_cast<double>(b.effects)}},

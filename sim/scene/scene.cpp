@@ -56,6 +56,13 @@ Key shape(const char* name, Shape& field) {
           }};
 }
 
+/// r* of Eq. 2 between grains, by name (engine/contact_law.hpp: kRollingRadii).
+Key rolling_radius(const char* name, RollingRadius& field) {
+  return {name, [name, &field](TomlReader& r) {
+            return r.choice(name, field, kRollingRadii, &RollingRadiusName::name, &RollingRadiusName::value);
+          }};
+}
+
 /// What no single key's range can say: the keys that must agree with each
 /// other. Each error names the line of a key that takes part (the first of
 /// them the file sets), or only the file when every one is a default.
@@ -169,6 +176,7 @@ bool parse_scene(const std::string& toml_text, const std::string& source, Scene&
       boolean("effects.cohesion", cohesion),
       number("grains.friction", g.friction, 0, 10),
       number("grains.rolling_shape", g.rolling_shape, 0, 10),
+      rolling_radius("grains.rolling_radius", g.rolling_radius),
       number("grains.cohesion", g.cohesion, 0, 1e7),
       number("grains.cohesion_range", g.cohesion_range, 1e-6, 1),
       number("bed.size_x", s.bed.size_x, 1e-3, 10),

@@ -86,8 +86,21 @@ TEST(LiggghtsDeck, RollingAndCohesionAreWrittenAndCalledApproximations) {
   EXPECT_TRUE(contains(d, "NOT Eq. 2"));
   EXPECT_TRUE(contains(d, "NOT Eq. 3"));
   EXPECT_TRUE(contains(d, "twisting (M_s of Eq. 2): no LIGGGHTS"));
-  // The walls stay Hertz-Mindlin only, as in our engine.
+  // The walls stay Hertz-Mindlin only here; the header says that ours has Eq. 2's moments there.
   EXPECT_TRUE(contains(d, "fix floor all wall/gran model hertz tangential history primitive"));
+  EXPECT_TRUE(contains(d, "ours adds Eq. 2's rolling and twisting"));
+  EXPECT_FALSE(contains(d, "rolling_radius = \"grain\""));
+}
+
+TEST(LiggghtsDeck, TheGrainRollingRadiusDoublesEpsd2sCoefficient) {
+  // epsd2 caps M_r at mu_r |F_n| R* (reduced radius); r* = 2 R* needs mu_r = 2 x 0.525 χ.
+  Scene s = scene();
+  s.world.effects = kAllEffects & ~kCohesion;
+  s.world.grains.rolling_shape = 0.6;
+  s.world.grains.rolling_radius = RollingRadius::grain;
+  const std::string d = deck_text(s, dir_for("malt_deck_grain_radius"));
+  EXPECT_TRUE(contains(d, "coefficientRollingFriction peratomtypepair 2 0.63 0 0 0"));  // 1.05 χ
+  EXPECT_TRUE(contains(d, "rolling_radius = \"grain\""));
 }
 
 TEST(LiggghtsDeck, RefusesAnIntruderWiderThanTheBox) {

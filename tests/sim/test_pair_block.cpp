@@ -1,8 +1,8 @@
 // The block kernel (engine/pair_block.hpp) runs the contact law of
 // grain_contact() lane by lane, its choices made without branches: for every
 // effect combination it serves it must give the same bits on random touching
-// pairs, sliding and sticking, limited and not, including the histories it
-// hands back.
+// pairs, sliding and sticking, limited and not, with either r* of Eq. 2
+// (RollingRadius), including the histories it hands back.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -55,6 +55,8 @@ void same_bits_as_grain_contact() {
   const double dt = 4e-6;
   int sliding = 0;
   for (int round = 0; round < 20; ++round) {
+    // Both choices of r* of Eq. 2 between grains ([grains] rolling_radius).
+    g.rolling_radius = round % 2 == 0 ? RollingRadius::reduced : RollingRadius::grain;
     std::vector<RandomPair> pairs;
     PairBlock b;
     b.count = 0;

@@ -10,6 +10,7 @@
 #include <iterator>
 
 #include "io/checkpoint.hpp"
+#include "protocols/bed_reuse.hpp"
 #include "protocols/penetration_run.hpp"
 #include "scene/scene.hpp"
 
@@ -86,6 +87,27 @@ TEST(Scene, EffectsListedInTheFileAreTheOnesTheEngineRuns) {
   EXPECT_EQ(s.world.effects, static_cast<std::uint32_t>(kDamping | kTangential | kCohesion));
 }
 
+TEST(Scene, RollingRadiusIsReducedUnlessTheSceneSaysGrain) {
+  Scene s;
+  std::string error;
+  EXPECT_EQ(tiny().world.grains.rolling_radius, RollingRadius::reduced);
+  ASSERT_TRUE(parse_scene("[grains]\nrolling_radius = \"grain\"\n[intruder]\nbase_half_width = 0.01\n", "r.toml", s,
+                          error))
+      << error;
+  EXPECT_EQ(s.world.grains.rolling_radius, RollingRadius::grain);
+  EXPECT_FALSE(parse_scene("[grains]\nfriction = 0.2\nrolling_radius = \"mean\"\n", "m.toml", s, error));
+  EXPECT_EQ(error.rfind("m.toml:3: grains.rolling_radius must be one of reduced, grain (got \"mean\")", 0), 0U)
+      << error;
+}
+
+TEST(Scene, ABedPreparedWithOneRollingRadiusIsNotReusedWithTheOther) {
+  const Scene bed = tiny();
+  Scene run = bed;
+  EXPECT_EQ(bed_mismatch(bed, run), "");
+  run.world.grains.rolling_radius = RollingRadius::grain;
+  EXPECT_NE(bed_mismatch(bed, run).find("grains.rolling_radius"), std::string::npos) << bed_mismatch(bed, run);
+}
+
 std::vector<Sample> run_to_end(PenetrationRun& run) {
   std::atomic<bool> stop{false};
   std::string error;
@@ -127,6 +149,60 @@ TEST(PenetrationRun, InterruptedAndResumedGivesTheSameSamplesBitForBit) {
     EXPECT_EQ(got[k].depth, expected[k].depth) << "sample " << k;
     EXPECT_EQ(got[k].force, expected[k].force) << "sample " << k;  // bit for bit
   }
+  EXPECT_EQ(resumed.world().particles().x, straight.world().particles().x);
+}
+
+// Eq. 2's histories at the walls (δθ_r, δθ_s of each grain's contact with the
+// floor and with the intruder) go into the checkpoint and come back: a run
+// resumed mid-penetration ends as the one never stopped, with r* = "grain".
+TEST(PenetrationRun, WallContactsRollingAndTwistingHistoriesSurviveACheckpoint) {
+  std::string text = kTinyScene;
+  const std::string chi = "rolling_shape = 0.3\n";
+  text.replace(text.find(chi), chi.size(), chi + "rolling_radius = \"grain\"\n");
+  Scene scene;
+  std::string error;
+  ASSERT_TRUE(parse_scene(text, "tiny_grain.toml", scene, error)) << error;
+  ASSERT_EQ(scene.world.grains.rolling_radius, RollingRadius::grain);
+  PenetrationRun straight(scene);
+  straight.start();
+  const std::vector<Sample> expected = run_to_end(straight);
+
+  PenetrationRun first(scene);
+  first.start();
+  std::atomic<bool> stop{false};
+  RunHooks hooks;
+  hooks.on_sample = [&](const Sample&) {
+    if (first.state().samples.size() == 4) stop = true;  // the cone is in the bed
+  };
+  ASSERT_EQ(first.run(stop, hooks, error), RunStatus::interrupted) << error;
+  // Some wall contacts hold rolling and twisting history at the interruption.
+  const ParticleHistories& h = first.world().histories();
+  int floor_rolls = 0, floor_twists = 0, intruder_rolls = 0, intruder_twists = 0;
+  for (std::size_t i = 0; i < h.floor.size(); ++i) {
+    floor_rolls += vec3(h.floor[i].roll).norm() > 0;
+    floor_twists += h.floor[i].twist != 0;
+    intruder_rolls += vec3(h.intruder[i].roll).norm() > 0;
+    intruder_twists += h.intruder[i].twist != 0;
+  }
+  EXPECT_GT(floor_rolls, 0);
+  EXPECT_GT(floor_twists, 0);
+  EXPECT_GT(intruder_rolls, 0);
+  EXPECT_GT(intruder_twists, 0);
+  const std::string path = ::testing::TempDir() + "tiny_grain_checkpoint.bin";
+  ASSERT_TRUE(save_checkpoint(path, text, first, error)) << error;
+  PenetrationRun resumed(scene);
+  ASSERT_TRUE(load_checkpoint(path, resumed, error)) << error;
+  const ParticleHistories& back = resumed.world().histories();
+  ASSERT_EQ(back.floor.size(), h.floor.size());
+  for (std::size_t i = 0; i < h.floor.size(); ++i) {
+    EXPECT_EQ(back.floor[i].roll, h.floor[i].roll) << "grain " << i;
+    EXPECT_EQ(back.floor[i].twist, h.floor[i].twist) << "grain " << i;
+    EXPECT_EQ(back.intruder[i].roll, h.intruder[i].roll) << "grain " << i;
+    EXPECT_EQ(back.intruder[i].twist, h.intruder[i].twist) << "grain " << i;
+  }
+  const std::vector<Sample> got = run_to_end(resumed);
+  ASSERT_EQ(got.size(), expected.size());
+  for (std::size_t k = 0; k < got.size(); ++k) EXPECT_EQ(got[k].force, expected[k].force) << "sample " << k;
   EXPECT_EQ(resumed.world().particles().x, straight.world().particles().x);
 }
 
