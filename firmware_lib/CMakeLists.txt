@@ -7,7 +7,8 @@ add_library(malt
   src/validate.cpp
   src/field_range.cpp
   src/status.cpp
-  src/c_api.cpp)
+  src/c_api.cpp
+  src/identifier.cpp)
 add_library(malt::malt ALIAS malt)
 # Installed, the headers are found under the prefix's include/ (packaging/).
 target_include_directories(malt PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -33,6 +34,11 @@ if(NOT MALT_FIRMWARE_ONLY)
   add_executable(gen_slip_line_chebyshev ${PROJECT_SOURCE_DIR}/tools/gen_slip_line_chebyshev.cpp)
   target_link_libraries(gen_slip_line_chebyshev PRIVATE malt_reference)
   add_executable(gen_gauss_legendre ${PROJECT_SOURCE_DIR}/tools/gen_gauss_legendre.cpp)
+  # The identifier's error on synthetic runs (docs/identifier.md's table).
+  add_executable(identifier_error_table ${PROJECT_SOURCE_DIR}/tools/identifier_error_table.cpp)
+  target_include_directories(identifier_error_table PRIVATE ${PROJECT_SOURCE_DIR}/tests/firmware)
+  target_link_libraries(identifier_error_table PRIVATE malt)
+  malt_warnings(identifier_error_table)
 endif()
 
 # Bare-metal Cortex-M4F self-test under QEMU (set by the cortex-m4f preset).

@@ -2,6 +2,7 @@
 #pragma once
 #include "malt/coefficients.hpp"
 #include "malt/geometry.hpp"
+#include "malt/identifier.hpp"
 #include "malt/field_range.hpp"
 #include "malt/limits.hpp"
 #include "malt/model.hpp"

@@ -1,0 +1,439 @@
+// Identifier<T>: the online inversion of Eq. 4 (method in malt/identifier.hpp
+// and docs/identifier.md).
+#include "malt/identifier.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "bracketed_root.hpp"
+#include "malt/coefficients.hpp"
+#include "malt/model.hpp"
+
+namespace malt {
+namespace {
+
+template <typename T>
+constexpr T phi_max = static_cast<T>(limits::friction_angle_max);
+
+/// Solve tolerance in φ, and the step of the finite differences of the
+/// delta method: both well above the type's rounding of the coefficients.
+template <typename T>
+constexpr T phi_tolerance() noexcept {
+  return sizeof(T) >= sizeof(double) ? T(1e-9) : T(2e-6);
+}
+template <typename T>
+constexpr T phi_step() noexcept {
+  return sizeof(T) >= sizeof(double) ? T(1e-5) : T(2e-3);
+}
+
+template <typename T>
+bool finite_positive(T v) noexcept {
+  return std::isfinite(v) && v > T(0);
+}
+
+}  // namespace
+
+/// The 2-parameter fit at one f: regressors u = f V_tip + V_body and S.
+template <typename T>
+struct Identifier<T>::Fit {
+  T c{}, b{};            // scaled gains [N]
+  T rss{};               // residual sum of squares [N²]
+  T n11{}, n12{}, n22{};  // information matrix
+  T det{};
+  bool ok{false};
+};
+
+const char* identifier_setting_name(IdentifierSetting s) noexcept {
+  switch (s) {
+    case IdentifierSetting::none: return "none";
+    case IdentifierSetting::forgetting_factor: return "identifier.forgetting_factor";
+    case IdentifierSetting::offset_half_range: return "identifier.offset_half_range";
+    case IdentifierSetting::offset_count: return "identifier.offset_count";
+    case IdentifierSetting::min_depth_range: return "identifier.min_depth_range";
+    case IdentifierSetting::min_samples: return "identifier.min_samples";
+    case IdentifierSetting::condition_limit: return "identifier.condition_limit";
+    case IdentifierSetting::gate_sigmas: return "identifier.gate_sigmas";
+    case IdentifierSetting::force_floor: return "identifier.force_floor";
+    case IdentifierSetting::force_max: return "identifier.force_max";
+    case IdentifierSetting::mode_boundary: return "identifier.mode_boundary";
+    case IdentifierSetting::mode: return "identifier.mode";
+  }
+  return "unknown setting";
+}
+
+template <typename T>
+IdentifierConfigResult Identifier<T>::configure(const SoilT<T>& soil, const IntruderT<T>& intruder,
+                                                const Options& options, const IdentifierConfigT<T>& config,
+                                                Identifier& out) noexcept {
+  const ConfigResult model = Model<T>::validate(soil, intruder, options);
+  if (!model.ok()) return IdentifierConfigResult{model.status, model.field, IdentifierSetting::none};
+  auto bad = [](Status s, IdentifierSetting which) { return IdentifierConfigResult{s, Field::none, which}; };
+  auto check = [&](T v, T lo, T hi, bool lo_open, IdentifierSetting which, IdentifierConfigResult& r) {
+    if (!r.ok()) return;
+    if (!std::isfinite(v)) r = bad(Status::not_finite, which);
+    else if (!(lo_open ? v > lo : v >= lo) || !(v <= hi)) r = bad(Status::out_of_range, which);
+  };
+  IdentifierConfigResult r;
+  const auto& c = config;
+  check(c.forgetting_factor, T(0.5), T(1), true, IdentifierSetting::forgetting_factor, r);
+  check(c.offset_half_range, T(0), T(1), false, IdentifierSetting::offset_half_range, r);
+  if (r.ok() && (c.offset_count < 1 || c.offset_count > kMaxOffsetCandidates || c.offset_count % 2 == 0))
+    r = bad(Status::out_of_range, IdentifierSetting::offset_count);
+  if (r.ok() && c.offset_half_range > T(0) && c.offset_count < 3)
+    r = bad(Status::inconsistent, IdentifierSetting::offset_count);
+  check(c.min_depth_range, T(0), T(limits::depth_max), false, IdentifierSetting::min_depth_range, r);
+  if (r.ok() && c.min_samples < 3) r = bad(Status::out_of_range, IdentifierSetting::min_samples);
+  check(c.condition_limit, T(1), T(1e12), true, IdentifierSetting::condition_limit, r);
+  check(c.gate_sigmas, T(0), T(1e3), false, IdentifierSetting::gate_sigmas, r);
+  check(c.force_floor, T(0), T(1e9), true, IdentifierSetting::force_floor, r);
+  check(c.force_max, T(0), T(1e12), true, IdentifierSetting::force_max, r);
+  check(c.mode_boundary, T(0), phi_max<T>, false, IdentifierSetting::mode_boundary, r);
+  if (r.ok() && static_cast<unsigned>(c.mode) > static_cast<unsigned>(ModeChoice::punching))
+    r = bad(Status::out_of_range, IdentifierSetting::mode);
+  if (!r.ok()) return r;
+
+  Identifier id;
+  id.config_ = config;
+  if (id.config_.offset_half_range == T(0)) id.config_.offset_count = 1;
+  id.geometry_.configure(intruder);
+  id.scale_ = intruder.base_half_width;
+  const T teeth = static_cast<T>(intruder.tooth_count);
+  const T l3 = id.scale_ * id.scale_ * id.scale_;
+  id.gains_.theta = intruder.tip_half_angle;
+  id.gains_.mu_og = intruder.interface_friction;
+  id.gains_.eq15 = options.interface_friction;
+  id.gains_.tool_gain = teeth * soil.grain_density * soil.packing_fraction * soil.gravity * l3;
+  id.gains_.cohesion_scale = teeth * id.scale_ * id.scale_;
+  id.configured_ = true;
+  out = id;
+  return r;
+}
+
+template <typename T>
+void Identifier<T>::reset() noexcept {
+  if (!configured_) return;
+  Identifier fresh;
+  fresh.config_ = config_;
+  fresh.geometry_ = geometry_;
+  fresh.gains_ = gains_;
+  fresh.scale_ = scale_;
+  fresh.configured_ = true;
+  *this = fresh;
+}
+
+template <typename T>
+T Identifier<T>::offset_at(int k) const noexcept {
+  const int n = config_.offset_count;
+  if (n <= 1) return T(0);
+  return config_.offset_half_range * (T(2) * static_cast<T>(k) / static_cast<T>(n - 1) - T(1));
+}
+
+template <typename T>
+T Identifier<T>::predict(T z) const noexcept {
+  if (!pred_ok_) return T(0);
+  const Section<T> s = geometry_.at(z - pred_z0_);
+  const T l = scale_;
+  const T u = (pred_f_ * s.tip_volume + s.body_volume) / (l * l * l);
+  return pred_c_ * u + pred_b_ * s.area / (l * l);
+}
+
+template <typename T>
+SampleStatus Identifier<T>::update(T z, T force) noexcept {
+  if (!configured_) return SampleStatus::not_configured;
+  if (!std::isfinite(z) || !std::isfinite(force) || !(std::fabs(z) <= T(limits::depth_max)) ||
+      !(std::fabs(force) <= config_.force_max)) {
+    ++rejected_;
+    return last_ = SampleStatus::rejected_input;
+  }
+  // Only the virgin curve: a sample no deeper than the deepest one so far
+  // is the tool retracting, standing, or re-entering its own hole.
+  if (any_ && !(z > z_max_)) {
+    ++ignored_;
+    return last_ = SampleStatus::ignored_motion;
+  }
+  const bool first = !any_;
+  any_ = true;
+  z_max_ = z;
+  if (first) z_min_ = z;
+
+  // Outlier gate on the relative residual against the last estimate.
+  if (pred_ok_ && config_.gate_sigmas > T(0)) {
+    const T predicted = predict(z);
+    const T e = (force - predicted) / std::fmax(std::fabs(predicted), config_.force_floor);
+    const T limit = config_.gate_sigmas * std::fmax(gate_scale_, T(0.01));
+    // A long run of rejections means the prediction, not the data, is off.
+    if (std::fabs(e) > limit && gate_run_ < 8) {
+      ++gate_run_;
+      ++outliers_;
+      return last_ = SampleStatus::rejected_outlier;
+    }
+    gate_run_ = 0;
+    // Running σ of e: mean |e| times sqrt(π/2) for a normal residual.
+    gate_scale_ += T(0.02) * (T(1.2533141) * std::fmin(std::fabs(e), T(1)) - gate_scale_);
+  }
+
+  for (int k = 0; k < config_.offset_count; ++k) accumulate(k, z, force);
+  weight_ = config_.forgetting_factor * weight_ + T(1);
+  ++accepted_;
+  return last_ = SampleStatus::accepted;
+}
+
+template <typename T>
+void Identifier<T>::accumulate(int k, T z, T force) noexcept {
+  Stats& s = stats_[k];
+  const T lambda = config_.forgetting_factor;
+  const Section<T> g = geometry_.at(z - offset_at(k));
+  const T l = scale_;
+  const T x[3] = {g.tip_volume / (l * l * l), g.body_volume / (l * l * l), g.area / (l * l)};
+  int at = 0;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i; j < 3; ++j, ++at) s.m[at] = lambda * s.m[at] + x[i] * x[j];
+    s.y[i] = lambda * s.y[i] + x[i] * force;
+  }
+  s.yy = lambda * s.yy + force * force;
+}
+
+template <typename T>
+typename Identifier<T>::Stats Identifier<T>::interpolated(int mid, T t) const noexcept {
+  // Quadratic (Lagrange) interpolation in z0 through grid points mid - 1,
+  // mid, mid + 1; t in steps from mid.
+  const T w[3] = {T(0.5) * t * (t - T(1)), (T(1) - t) * (T(1) + t), T(0.5) * t * (t + T(1))};
+  const Stats& a = stats_[mid - 1];
+  const Stats& b = stats_[mid];
+  const Stats& c = stats_[mid + 1];
+  Stats s;
+  for (int i = 0; i < 6; ++i) s.m[i] = w[0] * a.m[i] + w[1] * b.m[i] + w[2] * c.m[i];
+  for (int i = 0; i < 3; ++i) s.y[i] = w[0] * a.y[i] + w[1] * b.y[i] + w[2] * c.y[i];
+  s.yy = w[0] * a.yy + w[1] * b.yy + w[2] * c.yy;
+  return s;
+}
+
+template <typename T>
+typename Identifier<T>::Fit Identifier<T>::fit_at(const Stats& s, T f) const noexcept {
+  // x = (f, 1, 0) c + (0, 0, 1) b: project M and y on those two columns.
+  Fit r;
+  r.n11 = f * f * s.m[0] + T(2) * f * s.m[1] + s.m[3];
+  r.n12 = f * s.m[2] + s.m[4];
+  r.n22 = s.m[5];
+  const T y1 = f * s.y[0] + s.y[1];
+  const T y2 = s.y[2];
+  r.det = r.n11 * r.n22 - r.n12 * r.n12;
+  // Singular (no depth yet, or one repeated depth): no fit.
+  const T scale = r.n11 * r.n22;
+  if (!(r.n11 > T(0)) || !(r.n22 > T(0)) || !(r.det > scale * T(16) * std::numeric_limits<T>::epsilon())) {
+    return r;
+  }
+  r.c = (r.n22 * y1 - r.n12 * y2) / r.det;
+  r.b = (r.n11 * y2 - r.n12 * y1) / r.det;
+  r.rss = std::fmax(s.yy - (r.c * y1 + r.b * y2), T(0));
+  r.ok = std::isfinite(r.c) && std::isfinite(r.b);
+  return r;
+}
+
+template <typename T>
+T Identifier<T>::model_gain(FailureMode mode, T phi) const noexcept {
+  const BearingFactors<T> k =
+      mode == FailureMode::punching ? punching_factors(phi) : general_failure_factors(phi, Accuracy::fast);
+  const T eq15 = gains_.eq15 ? interface_friction_factor(gains_.mu_og, phi) : T(1);
+  return gains_.tool_gain * eq15 * k.K_phi;
+}
+
+template <typename T>
+T Identifier<T>::cohesion_factor(FailureMode mode, T phi) const noexcept {
+  const BearingFactors<T> k =
+      mode == FailureMode::punching ? punching_factors(phi) : general_failure_factors(phi, Accuracy::fast);
+  const T eq15 = gains_.eq15 ? interface_friction_factor(gains_.mu_og, phi) : T(1);
+  return gains_.cohesion_scale * eq15 * k.K_c;
+}
+
+template <typename T>
+SoilCandidate<T> Identifier<T>::invert(const Stats& s, FailureMode mode, T sigma2, bool& ok) const noexcept {
+  SoilCandidate<T> out;
+  ok = false;
+  // r(φ) = c_model(φ) - c_fit(φ): c_model grows with φ (K_φ does), c_fit
+  // depends on φ only through f(Θ, φ) on the tip's volume.
+  auto residual = [&](T phi) noexcept {
+    const Fit f = fit_at(s, tip_correction(gains_.theta, phi));
+    return f.ok ? model_gain(mode, phi) - f.c : std::numeric_limits<T>::quiet_NaN();
+  };
+  const T lo = T(0), hi = phi_max<T>;
+  const T r_lo = residual(lo), r_hi = residual(hi);
+  if (std::isnan(r_lo) || std::isnan(r_hi)) return out;
+  T phi;
+  if (r_lo >= T(0)) {  // less friction than φ = 0 gives
+    phi = lo;
+    out.outside_model = r_lo > T(0);
+  } else if (r_hi <= T(0)) {  // more than φ = 60° gives
+    phi = hi;
+    out.outside_model = r_hi < T(0);
+  } else {
+    phi = detail::bracketed_root(residual, lo, hi, r_lo, r_hi, phi_tolerance<T>(), 80).x;
+  }
+  const T f = tip_correction(gains_.theta, phi);
+  const Fit fit = fit_at(s, f);
+  if (!fit.ok) return out;
+  ok = true;
+  const T g = cohesion_factor(mode, phi);
+  T cohesion = fit.b / g;  // Table 7's C' (bulk) [Pa]
+  // Delta method. δφ = δc / r'(φ) (the root moves with the fitted c);
+  // C' = b_fit(φ) / g(φ) moves with b directly and with φ through both.
+  const T h = phi_step<T>();
+  const T p0 = std::fmax(phi - h, lo), p1 = std::fmin(phi + h, hi);
+  const T dr = (residual(p1) - residual(p0)) / (p1 - p0);
+  auto cohesion_at = [&](T p) noexcept { return fit_at(s, tip_correction(gains_.theta, p)).b / cohesion_factor(mode, p); };
+  const T dcoh = (cohesion_at(p1) - cohesion_at(p0)) / (p1 - p0);
+  // Covariance of the scaled (c, b): σ² N⁻¹.
+  const T var_c = sigma2 * fit.n22 / fit.det;
+  const T var_b = sigma2 * fit.n11 / fit.det;
+  const T cov_cb = -sigma2 * fit.n12 / fit.det;
+  const T dphi_dc = (dr != T(0) && std::isfinite(dr)) ? T(1) / dr : T(0);
+  const T j_c = dcoh * dphi_dc, j_b = T(1) / g;
+  const T var_coh = j_c * j_c * var_c + T(2) * j_c * j_b * cov_cb + j_b * j_b * var_b;
+  const T l = scale_;
+  out.friction_angle = phi;
+  out.friction_angle_sigma = std::sqrt(std::fmax(dphi_dc * dphi_dc * var_c, T(0)));
+  if (out.outside_model && dr != T(0)) out.friction_angle_sigma = std::sqrt(var_c) / std::fabs(dr);
+  const T coh_sigma = std::sqrt(std::fmax(var_coh, T(0)));
+  if (cohesion < -T(3) * coh_sigma || cohesion > T(limits::cohesion_max)) out.outside_model = true;
+  out.bulk_cohesion = std::fmin(std::fmax(cohesion, T(0)), T(limits::cohesion_max));
+  out.bulk_cohesion_sigma = coh_sigma;
+  out.a = f * fit.c / (l * l * l);
+  out.b = fit.b / (l * l);
+  out.a_sigma = f * std::sqrt(std::fmax(var_c, T(0))) / (l * l * l);
+  out.b_sigma = std::sqrt(std::fmax(var_b, T(0))) / (l * l);
+  const bool below = phi < config_.mode_boundary;
+  out.in_regime = mode == FailureMode::punching ? below : !below;
+  return out;
+}
+
+template <typename T>
+SoilEstimate<T> Identifier<T>::estimate() noexcept {
+  SoilEstimate<T> e;
+  e.accepted = accepted_;
+  e.ignored = ignored_;
+  e.rejected = rejected_;
+  e.outliers = outliers_;
+  e.depth_range = any_ ? z_max_ - z_min_ : T(0);
+  if (last_ == SampleStatus::ignored_motion) e.flags |= id_flag_motion_ignored;
+  if (last_ == SampleStatus::rejected_input || last_ == SampleStatus::rejected_outlier) e.flags |= id_flag_input_rejected;
+  if (accepted_ < config_.min_samples || e.depth_range < config_.min_depth_range) e.flags |= id_flag_depth_range;
+  if (!configured_) return e;
+
+  // z0: the grid point of least residual at the current f, refined by a
+  // parabola through it and its neighbours; the statistics are
+  // interpolated at the refined z0 with the same (Lagrange) weights.
+  const T f_guess = pred_f_ >= T(1) ? pred_f_ : tip_correction(gains_.theta, config_.mode_boundary);
+  const int n = config_.offset_count;
+  Stats s = stats_[0];
+  T z0 = T(0), z0_sigma = T(0), z0_t = T(0), z0_dt = T(0);
+  int z0_mid = 0;
+  const T dof = std::fmax(weight_ - T(n > 1 ? 3 : 2), T(1));
+  if (n > 1) {
+    T rss[kMaxOffsetCandidates];
+    int best = -1;
+    for (int k = 0; k < n; ++k) {
+      const Fit f = fit_at(stats_[k], f_guess);
+      rss[k] = f.ok ? f.rss : std::numeric_limits<T>::infinity();
+      if (f.ok && (best < 0 || rss[k] < rss[best])) best = k;
+    }
+    if (best < 0) return e;
+    const T step = offset_at(1) - offset_at(0);
+    const int mid = best == 0 ? 1 : (best == n - 1 ? n - 2 : best);
+    const T r0 = rss[mid - 1], r1 = rss[mid], r2 = rss[mid + 1];
+    const T curvature = r0 - T(2) * r1 + r2;
+    T t = T(0);  // refined offset, in steps from the middle point
+    bool separable = best != 0 && best != n - 1 && std::isfinite(curvature) && curvature > T(0);
+    if (separable) {
+      t = std::fmin(std::fmax(T(0.5) * (r0 - r2) / curvature, T(-1)), T(1));
+      const T sigma2 = r1 / dof;
+      z0_sigma = step * std::sqrt(T(2) * sigma2 / curvature);
+      if (!(z0_sigma <= T(0.5) * config_.offset_half_range)) separable = false;
+    } else {
+      t = static_cast<T>(best - mid);
+      z0_sigma = config_.offset_half_range;
+    }
+    if (!separable) e.flags |= id_flag_offset_not_separable;
+    z0 = offset_at(mid) + t * step;
+    s = interpolated(mid, t);
+    z0_mid = mid;
+    z0_t = t;
+    z0_dt = separable ? z0_sigma / step : T(0);
+  }
+
+  // The noise variance from the residual at the chosen z0 (first pass at f_guess).
+  const Fit guess = fit_at(s, f_guess);
+  if (!guess.ok) return e;
+  const T sigma2 = guess.rss / dof;
+
+  bool ok[2] = {false, false};
+  for (int m = 0; m < 2; ++m) {
+    e.candidates[m] = invert(s, static_cast<FailureMode>(m), sigma2, ok[m]);
+  }
+  if (!ok[0] || !ok[1]) return e;
+  // z0's own uncertainty, through the secant of the inversion over z0 ± σ(z0),
+  // added in quadrature to the (a, b) part (the two are taken as uncorrelated).
+  if (z0_dt > T(0)) {
+    const T dt = std::fmin(z0_dt, T(1));
+    const Stats up = interpolated(z0_mid, std::fmin(z0_t + dt, T(1.5)));
+    const Stats down = interpolated(z0_mid, std::fmax(z0_t - dt, T(-1.5)));
+    for (int m = 0; m < 2; ++m) {
+      bool ok_up = false, ok_down = false;
+      const SoilCandidate<T> cu = invert(up, static_cast<FailureMode>(m), sigma2, ok_up);
+      const SoilCandidate<T> cd = invert(down, static_cast<FailureMode>(m), sigma2, ok_down);
+      if (!ok_up || !ok_down) continue;
+      const T scale = z0_dt / (std::fmin(z0_t + dt, T(1.5)) - std::fmax(z0_t - dt, T(-1.5)));
+      const T dphi = (cu.friction_angle - cd.friction_angle) * scale;
+      const T dcoh = (cu.bulk_cohesion - cd.bulk_cohesion) * scale;
+      SoilCandidate<T>& c = e.candidates[m];
+      c.friction_angle_sigma = std::sqrt(c.friction_angle_sigma * c.friction_angle_sigma + dphi * dphi);
+      c.bulk_cohesion_sigma = std::sqrt(c.bulk_cohesion_sigma * c.bulk_cohesion_sigma + dcoh * dcoh);
+    }
+  }
+  const SoilCandidate<T>& general = e.candidates[0];
+  const SoilCandidate<T>& punching = e.candidates[1];
+  switch (config_.mode) {
+    case ModeChoice::general: e.mode = FailureMode::general; break;
+    case ModeChoice::punching: e.mode = FailureMode::punching; break;
+    case ModeChoice::automatic:
+    default:
+      if (general.in_regime && !punching.in_regime) {
+        e.mode = FailureMode::general;
+      } else if (punching.in_regime && !general.in_regime) {
+        e.mode = FailureMode::punching;
+      } else {
+        e.flags |= id_flag_mode_ambiguous;
+        const T dg = std::fabs(general.friction_angle - config_.mode_boundary);
+        const T dp = std::fabs(punching.friction_angle - config_.mode_boundary);
+        e.mode = dg <= dp ? FailureMode::general : FailureMode::punching;
+      }
+  }
+  const SoilCandidate<T>& chosen = e.candidates[static_cast<int>(e.mode)];
+  e.valid = true;
+  e.friction_angle = chosen.friction_angle;
+  e.friction_angle_sigma = chosen.friction_angle_sigma;
+  e.bulk_cohesion = chosen.bulk_cohesion;
+  e.bulk_cohesion_sigma = chosen.bulk_cohesion_sigma;
+  if (chosen.outside_model) e.flags |= id_flag_outside_model;
+  e.surface_offset = z0;
+  e.surface_offset_sigma = z0_sigma;
+  const T f = tip_correction(gains_.theta, chosen.friction_angle);
+  const Fit fit = fit_at(s, f);
+  const T corr = fit.n12 / std::sqrt(fit.n11 * fit.n22);
+  const T ac = std::fmin(std::fabs(corr), T(1));
+  e.condition = ac < T(1) ? (T(1) + ac) / (T(1) - ac) : std::numeric_limits<T>::infinity();
+  if (!(e.condition <= config_.condition_limit)) e.flags |= id_flag_not_separable;
+  e.residual_rms = std::sqrt(fit.rss / std::fmax(weight_, T(1)));
+
+  // The gate predicts with this fit once it is trusted.
+  pred_c_ = fit.c;
+  pred_b_ = fit.b;
+  pred_f_ = f;
+  pred_z0_ = z0;
+  pred_ok_ = (e.flags & (id_flag_depth_range | id_flag_not_separable)) == 0;
+  return e;
+}
+
+template class Identifier<float>;
+template class Identifier<double>;
+
+}  // namespace malt
