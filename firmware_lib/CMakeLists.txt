@@ -8,7 +8,8 @@ add_library(malt
   src/field_range.cpp
   src/status.cpp
   src/c_api.cpp
-  src/identifier.cpp)
+  src/identifier.cpp
+  src/identifier_c_api.cpp)
 add_library(malt::malt ALIAS malt)
 # Installed, the headers are found under the prefix's include/ (packaging/).
 target_include_directories(malt PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -32,6 +32,9 @@ malt_test(test_firmware_unit LABEL unit
   LIBS malt)
 target_include_directories(test_firmware_unit PRIVATE ${PROJECT_SOURCE_DIR}/firmware_lib/src)
 
+# The online soil identifier on synthetic runs (docs/identifier.md).
+malt_test(test_identifier LABEL unit SOURCES firmware/test_identifier.cpp LIBS malt)
+
 malt_test(test_firmware_reference LABEL reference
   SOURCES firmware/test_general_failure.cpp firmware/test_reference.cpp firmware/test_corners.cpp
           firmware/test_float_accuracy.cpp
@@ -78,7 +81,9 @@ set_tests_properties(link_guard_refuses_forbidden_links PROPERTIES LABELS unit T
 if(TARGET malt_node_config)
   malt_test(test_can_node LABEL unit
     SOURCES can/test_can_codec.cpp can/test_dbc_agreement.cpp can/test_node_core.cpp can/test_node_config.cpp
+          can/test_identifier_quantum.cpp
     LIBS malt_node_config)
+  target_include_directories(test_can_node PRIVATE ${PROJECT_SOURCE_DIR}/tests/firmware)
   target_compile_definitions(test_can_node PRIVATE MALT_DBC_PATH="${PROJECT_SOURCE_DIR}/msgs/can/malt_node.dbc"
                                                    MALT_EXAMPLE_CONFIG="${PROJECT_SOURCE_DIR}/config/node.example.toml")
   if(MALT_COUNT_ALLOCATIONS)

@@ -159,6 +159,85 @@ malt_status malt_field_range(malt_field field, const malt_soil* soil, const malt
 const char* malt_status_name(malt_status status);
 const char* malt_field_name(malt_field field);
 
+/* ---- Online soil identifier (penetrometer mode; docs/identifier.md) ----
+ * From measured force and depth while pushing in: phi and C' with 1-sigma
+ * uncertainties, for both failure modes, and the chosen one.
+ *   malt_identifier id; malt_identifier_config cfg; malt_identifier_config_default(&cfg);
+ *   malt_identifier_configure(&soil, &tool, &opt, &cfg, &id, &bad_field, &bad_setting);
+ *   malt_identifier_update(&id, depth_m, force_n);       every sample
+ *   malt_identifier_estimate(&id, &est);                 at the rate needed
+ * soil: rho_g, psi, g are used (phi, C, mu_gg are what is identified). */
+typedef enum malt_sample_status {
+  MALT_SAMPLE_ACCEPTED = 0, MALT_SAMPLE_IGNORED_MOTION = 1, MALT_SAMPLE_REJECTED_INPUT = 2,
+  MALT_SAMPLE_REJECTED_OUTLIER = 3, MALT_SAMPLE_NOT_CONFIGURED = 4
+} malt_sample_status;
+enum { MALT_MODE_AUTO = 0, MALT_MODE_GENERAL = 1, MALT_MODE_PUNCHING = 2 };
+enum {
+  MALT_ID_FLAG_DEPTH_RANGE = 1, MALT_ID_FLAG_NOT_SEPARABLE = 2, MALT_ID_FLAG_OFFSET_NOT_SEPARABLE = 4,
+  MALT_ID_FLAG_OUTSIDE_MODEL = 8, MALT_ID_FLAG_MODE_AMBIGUOUS = 16, MALT_ID_FLAG_MOTION_IGNORED = 32,
+  MALT_ID_FLAG_INPUT_REJECTED = 64
+};
+/* A refused setting (malt_identifier_configure's *bad_setting). */
+enum {
+  MALT_SETTING_NONE = 0, MALT_SETTING_FORGETTING_FACTOR, MALT_SETTING_OFFSET_HALF_RANGE, MALT_SETTING_OFFSET_COUNT,
+  MALT_SETTING_MIN_DEPTH_RANGE, MALT_SETTING_MIN_SAMPLES, MALT_SETTING_CONDITION_LIMIT, MALT_SETTING_GATE_SIGMAS,
+  MALT_SETTING_FORCE_FLOOR, MALT_SETTING_FORCE_MAX, MALT_SETTING_MODE_BOUNDARY, MALT_SETTING_MODE
+};
+
+typedef struct malt_identifier_config {
+  double forgetting_factor;  /* lambda per accepted sample, (0.5, 1] */
+  double offset_half_range;  /* z0 searched in [-w, w] [m]; 0: surface known */
+  int offset_count;          /* odd, 1..9 */
+  double min_depth_range;    /* [m] */
+  int min_samples;
+  double condition_limit;    /* (a, b) separability threshold */
+  double gate_sigmas;        /* outlier gate; 0 off */
+  double force_floor;        /* [N] */
+  double force_max;          /* [N] */
+  double mode_boundary;      /* phi boundary of MALT_MODE_AUTO [rad] */
+  int mode;                  /* MALT_MODE_* */
+} malt_identifier_config;
+
+typedef struct malt_soil_candidate {
+  double friction_angle, friction_angle_sigma; /* [rad] */
+  double bulk_cohesion, bulk_cohesion_sigma;   /* C' [Pa] */
+  double a, b, a_sigma, b_sigma;               /* gains [N/m^3], [N/m^2] */
+  int in_regime, outside_model;
+} malt_soil_candidate;
+
+typedef struct malt_soil_estimate {
+  int valid;
+  int mode;                                    /* MALT_GENERAL_FAILURE or MALT_PUNCHING */
+  malt_soil_candidate candidates[2];           /* [MALT_GENERAL_FAILURE], [MALT_PUNCHING] */
+  double friction_angle, friction_angle_sigma; /* of the chosen mode [rad] */
+  double bulk_cohesion, bulk_cohesion_sigma;   /* [Pa] */
+  double surface_offset, surface_offset_sigma; /* z0 [m] */
+  double condition, residual_rms, depth_range;
+  uint32_t accepted, ignored, rejected, outliers;
+  uint16_t flags;                              /* MALT_ID_FLAG_* */
+} malt_soil_estimate;
+
+typedef struct malt_identifier { double opaque_[160]; } malt_identifier;
+typedef struct malt_identifierf { double opaque_[80]; } malt_identifierf;
+
+void malt_identifier_config_default(malt_identifier_config* cfg);
+/* On failure *id is left as it was; *bad_field names a model input or
+ * *bad_setting an identifier setting (either may be NULL). */
+malt_status malt_identifier_configure(const malt_soil* soil, const malt_intruder* tool, const malt_options* opt,
+                                      const malt_identifier_config* cfg, malt_identifier* id,
+                                      malt_field* bad_field, int* bad_setting);
+malt_status malt_identifier_configuref(const malt_soil* soil, const malt_intruder* tool, const malt_options* opt,
+                                       const malt_identifier_config* cfg, malt_identifierf* id,
+                                       malt_field* bad_field, int* bad_setting);
+malt_sample_status malt_identifier_update(malt_identifier* id, double depth, double force);
+malt_sample_status malt_identifier_updatef(malt_identifierf* id, float depth, float force);
+/* The estimate in double for both (the float identifier's values widened). */
+malt_status malt_identifier_estimate(malt_identifier* id, malt_soil_estimate* out);
+malt_status malt_identifier_estimatef(malt_identifierf* id, malt_soil_estimate* out);
+void malt_identifier_reset(malt_identifier* id);
+void malt_identifier_resetf(malt_identifierf* id);
+const char* malt_identifier_setting_name(int setting);
+
 #ifdef __cplusplus
 }
 #endif

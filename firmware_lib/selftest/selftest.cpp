@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "malt/identifier.hpp"
 #include "malt/model.hpp"
 #include "selftest_case.hpp"
 #include "semihost.h"
@@ -138,11 +139,47 @@ void check_accuracy(int a) {
   }
 }
 
+/// The online identifier in float on the target: noise-free samples of the
+/// same type C cone with C = 800 Pa, the surface searched over ±5 mm. The
+/// truth is the model's input, so no host value is needed: φ within 0.05°
+/// and C' within 1 % (docs/identifier.md's float bound is 0.05°).
+void check_identifier() {
+  using namespace malt_selftest;
+  Line line;
+  line.text("Identifier<float>, type C cone, C = 800 Pa, z0 searched").write();
+  malt::Modelf truth;
+  malt::Identifierf id;
+  const bool ok_model = malt::Modelf::configure(soil<float>(), intruder<float>(), options(malt::Accuracy::fast), truth).ok();
+  malt::SoilT<float> known = soil<float>();
+  known.cohesion = 0.0f;
+  const bool ok_id =
+      malt::Identifierf::configure(known, intruder<float>(), options(malt::Accuracy::fast), malt::IdentifierConfigf{}, id).ok();
+  if (!ok_model || !ok_id) {
+    ++failures;
+    line.text("  FAIL configure").write();
+    return;
+  }
+  for (int i = 1; i <= 300; ++i) {
+    const float z = 0.075f * static_cast<float>(i) / 300.0f;
+    id.update(z, truth.force(z).force);
+    if (i % 10 == 0) id.estimate();
+  }
+  const malt::SoilEstimate<float> e = id.estimate();
+  const float phi = soil<float>().friction_angle;
+  const bool phi_ok = e.valid && std::fabs(e.friction_angle - phi) <= 0.05f * 0.017453293f;
+  const bool coh_ok = e.valid && std::fabs(e.bulk_cohesion - 800.0f) <= 8.0f;
+  if (!phi_ok) ++failures;
+  if (!coh_ok) ++failures;
+  line.text(phi_ok ? "  ok   " : "  FAIL ").text("phi=").number(e.friction_angle).text(" truth=").number(phi).write();
+  line.text(coh_ok ? "  ok   " : "  FAIL ").text("C'=").number(e.bulk_cohesion).text(" truth=").number(800.0f).write();
+}
+
 }  // namespace
 
 int main() {
   semihost_write("malt selftest (Cortex-M4F, float) vs host Model<double>, tolerance 1e-4 relative\n");
   for (int a = 0; a < malt_selftest::kAccuracyCount; ++a) check_accuracy(a);
+  check_identifier();
   Line line;
   line.text(failures == 0 ? "selftest: PASS" : "selftest: FAIL").write();
   return failures;

@@ -9,8 +9,13 @@
 
 #include "malt/field_range.hpp"
 #include "malt/model.hpp"
+#include "c_api_convert.hpp"
 
 namespace {
+
+using malt::c_api::to_intruder;
+using malt::c_api::to_options;
+using malt::c_api::to_soil;
 
 static_assert(std::is_trivially_copyable_v<malt::Model<double>>, "C storage needs a trivially copyable model");
 static_assert(sizeof(malt::Model<double>) <= sizeof(malt_model), "malt_model storage too small");
@@ -27,42 +32,6 @@ static_assert(MALT_FLAG_BEYOND_TESTED == flag(malt::flag_beyond_tested) && MALT_
                   MALT_FLAG_ABOVE_SURFACE == flag(malt::flag_above_surface),
               "malt.h's flags are malt::ForceFlag");
 static_assert(MALT_FIELD_DEPTH == static_cast<int>(malt::Field::depth), "malt.h's fields are malt::Field");
-
-template <typename T>
-malt::SoilT<T> to_soil(const malt_soil& s) {
-  malt::SoilT<T> o;
-  o.friction_angle = static_cast<T>(s.friction_angle);
-  o.grain_density = static_cast<T>(s.grain_density);
-  o.packing_fraction = static_cast<T>(s.packing_fraction);
-  o.gravity = static_cast<T>(s.gravity);
-  o.cohesion = static_cast<T>(s.cohesion);
-  o.grain_friction = static_cast<T>(s.grain_friction);
-  return o;
-}
-
-template <typename T>
-malt::IntruderT<T> to_intruder(const malt_intruder& t) {
-  malt::IntruderT<T> o;
-  o.shape = static_cast<malt::Shape>(t.shape < 0 ? 255 : (t.shape > 255 ? 255 : t.shape));
-  o.tip_half_angle = static_cast<T>(t.tip_half_angle);
-  o.base_half_width = static_cast<T>(t.base_half_width);
-  o.prism_length = static_cast<T>(t.prism_length);
-  o.body_length = static_cast<T>(t.body_length);
-  o.interface_friction = static_cast<T>(t.interface_friction);
-  o.tooth_count = t.tooth_count;
-  return o;
-}
-
-std::uint8_t clamp_enum(int v) { return static_cast<std::uint8_t>(v < 0 || v > 255 ? 255 : v); }
-
-malt::Options to_options(const malt_options& p) {
-  malt::Options o;
-  o.failure_mode = static_cast<malt::FailureMode>(clamp_enum(p.failure_mode));
-  o.cohesion_rule = static_cast<malt::CohesionRule>(clamp_enum(p.cohesion_rule));
-  o.interface_friction = p.interface_friction != 0;
-  o.accuracy = static_cast<malt::Accuracy>(clamp_enum(p.accuracy));
-  return o;
-}
 
 template <typename T, typename Storage>
 malt_status configure(const malt_soil* soil, const malt_intruder* tool, const malt_options* opt,

@@ -294,7 +294,8 @@ SoilCandidate<T> Identifier<T>::invert(const Stats& s, FailureMode mode, T sigma
   out.friction_angle_sigma = std::sqrt(std::fmax(dphi_dc * dphi_dc * var_c, T(0)));
   if (out.outside_model && dr != T(0)) out.friction_angle_sigma = std::sqrt(var_c) / std::fabs(dr);
   const T coh_sigma = std::sqrt(std::fmax(var_coh, T(0)));
-  if (cohesion < -T(3) * coh_sigma || cohesion > T(limits::cohesion_max)) out.outside_model = true;
+  // 1 Pa below -3σ: a fit of noise-free dry data lands a rounding below 0.
+  if (cohesion < -T(3) * coh_sigma - T(1) || cohesion > T(limits::cohesion_max)) out.outside_model = true;
   out.bulk_cohesion = std::fmin(std::fmax(cohesion, T(0)), T(limits::cohesion_max));
   out.bulk_cohesion_sigma = coh_sigma;
   out.a = f * fit.c / (l * l * l);
@@ -349,15 +350,17 @@ SoilEstimate<T> Identifier<T>::estimate() noexcept {
       z0_sigma = step * std::sqrt(T(2) * sigma2 / curvature);
       if (!(z0_sigma <= T(0.5) * config_.offset_half_range)) separable = false;
     } else {
+      // No interior minimum: z0 is anywhere in the range as far as the data
+      // tell (a uniform σ), and that share of φ's and C"s σ is added below.
       t = static_cast<T>(best - mid);
-      z0_sigma = config_.offset_half_range;
+      z0_sigma = config_.offset_half_range / std::sqrt(T(3));
     }
     if (!separable) e.flags |= id_flag_offset_not_separable;
     z0 = offset_at(mid) + t * step;
     s = interpolated(mid, t);
     z0_mid = mid;
     z0_t = t;
-    z0_dt = separable ? z0_sigma / step : T(0);
+    z0_dt = z0_sigma / step;
   }
 
   // The noise variance from the residual at the chosen z0 (first pass at f_guess).

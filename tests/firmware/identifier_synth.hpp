@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <cstddef>
 #include <vector>
 
 #include "malt/malt.hpp"

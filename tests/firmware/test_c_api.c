@@ -112,6 +112,46 @@ int main(void) {
   /* Defaults: table7 and the fast accuracy setting. */
   CHECK(opt.cohesion_rule == MALT_COHESION_TABLE7 && opt.accuracy == MALT_ACCURACY_FAST);
 
+  /* The online identifier: samples of the type C cone with C = 800 Pa
+   * (the model's own forces, no noise, the surface known) give phi back. */
+  {
+    malt_soil truth_soil = soil;
+    truth_soil.cohesion = 800.0;
+    malt_model truth;
+    CHECK(malt_configure(&truth_soil, &tool, &opt, &truth, &bad) == MALT_OK);
+    malt_identifier_config icfg;
+    malt_identifier_config_default(&icfg);
+    icfg.offset_half_range = 0.0;
+    icfg.offset_count = 1;
+    malt_identifier id;
+    malt_identifierf idf;
+    int setting = -1;
+    CHECK(malt_identifier_configure(&soil, &tool, &opt, &icfg, &id, &bad, &setting) == MALT_OK);
+    CHECK(setting == MALT_SETTING_NONE);
+    CHECK(malt_identifier_configuref(&soil, &tool, &opt, &icfg, &idf, &bad, &setting) == MALT_OK);
+    for (int i = 1; i <= 300; ++i) {
+      const double z = 0.0003 * i;
+      const double f = malt_force(&truth, z).force;
+      CHECK(malt_identifier_update(&id, z, f) == MALT_SAMPLE_ACCEPTED);
+      CHECK(malt_identifier_updatef(&idf, (float)z, (float)f) == MALT_SAMPLE_ACCEPTED);
+    }
+    CHECK(malt_identifier_update(&id, NAN, 1.0) == MALT_SAMPLE_REJECTED_INPUT);
+    CHECK(malt_identifier_update(&id, 0.001, 1.0) == MALT_SAMPLE_IGNORED_MOTION);
+    malt_soil_estimate est, estf;
+    CHECK(malt_identifier_estimate(&id, &est) == MALT_OK);
+    CHECK(malt_identifier_estimatef(&idf, &estf) == MALT_OK);
+    CHECK(est.valid && est.mode == MALT_GENERAL_FAILURE);
+    CHECK(fabs(est.friction_angle - soil.friction_angle) < 1e-6);
+    CHECK(fabs(est.bulk_cohesion - 800.0) < 0.01);
+    CHECK(fabs(estf.friction_angle - soil.friction_angle) < 1e-3);
+    CHECK(est.rejected == 1 && est.ignored == 1 && (est.flags & MALT_ID_FLAG_MOTION_IGNORED));
+    icfg.forgetting_factor = 2.0;
+    CHECK(malt_identifier_configure(&soil, &tool, &opt, &icfg, &id, &bad, &setting) == MALT_OUT_OF_RANGE);
+    CHECK(setting == MALT_SETTING_FORGETTING_FACTOR);
+    CHECK(strcmp(malt_identifier_setting_name(setting), "identifier.forgetting_factor") == 0);
+    CHECK(malt_identifier_estimate(NULL, &est) == MALT_INCONSISTENT);
+  }
+
   if (failures == 0) printf("c_api: all checks passed\n");
   return failures == 0 ? 0 : 1;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 
@@ -102,6 +103,49 @@ TEST(NoAllocation, ConfigureAndForceInEveryAccuracyAndType) {
     malt_field bad;
     malt_configure(&s, &t, &o, &m, &bad);
     sink += malt_force(&m, 0.02).force;
+    seen = c.count();
+  }
+  EXPECT_EQ(seen, 0);
+  EXPECT_GT(sink, 0.0);
+}
+
+TEST(NoAllocation, IdentifierConfigureUpdateEstimate) {
+  // The identifier's whole life, double and float, C++ and C.
+  double sink = 0;
+  long seen = 0;
+  {
+    Counting c;
+    malt::Modeld truth;
+    malt::Soil s;
+    s.cohesion = 800;
+    malt::Modeld::configure(s, malt::Intruder{}, malt::Options{}, truth);
+    malt::Identifierd id;
+    malt::Identifierf idf;
+    malt::Identifierd::configure(malt::Soil{}, malt::Intruder{}, malt::Options{}, {}, id);
+    malt::Identifierf::configure(malt::Soilf{}, malt::Intruderf{}, malt::Options{}, {}, idf);
+    for (int i = 1; i <= 300; ++i) {
+      const double z = 0.0003 * i;
+      const double f = truth.force(z).force * (1 + 0.01 * ((i * 7919) % 13 - 6) / 6.0);
+      id.update(z, f);
+      idf.update(static_cast<float>(z), static_cast<float>(f));
+      if (i % 10 == 0) sink += id.estimate().friction_angle + static_cast<double>(idf.estimate().friction_angle);
+    }
+    id.update(std::nan(""), 1.0);
+    id.reset();
+    malt_soil cs;
+    malt_intruder ct;
+    malt_options co;
+    malt_identifier_config cc;
+    malt_identifier cid;
+    malt_soil_default(&cs);
+    malt_intruder_default(&ct);
+    malt_options_default(&co);
+    malt_identifier_config_default(&cc);
+    malt_identifier_configure(&cs, &ct, &co, &cc, &cid, nullptr, nullptr);
+    for (int i = 1; i <= 50; ++i) malt_identifier_update(&cid, 0.001 * i, truth.force(0.001 * i).force);
+    malt_soil_estimate est;
+    malt_identifier_estimate(&cid, &est);
+    sink += est.friction_angle;
     seen = c.count();
   }
   EXPECT_EQ(seen, 0);

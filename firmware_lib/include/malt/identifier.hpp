@@ -54,9 +54,11 @@ enum IdentifierFlag : std::uint16_t {
   id_flag_not_separable = 1U << 1,
   /// z0 cannot be told apart from a and b: the residual has no interior
   /// minimum in the search range, or σ(z0) exceeds half of that range.
+  /// For a dry bed this is the rule, not the exception: V(ζ + δ) ≈ V(ζ) +
+  /// δ S(ζ), so a shift of the surface looks like cohesion to first order.
   id_flag_offset_not_separable = 1U << 2,
   /// φ at 0 or 60° (the gain lies outside what the model can produce), or C'
-  /// significantly negative (< -3σ) or above 1e9 Pa.
+  /// significantly negative (< -3σ - 1 Pa) or above 1e9 Pa.
   id_flag_outside_model = 1U << 3,
   /// Neither candidate lies in its own φ regime (ModeChoice::automatic).
   id_flag_mode_ambiguous = 1U << 4,
