@@ -13,6 +13,11 @@ target_compile_definitions(bench_accuracy PRIVATE
   MALT_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   MALT_BENCH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_malt_bench_config}}")
 
+# Online identifier: ns per update() and per estimate() (bench_identifier.cpp).
+add_executable(bench_identifier bench_identifier.cpp)
+target_link_libraries(bench_identifier PRIVATE malt benchmark::benchmark Threads::Threads)
+malt_warnings(bench_identifier)
+
 # Node core: processing time per DEPTH frame (p50/p99), a plain program.
 if(TARGET malt_can)
   add_executable(node_frame_time node_frame_time.cpp)

@@ -50,7 +50,7 @@ target_include_directories(malt_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_replay PUBLIC malt_can malt_validate malt_lcmlog malt_run_header nlohmann_json::nlohmann_json)
 malt_warnings(malt_replay)
 
-add_library(malt_commands cli/predict.cpp cli/model_options.cpp cli/number_option.cpp cli/validate_command.cpp cli/replay_command.cpp)
+add_library(malt_commands cli/predict.cpp cli/identify_command.cpp cli/model_options.cpp cli/number_option.cpp cli/validate_command.cpp cli/replay_command.cpp)
 target_include_directories(malt_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_commands PUBLIC malt_validate malt_replay malt_node_config malt_files CLI11::CLI11)
 target_compile_definitions(malt_commands PRIVATE MALT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

@@ -1,6 +1,7 @@
 // `malt`: the MALT-RT command-line tool. Subcommands live in their own files.
 #include <CLI/CLI.hpp>
 
+#include "cli/identify_command.hpp"
 #include "cli/predict.hpp"
 #include "cli/replay_command.hpp"
 #include "cli/validate_command.hpp"
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   malt::cli::add_synth_command(app);
   malt::cli::add_replay_command(app);
   malt::cli::add_replay_examples_command(app);
+  malt::cli::add_identify_command(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }
