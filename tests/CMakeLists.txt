@@ -161,6 +161,11 @@ if(TARGET malt_sim_run)
   malt_test(test_dem_runs LABEL dem PROCESSORS 2 SOURCES sim/test_dem_runs.cpp LIBS malt_sim_run)
   target_compile_definitions(test_dem_runs PRIVATE MALT_SCENES_DIR="${PROJECT_SOURCE_DIR}/sim/scenes")
 endif()
+if(TARGET malt_cli)  # `malt identify` on a CSV of known answer, bad rows named
+  add_test(NAME identify_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estimator/identify_cli.sh $<TARGET_FILE:malt_cli>
+                                     ${CMAKE_CURRENT_BINARY_DIR}/identify_cli)
+  set_tests_properties(identify_cli PROPERTIES LABELS unit TIMEOUT 60)
+endif()
 if(TARGET malt_sim AND TARGET malt_cli)
   add_test(NAME sim_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/sim_cli.sh $<TARGET_FILE:malt_sim>
                                 $<TARGET_FILE:malt_cli>)
