@@ -81,7 +81,7 @@ set_tests_properties(link_guard_refuses_forbidden_links PROPERTIES LABELS unit T
 if(TARGET malt_node_config)
   malt_test(test_can_node LABEL unit
     SOURCES can/test_can_codec.cpp can/test_dbc_agreement.cpp can/test_node_core.cpp can/test_node_config.cpp
-          can/test_identifier_quantum.cpp
+          can/test_identifier_quantum.cpp can/test_node_identifier.cpp
     LIBS malt_node_config)
   target_include_directories(test_can_node PRIVATE ${PROJECT_SOURCE_DIR}/tests/firmware)
   target_compile_definitions(test_can_node PRIVATE MALT_DBC_PATH="${PROJECT_SOURCE_DIR}/msgs/can/malt_node.dbc"

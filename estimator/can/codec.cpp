@@ -74,8 +74,46 @@ void encode_measured_force(const MeasuredForceMsg& m, Frame& f) noexcept {
 DecodeError decode_measured_force(const Frame& f, MeasuredForceMsg& out) noexcept {
   const DecodeError e = check(f);
   if (e != DecodeError::none) return e;
+  if (raw(f, MALT_SIGNAL(Message::measured_force, "MeasuredForce")) == 0xFFFFFFU) return DecodeError::not_available;
   out.force = get(f, MALT_SIGNAL(Message::measured_force, "MeasuredForce"));
   out.counter = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::measured_force, "Counter")));
+  return DecodeError::none;
+}
+
+namespace {
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+constexpr std::uint64_t kNoEstimate = 2047;  // FrictionAngle raw code
+}  // namespace
+
+bool encode_soil_estimate(const SoilEstimateMsg& m, Frame& f) noexcept {
+  start(f);
+  bool exact = true;
+  if (m.valid) {
+    exact = put(f, MALT_SIGNAL(Message::soil_estimate, "FrictionAngle"), m.friction_angle / kDegree);
+    exact = put(f, MALT_SIGNAL(Message::soil_estimate, "FrictionAngleSigma"), m.friction_angle_sigma / kDegree) && exact;
+    exact = put(f, MALT_SIGNAL(Message::soil_estimate, "Cohesion"), m.bulk_cohesion) && exact;
+    exact = put(f, MALT_SIGNAL(Message::soil_estimate, "CohesionSigma"), m.bulk_cohesion_sigma) && exact;
+  } else {
+    put_raw(f, MALT_SIGNAL(Message::soil_estimate, "FrictionAngle"), kNoEstimate);
+  }
+  put_raw(f, MALT_SIGNAL(Message::soil_estimate, "FailureMode"), m.failure_mode & 1U);
+  put_raw(f, MALT_SIGNAL(Message::soil_estimate, "EstimateStatus"), m.flags & 0x7FU);
+  put_raw(f, MALT_SIGNAL(Message::soil_estimate, "Counter"), m.counter & 0x0FU);
+  seal(f);
+  return exact;
+}
+
+DecodeError decode_soil_estimate(const Frame& f, SoilEstimateMsg& out) noexcept {
+  const DecodeError e = check(f);
+  if (e != DecodeError::none) return e;
+  out.valid = raw(f, MALT_SIGNAL(Message::soil_estimate, "FrictionAngle")) != kNoEstimate;
+  out.friction_angle = out.valid ? get(f, MALT_SIGNAL(Message::soil_estimate, "FrictionAngle")) * kDegree : 0.0;
+  out.friction_angle_sigma = get(f, MALT_SIGNAL(Message::soil_estimate, "FrictionAngleSigma")) * kDegree;
+  out.bulk_cohesion = get(f, MALT_SIGNAL(Message::soil_estimate, "Cohesion"));
+  out.bulk_cohesion_sigma = get(f, MALT_SIGNAL(Message::soil_estimate, "CohesionSigma"));
+  out.failure_mode = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::soil_estimate, "FailureMode")));
+  out.flags = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::soil_estimate, "EstimateStatus")));
+  out.counter = static_cast<std::uint8_t>(raw(f, MALT_SIGNAL(Message::soil_estimate, "Counter")));
   return DecodeError::none;
 }
 

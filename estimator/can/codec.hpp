@@ -1,4 +1,4 @@
-// Typed encode/decode of the node's four frames, built on the signal table.
+// Typed encode/decode of the node's frames, built on the signal table.
 // Decoding checks DLC, RTR, CRC and the "not available" code; the rolling
 // counter is checked by the node core (it needs history).
 #pragma once
@@ -63,6 +63,19 @@ struct MeasuredForceMsg {
   std::uint8_t counter{0};
 };
 
+/// The soil identifier's estimate (node -> machine), SI inside: angles in
+/// radians here, degrees on the bus (converted in the codec, at the edge).
+struct SoilEstimateMsg {
+  bool valid{false};              ///< false: no estimate yet (FrictionAngle raw 2047)
+  double friction_angle{0};       ///< φ [rad]
+  double friction_angle_sigma{0}; ///< [rad]
+  double bulk_cohesion{0};        ///< C' [Pa]
+  double bulk_cohesion_sigma{0};  ///< [Pa]
+  std::uint8_t failure_mode{0};   ///< 0 general, 1 punching (malt::FailureMode)
+  std::uint8_t flags{0};          ///< malt::IdentifierFlag bits 0..6
+  std::uint8_t counter{0};
+};
+
 /// Payload (8 bytes, CRC in byte 7) of each frame; id/extended are set by ids.hpp.
 void encode_depth(const DepthMsg& m, Frame& f) noexcept;
 void encode_force(const ForceMsg& m, Frame& f, bool* saturated) noexcept;
@@ -70,9 +83,14 @@ void encode_status(const StatusMsg& m, Frame& f) noexcept;
 void encode_param(const ParamMsg& m, Frame& f) noexcept;
 
 void encode_measured_force(const MeasuredForceMsg& m, Frame& f) noexcept;
+/// Saturates the values at the DBC's ranges (the top raw codes read "that or
+/// more"); returns false if any had to saturate.
+bool encode_soil_estimate(const SoilEstimateMsg& m, Frame& f) noexcept;
 
 DecodeError decode_depth(const Frame& f, DepthMsg& out) noexcept;
+/// not_available for the raw 0xFFFFFF code.
 DecodeError decode_measured_force(const Frame& f, MeasuredForceMsg& out) noexcept;
+DecodeError decode_soil_estimate(const Frame& f, SoilEstimateMsg& out) noexcept;
 DecodeError decode_force(const Frame& f, ForceMsg& out) noexcept;
 DecodeError decode_status(const Frame& f, StatusMsg& out) noexcept;
 DecodeError decode_param(const Frame& f, ParamMsg& out) noexcept;

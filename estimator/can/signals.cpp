@@ -7,7 +7,7 @@ namespace malt::can {
 namespace {
 
 constexpr Message D = Message::depth, F = Message::force, S = Message::status, P = Message::param,
-                  M = Message::measured_force;
+                  M = Message::measured_force, E = Message::soil_estimate;
 
 // clang-format off
 // The single source of the node's scaling. Keep in step with msgs/can/malt_node.dbc
@@ -62,10 +62,20 @@ constexpr Signal kSignals[] = {
   {P, "Accuracy",          16, 32, false, true, 1, 0, 0, 3,       "",     17},
   {P, "SetIdCommit",  16, 12, false, false, 1,     0, 0, 4095,             "",   255},
   {P, "SetCrc16",     32, 16, false, false, 1,     0, 0, 65535,            "",   255},
-  // MEASURED_FORCE (load cell on the machine; not used by the node, read by replay)
-  {M, "MeasuredForce",  0, 24, false, false, 0.1,   0, 0, 1677721.5,        "N",   -1},
+  // MEASURED_FORCE (load cell on the machine; fed to the node's soil identifier
+  // when it is enabled, read by replay)
+  {M, "MeasuredForce",  0, 24, false, false, 0.1,   0, 0, 1677721.4,        "N",   -1},  // raw 0xFFFFFF = not available
   {M, "Counter",       48,  4, false, false, 1,     0, 0, 15,               "",    -1},
   {M, "CRC",           56,  8, false, false, 1,     0, 0, 255,              "",    -1},
+  // SOIL_ESTIMATE (node -> machine): the online soil identifier's estimate
+  {E, "FrictionAngle",       0, 11, false, false, 0.03, 0, 0, 61.32,     "deg", -1},  // raw 2047 = no estimate
+  {E, "FrictionAngleSigma", 11,  7, false, false, 0.1,  0, 0, 12.7,      "deg", -1},  // raw 127 = 12.7 or more
+  {E, "Cohesion",           18, 16, false, false, 5,    0, 0, 327675,    "Pa",  -1},  // raw 65535 = that or more
+  {E, "CohesionSigma",      34, 10, false, false, 20,   0, 0, 20460,     "Pa",  -1},  // raw 1023 = that or more
+  {E, "FailureMode",        44,  1, false, false, 1,    0, 0, 1,         "",    -1},
+  {E, "EstimateStatus",     45,  7, false, false, 1,    0, 0, 127,       "",    -1},
+  {E, "Counter",            52,  4, false, false, 1,    0, 0, 15,        "",    -1},
+  {E, "CRC",                56,  8, false, false, 1,    0, 0, 255,       "",    -1},
 };
 // clang-format on
 
@@ -89,6 +99,7 @@ const char* message_name(Message m) noexcept {
     case Message::status: return "STATUS";
     case Message::param: return "PARAM";
     case Message::measured_force: return "MEASURED_FORCE";
+    case Message::soil_estimate: return "SOIL_ESTIMATE";
   }
   return "?";
 }

@@ -7,7 +7,7 @@
 
 namespace malt::can {
 
-enum class Message : std::uint8_t { depth, force, status, param, measured_force };
+enum class Message : std::uint8_t { depth, force, status, param, measured_force, soil_estimate };
 
 struct Signal {
   Message message;

@@ -72,6 +72,8 @@ struct Reader : config::TomlReader {
 bool known_keys(Reader& r) {
   return r.known_keys({
       "can.interface", "can.id_format", "can.max_counter_delta", "can.depth_id", "can.force_id", "can.status_id", "can.param_id",
+      "can.soil_estimate_id", "j1939.soil_estimate_pgn", "identifier.enabled", "identifier.forgetting_factor",
+      "identifier.offset_half_range_m", "identifier.estimate_period_ms",
       "j1939.priority", "j1939.source_address", "j1939.peer_address", "j1939.depth_pgn", "j1939.force_pgn",
       "j1939.status_pgn", "j1939.param_pgn", "timing.depth_timeout_ms", "timing.status_period_ms",
       "timing.stale_force_period_ms", "timing.stale_policy", "process.lock_memory", "process.realtime_priority",
@@ -93,8 +95,9 @@ bool interface_name_fits(Reader& r, const std::string& name) {
 }
 
 /// Every message of the node needs its own id (11-bit) or PGN (J1939), the
-/// load cell's MEASURED_FORCE (fixed: 0x304, PGN 0xFF14) included: two
-/// messages on one id would be taken for each other.
+/// load cell's MEASURED_FORCE (fixed: 0x304, PGN 0xFF14) and SOIL_ESTIMATE
+/// (sent only with the identifier, but its id is kept free always) included:
+/// two messages on one id would be taken for each other.
 bool ids_are_distinct(Reader& r, const can::IdConfig& ids) {
   struct Use {
     const char* key;
@@ -104,19 +107,22 @@ bool ids_are_distinct(Reader& r, const can::IdConfig& ids) {
                           {"can.force_id", ids.force_id},
                           {"can.status_id", ids.status_id},
                           {"can.param_id", ids.param_id},
+                          {"can.soil_estimate_id", ids.soil_estimate_id},
                           {"MEASURED_FORCE (fixed)", ids.measured_force_id}};
   const Use j1939[] = {{"j1939.depth_pgn", ids.depth_pgn},
                        {"j1939.force_pgn", ids.force_pgn},
                        {"j1939.status_pgn", ids.status_pgn},
                        {"j1939.param_pgn", ids.param_pgn},
+                       {"j1939.soil_estimate_pgn", ids.soil_estimate_pgn},
                        {"MEASURED_FORCE (fixed)", ids.measured_force_pgn}};
+  constexpr int kCount = 6;
   const Use* uses = ids.j1939 ? j1939 : standard;
-  for (int a = 0; a < 5; ++a)
-    for (int b = a + 1; b < 5; ++b)
+  for (int a = 0; a < kCount; ++a)
+    for (int b = a + 1; b < kCount; ++b)
       if (uses[a].value == uses[b].value) {
         // Named by the key the file sets (the later one if it sets both;
         // never the fixed MEASURED_FORCE, which is last), at its line.
-        const bool b_named = b != 4 && (r.at(uses[b].key) != nullptr || r.at(uses[a].key) == nullptr);
+        const bool b_named = b != kCount - 1 && (r.at(uses[b].key) != nullptr || r.at(uses[a].key) == nullptr);
         const Use& key = b_named ? uses[b] : uses[a];
         const Use& other = b_named ? uses[a] : uses[b];
         char what[160];
@@ -126,6 +132,32 @@ bool ids_are_distinct(Reader& r, const can::IdConfig& ids) {
         return r.fail(n != nullptr ? n : r.at(other.key), key.key, what);
       }
   return true;
+}
+
+/// The identifier's settings: the reader's ranges first (file:line: key),
+/// then the identifier has the final word on the whole configuration.
+bool identifier_settings(Reader& r, FileConfig& c) {
+  IdentifierSettings& id = c.node.identifier;
+  double lambda = id.config.forgetting_factor;
+  double offset = id.config.offset_half_range;
+  if (!(r.boolean("identifier.enabled", id.enabled) && r.number("identifier.forgetting_factor", lambda, 0.5, 1.0) &&
+        r.number("identifier.offset_half_range_m", offset, 0.0, 1.0) &&
+        r.millis("identifier.estimate_period_ms", id.estimate_period)))
+    return false;
+  if (!(lambda > 0.5))  // (0.5, 1]: 0.5 itself forgets too fast to fit 2 gains
+    return r.fail(r.at("identifier.forgetting_factor"), "identifier.forgetting_factor", "must be in (0.5, 1]");
+  id.config.forgetting_factor = lambda;
+  id.config.offset_half_range = offset;
+  if (!id.enabled) return true;
+  Identifierd probe;
+  const IdentifierConfigResult v = Identifierd::configure(c.soil, c.intruder, c.options, id.config, probe);
+  if (v.ok()) return true;
+  const char* key = v.setting == IdentifierSetting::forgetting_factor   ? "identifier.forgetting_factor"
+                    : v.setting == IdentifierSetting::offset_half_range ? "identifier.offset_half_range_m"
+                                                                        : "identifier.enabled";
+  return r.fail(r.at(key), key,
+                std::string("is refused by the identifier: ") + status_name(v.status) + " (" +
+                    identifier_setting_name(v.setting) + ", docs/identifier.md)");
 }
 
 }  // namespace
@@ -140,6 +172,7 @@ bool parse_node_config(const std::string& text, const std::string& source_name, 
             r.choice<bool>("can.id_format", ids.j1939, {{"standard", false}, {"j1939", true}}) &&
             r.integer("can.depth_id", ids.depth_id, 0, 0x7FF) && r.integer("can.force_id", ids.force_id, 0, 0x7FF) &&
             r.integer("can.status_id", ids.status_id, 0, 0x7FF) && r.integer("can.param_id", ids.param_id, 0, 0x7FF) &&
+            r.integer("can.soil_estimate_id", ids.soil_estimate_id, 0, 0x7FF) &&
             r.integer("can.max_counter_delta", c.node.max_counter_delta, 1, kLargestMaxCounterDelta) &&
             r.integer("j1939.priority", ids.priority, 0, 7) &&
             r.integer("j1939.source_address", ids.source_address, 0, 253) &&
@@ -148,6 +181,7 @@ bool parse_node_config(const std::string& text, const std::string& source_name, 
             r.integer("j1939.force_pgn", ids.force_pgn, 0xFF00, 0xFFFF) &&
             r.integer("j1939.status_pgn", ids.status_pgn, 0xFF00, 0xFFFF) &&
             r.integer("j1939.param_pgn", ids.param_pgn, 0xFF00, 0xFFFF) &&
+            r.integer("j1939.soil_estimate_pgn", ids.soil_estimate_pgn, 0xFF00, 0xFFFF) &&
             r.millis("timing.depth_timeout_ms", c.node.depth_timeout) &&
             r.millis("timing.status_period_ms", c.node.status_period) &&
             r.millis("timing.stale_force_period_ms", c.node.stale_force_period) &&
@@ -164,6 +198,7 @@ bool parse_node_config(const std::string& text, const std::string& source_name, 
     ok = r.fail(r.at("process.reconnect_max_s"), "process.reconnect_max_s", "must be >= process.reconnect_min_s");
   for (const fields::InputField& f : fields::input_fields()) ok = ok && r.model_field(f, c.soil, c.intruder, c.options);
   if (ok) ok = r.model_verdict(c.soil, c.intruder, c.options);
+  if (ok) ok = identifier_settings(r, c);
   if (!ok) {
     error = r.error;
     return false;

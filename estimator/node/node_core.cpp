@@ -47,6 +47,19 @@ void NodeCore::install_model(const Modeld& model, std::uint16_t set_id) noexcept
   set_id_ = set_id;
 }
 
+IdentifierConfigResult NodeCore::configure_identifier(const Soil& soil, const Intruder& intruder,
+                                                      const Options& options) noexcept {
+  if (!config_.identifier.enabled) return {};
+  // A new soil or tool makes the old statistics meaningless: start afresh.
+  have_measured_counter_ = false;
+  samples_since_estimate_ = false;
+  last_soil_ = SoilEstimate<double>{};
+  const IdentifierConfigResult r =
+      Identifierd::configure(soil, intruder, options, config_.identifier.config, identifier_);
+  if (!r.ok()) identifier_ = Identifierd{};  // off, not stale: no estimate of the old tool
+  return r;
+}
+
 bool NodeCore::stale(Micros now) const noexcept {
   return have_depth_ && now - last_depth_time_ > config_.depth_timeout;
 }
@@ -71,6 +84,10 @@ void NodeCore::count_decode_error(can::DecodeError e) noexcept {
 Outputs NodeCore::on_frame(const Frame& frame, Micros now) noexcept {
   Outputs out;
   ++counters_.frames_in;
+  if (identifier_.configured() && can::is_measured_force(config_.ids, frame)) {
+    on_measured_force(frame, now);
+    return out;  // the estimate leaves in tick(), at its own period
+  }
   const auto kind = can::classify_rx(config_.ids, frame);
   if (!kind) {
     ++counters_.ignored;
@@ -127,6 +144,59 @@ void NodeCore::on_depth(const Frame& frame, Micros now, Outputs& out) noexcept {
   out.push(force_frame(extra));
 }
 
+void NodeCore::on_measured_force(const Frame& frame, Micros now) noexcept {
+  can::MeasuredForceMsg m;
+  const can::DecodeError e = can::decode_measured_force(frame, m);
+  if (e != can::DecodeError::none) {
+    count_decode_error(e);
+    return;
+  }
+  // Its own rolling counter, DEPTH's rule (repeat or too large a step:
+  // rejected, the expectation follows a jump). Lost frames are not counted:
+  // a lost load-cell sample costs the fit nothing but one sample.
+  if (have_measured_counter_) {
+    const auto delta = static_cast<std::uint8_t>((m.counter - last_measured_counter_) & 0x0FU);
+    if (delta == 0 || delta > config_.max_counter_delta) {
+      ++counters_.sequence_errors;
+      if (delta != 0) last_measured_counter_ = m.counter;
+      return;
+    }
+  }
+  have_measured_counter_ = true;
+  last_measured_counter_ = m.counter;
+  // The force belongs to the depth of the same instant: the last DEPTH,
+  // while it is fresh. Without one the sample cannot be placed.
+  if (!have_depth_ || stale(now)) {
+    ++counters_.measured_unpaired;
+    return;
+  }
+  // One update(): O(offset_count), no solve. The identifier itself rejects
+  // out-of-range input and ignores samples that are not deeper (retracting
+  // or stationary), its state kept; the flags say so in the next estimate.
+  (void)identifier_.update(last_depth_, m.force);
+  ++counters_.measured_ok;
+  samples_since_estimate_ = true;
+}
+
+Frame NodeCore::soil_estimate_frame() noexcept {
+  last_soil_ = identifier_.estimate();
+  can::SoilEstimateMsg sm;
+  sm.valid = last_soil_.valid;
+  sm.friction_angle = last_soil_.friction_angle;
+  sm.friction_angle_sigma = last_soil_.friction_angle_sigma;
+  sm.bulk_cohesion = last_soil_.bulk_cohesion;
+  sm.bulk_cohesion_sigma = last_soil_.bulk_cohesion_sigma;
+  sm.failure_mode = static_cast<std::uint8_t>(last_soil_.mode);
+  sm.flags = static_cast<std::uint8_t>(last_soil_.flags & 0x7FU);
+  sm.counter = soil_counter_;
+  soil_counter_ = static_cast<std::uint8_t>((soil_counter_ + 1U) & 0x0FU);
+  Frame f;
+  (void)can::encode_soil_estimate(sm, f);  // saturation: the top raw codes read "that or more"
+  can::address_tx(config_.ids, can::Message::soil_estimate, f);
+  ++counters_.soil_estimates_out;
+  return f;
+}
+
 Frame NodeCore::force_frame(std::uint8_t extra_status) noexcept {
   can::ForceMsg fm;
   fm.force = last_force_.force;
@@ -155,6 +225,15 @@ Outputs NodeCore::tick(Micros now) noexcept {
       last_stale_force_time_ = now;
       out.push(force_frame(can::force_stale));
     }
+  }
+  // The identifier's estimate (two bracketed solves) at its own period, and
+  // only when new samples came in: off the DEPTH -> FORCE path.
+  if (identifier_.configured() && samples_since_estimate_ &&
+      (!estimate_sent_ || now - last_estimate_time_ >= config_.identifier.estimate_period)) {
+    estimate_sent_ = true;
+    last_estimate_time_ = now;
+    samples_since_estimate_ = false;
+    out.push(soil_estimate_frame());
   }
   if (!status_sent_ || now - last_status_time_ >= config_.status_period) {
     status_sent_ = true;
@@ -248,6 +327,7 @@ void NodeCore::complete_param_request(const ParamRequest& request, const ConfigR
     set_id_ = request.set_id;
     param_result_ = param_none;
     ++counters_.param_accepted;
+    (void)configure_identifier(request.soil, request.intruder, request.options);
     return;
   }
   // The field says what was wrong (NaN and out-of-range alike).

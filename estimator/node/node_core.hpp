@@ -3,8 +3,10 @@
 // the replay tool are thin loops around it, so replay reproduces live
 // behaviour exactly.
 //
-//   on_frame(frame, now)  -> FORCE for each valid DEPTH (same call)
-//   tick(now)             -> STATUS heartbeat, stale handling
+//   on_frame(frame, now)  -> FORCE for each valid DEPTH (same call);
+//                            MEASURED_FORCE -> one identifier update()
+//   tick(now)             -> STATUS heartbeat, stale handling, and (with the
+//                            identifier) SOIL_ESTIMATE at its own period
 //   take_param_request()  -> a committed PARAM set to configure off the hot path
 //   complete_param_request(...) swaps the new model in whole, or keeps the old
 #pragma once
@@ -32,6 +34,16 @@ enum class StalePolicy : std::uint8_t {
 constexpr std::uint8_t kDefaultMaxCounterDelta = 2;
 constexpr std::uint8_t kLargestMaxCounterDelta = 7;
 
+/// The online soil identifier on the node (docs/identifier.md): one
+/// update() per accepted MEASURED_FORCE at the last fresh DEPTH, and one
+/// estimate() (the two bracketed solves) per estimate_period in tick(),
+/// never in the DEPTH -> FORCE call.
+struct IdentifierSettings {
+  bool enabled{false};
+  IdentifierConfig config{};          ///< forgetting factor, surface-offset range, ...
+  Micros estimate_period{100000};     ///< SOIL_ESTIMATE period while samples arrive [us]
+};
+
 struct NodeConfig {
   can::IdConfig ids;
   /// DEPTH counter rule, in the spirit of AUTOSAR E2E's MaxDeltaCounter: a
@@ -43,6 +55,7 @@ struct NodeConfig {
   Micros status_period{100000};       ///< STATUS heartbeat period [us]
   Micros stale_force_period{100000};  ///< FORCE period while stale, policy flag [us]
   StalePolicy stale_policy{StalePolicy::flag};
+  IdentifierSettings identifier{};
 };
 
 /// At most this many frames leave one call.
@@ -79,6 +92,10 @@ struct Counters {
   /// DEPTH frames missed before an accepted one, from its counter step (2
   /// and up): lost on the bus, or received and rejected (a bad CRC, say).
   std::uint32_t lost_frames{0};
+  /// MEASURED_FORCE frames fed to the identifier, and those dropped before
+  /// it (decode, counter, no fresh DEPTH to pair with: also in the error
+  /// counters above except the last), and SOIL_ESTIMATE frames sent.
+  std::uint32_t measured_ok{0}, measured_unpaired{0}, soil_estimates_out{0};
 };
 
 class NodeCore {
@@ -87,6 +104,12 @@ class NodeCore {
 
   /// The model to start with (from the configuration file) and its set id.
   void install_model(const Modeld& model, std::uint16_t set_id) noexcept;
+  /// Configures the soil identifier (when config.identifier.enabled) from
+  /// the same inputs as the model, with empty statistics. Also done by
+  /// complete_param_request for each accepted set. On a refusal the
+  /// identifier is off until the next accepted set.
+  IdentifierConfigResult configure_identifier(const Soil& soil, const Intruder& intruder,
+                                              const Options& options) noexcept;
 
   Outputs on_frame(const Frame& frame, Micros now) noexcept;
   Outputs tick(Micros now) noexcept;
@@ -105,10 +128,15 @@ class NodeCore {
   /// The last FORCE sent (for monitoring, e.g. LCM publication).
   const ForceResult<double>& last_force() const noexcept { return last_force_; }
   double last_depth() const noexcept { return last_depth_; }
+  /// The last SOIL_ESTIMATE's estimate (valid false before one).
+  const SoilEstimate<double>& last_soil_estimate() const noexcept { return last_soil_; }
+  bool identifier_active() const noexcept { return identifier_.configured(); }
 
  private:
   void on_depth(const Frame& frame, Micros now, Outputs& out) noexcept;
   void on_param(const Frame& frame) noexcept;
+  void on_measured_force(const Frame& frame, Micros now) noexcept;
+  Frame soil_estimate_frame() noexcept;
   void count_decode_error(can::DecodeError e) noexcept;
   Frame force_frame(std::uint8_t extra_status) noexcept;
   bool stale(Micros now) const noexcept;
@@ -128,7 +156,17 @@ class NodeCore {
   ForceResult<double> last_force_{};
   bool was_stale_{false};
 
+  // soil identifier (MEASURED_FORCE history, its own counter sequence)
+  Identifierd identifier_{};
+  bool have_measured_counter_{false};
+  std::uint8_t last_measured_counter_{0};
+  bool samples_since_estimate_{false};
+  bool estimate_sent_{false};
+  Micros last_estimate_time_{0};
+  SoilEstimate<double> last_soil_{};
+
   // outputs
+  std::uint8_t soil_counter_{0};
   std::uint8_t force_counter_{0};
   std::uint8_t status_counter_{0};
   bool status_sent_{false};

@@ -32,6 +32,7 @@
 #include "can/socketcan.hpp"
 #include "channels.hpp"
 #include "malt_rt/force_estimate_t.hpp"
+#include "malt_rt/soil_estimate_t.hpp"
 #include "fields/input_fields.hpp"
 #include "node/node_config.hpp"
 #include "node/node_core.hpp"
@@ -106,13 +107,24 @@ class ConfigWorker {
   std::thread thread_;
 };
 
-std::vector<malt::can::RxFilter> filters_for(const malt::can::IdConfig& ids) {
+/// DEPTH and PARAM always; MEASURED_FORCE only when the identifier reads it.
+std::vector<malt::can::RxFilter> filters_for(const malt::can::IdConfig& ids, bool identifier) {
   using malt::can::Message;
-  if (!ids.j1939)
-    return {{malt::can::id_of(ids, Message::depth), 0x7FF, false}, {malt::can::id_of(ids, Message::param), 0x7FF, false}};
-  // Match the PGN (bits 8..25); any priority and, unless pinned, any source.
-  const std::uint32_t mask = ids.peer_address >= 0 ? 0x03FFFFFFU : 0x03FFFF00U;
-  return {{malt::can::id_of(ids, Message::depth), mask, true}, {malt::can::id_of(ids, Message::param), mask, true}};
+  std::vector<Message> in{Message::depth, Message::param};
+  if (identifier) in.push_back(Message::measured_force);
+  std::vector<malt::can::RxFilter> out;
+  for (Message m : in) {
+    if (!ids.j1939) {
+      out.push_back({malt::can::id_of(ids, m), 0x7FF, false});
+      continue;
+    }
+    // Match the PGN (bits 8..25); any priority and, unless pinned, any source.
+    // id_of gives MEASURED_FORCE this node's SA: the peer's replaces it here.
+    std::uint32_t id = malt::can::id_of(ids, m);
+    if (ids.peer_address >= 0) id = (id & ~0xFFU) | static_cast<std::uint32_t>(ids.peer_address);
+    out.push_back({id, ids.peer_address >= 0 ? 0x03FFFFFFU : 0x03FFFF00U, true});
+  }
+  return out;
 }
 
 struct Publisher {
@@ -132,6 +144,31 @@ struct Publisher {
     m.param_set_id = core.param_set_id();
     const int n = m.encode(buffer, 0, sizeof buffer);  // fixed buffer: no allocation per message on our side
     if (n > 0) bus->publish(malt::channels::force_estimate, buffer, static_cast<unsigned>(n));
+  }
+  void publish_soil(const malt::node::NodeCore& core) {
+    if (!bus) return;
+    const malt::SoilEstimate<double>& e = core.last_soil_estimate();
+    malt_rt::soil_estimate_t m{};
+    m.utime = monotonic_us();
+    m.valid = e.valid;
+    m.failure_mode = static_cast<std::int8_t>(e.mode);
+    m.friction_angle = e.friction_angle;
+    m.friction_angle_sigma = e.friction_angle_sigma;
+    m.bulk_cohesion = e.bulk_cohesion;
+    m.bulk_cohesion_sigma = e.bulk_cohesion_sigma;
+    m.surface_offset = e.surface_offset;
+    m.surface_offset_sigma = e.surface_offset_sigma;
+    m.condition = e.condition;
+    m.residual_rms = e.residual_rms;
+    m.depth_range = e.depth_range;
+    m.accepted = static_cast<std::int32_t>(e.accepted);
+    m.ignored = static_cast<std::int32_t>(e.ignored);
+    m.rejected = static_cast<std::int32_t>(e.rejected);
+    m.outliers = static_cast<std::int32_t>(e.outliers);
+    m.flags = static_cast<std::int16_t>(e.flags);
+    m.param_set_id = core.param_set_id();
+    const int n = m.encode(buffer, 0, sizeof buffer);
+    if (n > 0) bus->publish(malt::channels::soil_estimate, buffer, static_cast<unsigned>(n));
   }
 };
 
@@ -217,6 +254,13 @@ int main(int argc, char** argv) {
 
   malt::node::NodeCore core(cfg.node);
   core.install_model(model, cfg.param_set_id);
+  // The file's settings were checked with this very configuration on load.
+  const malt::IdentifierConfigResult ir = core.configure_identifier(cfg.soil, cfg.intruder, cfg.options);
+  if (!ir.ok()) {
+    std::fprintf(stderr, "malt-can-node: %s: identifier: %s (%s)\n", config_path.c_str(), malt::status_name(ir.status),
+                 malt::identifier_setting_name(ir.setting));
+    return 2;
+  }
   Publisher publisher;
   if (!cfg.process.lcm_url.empty()) {
     publisher.bus = std::make_unique<lcm::LCM>(cfg.process.lcm_url);
@@ -251,7 +295,7 @@ int main(int argc, char** argv) {
   }
   ConfigWorker worker(notify_fd);
   malt::can::SocketCanBus bus;
-  const auto filters = filters_for(cfg.node.ids);
+  const auto filters = filters_for(cfg.node.ids, cfg.node.identifier.enabled);
   double backoff = cfg.process.reconnect_min_s;
   Micros next_attempt = 0;
   const Micros start = monotonic_us();
@@ -296,7 +340,9 @@ int main(int argc, char** argv) {
       } else if (fd == timer_fd) {
         std::uint64_t expirations;
         if (::read(timer_fd, &expirations, sizeof expirations) < 0) { /* spurious wakeup */ }
+        const std::uint32_t estimates = core.counters().soil_estimates_out;
         send_all(core.tick(monotonic_us()));
+        if (core.counters().soil_estimates_out != estimates) publisher.publish_soil(core);
         if (duration_s > 0 && monotonic_us() - start > static_cast<Micros>(duration_s * 1e6)) running = false;
       } else if (fd == notify_fd) {
         std::uint64_t count;
@@ -338,9 +384,11 @@ int main(int argc, char** argv) {
   const malt::node::Counters& c = core.counters();
   if (stats)
     std::printf("frames_in=%u depth_ok=%u forces_out=%u crc_errors=%u sequence_errors=%u lost_frames=%u "
-                "dlc_errors=%u range_errors=%u timeouts=%u param_accepted=%u param_rejected=%u param_set=%u\n",
+                "dlc_errors=%u range_errors=%u timeouts=%u param_accepted=%u param_rejected=%u param_set=%u "
+                "measured_ok=%u measured_unpaired=%u soil_estimates_out=%u\n",
                 c.frames_in, c.depth_ok, c.forces_out, c.crc_errors, c.sequence_errors, c.lost_frames, c.dlc_errors,
-                c.range_errors, c.timeouts, c.param_accepted, c.param_rejected, core.param_set_id());
+                c.range_errors, c.timeouts, c.param_accepted, c.param_rejected, core.param_set_id(), c.measured_ok,
+                c.measured_unpaired, c.soil_estimates_out);
   std::fprintf(stderr, "malt-can-node: stopped\n");
   return 0;
 }

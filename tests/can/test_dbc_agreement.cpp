@@ -22,7 +22,7 @@ std::vector<malt::can::DbcMessage> load() {
 
 TEST(DbcAgreement, EveryCodecSignalIsInTheDbcWithTheSameLayoutAndScaling) {
   const auto msgs = load();
-  ASSERT_EQ(msgs.size(), 5u);
+  ASSERT_EQ(msgs.size(), 6u);
   const malt::can::IdConfig ids;  // the DBC shows the default 11-bit ids
   std::size_t n = 0;
   const malt::can::Signal* table = malt::can::signal_table(&n);

@@ -1,5 +1,6 @@
 // The node's steady-state work (DEPTH in, FORCE out, ticks, STATUS, PARAM
-// assembly and the model swap) touches no heap: counted, asserted zero.
+// assembly and the model swap, MEASURED_FORCE into the soil identifier and
+// SOIL_ESTIMATE out) touches no heap: counted, asserted zero.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -32,22 +33,31 @@ extern "C" void* malloc(std::size_t n) {
 TEST(NodeNoAllocation, SteadyStateLoopWork) {
   using namespace malt;
   node::NodeConfig cfg;
+  cfg.identifier.enabled = true;
+  cfg.identifier.estimate_period = 4000;
   Modeld model;
   ASSERT_TRUE(Modeld::configure(Soil{}, Intruder{}, Options{}, model).ok());
   node::NodeCore core(cfg);
   core.install_model(model, 1);
+  ASSERT_TRUE(core.configure_identifier(Soil{}, Intruder{}, Options{}).ok());
   float v[18];
   node_test::param_values(Soil{}, Intruder{}, Options{}, v);
   can::Frame params[19];
   const int n = node_test::param_frames(2, v, params);
   can::Frame depths[16];
-  for (int i = 0; i < 16; ++i) depths[i] = node_test::depth_frame(0.001 * i, static_cast<std::uint8_t>(i));
+  can::Frame loads[16];
+  for (int i = 0; i < 16; ++i) {
+    depths[i] = node_test::depth_frame(0.001 * i, static_cast<std::uint8_t>(i));
+    can::encode_measured_force(can::MeasuredForceMsg{10.0 * i, static_cast<std::uint8_t>(i)}, loads[i]);
+    can::address_tx(cfg.ids, can::Message::measured_force, loads[i]);
+  }
   long forces = 0;
   g_allocations = 0;
   g_counting = true;
   for (int round = 0; round < 50; ++round) {
     for (int i = 0; i < 16; ++i) {
       forces += core.on_frame(depths[i], round * 16000 + i * 1000).count;
+      core.on_frame(loads[i], round * 16000 + i * 1000 + 100);
       forces += core.tick(round * 16000 + i * 1000 + 500).count;
     }
   }
@@ -62,4 +72,6 @@ TEST(NodeNoAllocation, SteadyStateLoopWork) {
   EXPECT_TRUE(pending);
   EXPECT_GT(forces, 800);
   EXPECT_EQ(core.param_set_id(), 2);
+  EXPECT_EQ(core.counters().measured_ok, 800u);
+  EXPECT_GT(core.counters().soil_estimates_out, 100u);
 }
