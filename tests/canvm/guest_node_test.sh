@@ -13,6 +13,9 @@ stale_force_period_ms = 100
 stale_policy = "flag"
 [soil]
 cohesion = 800.0
+[identifier]
+enabled = true
+estimate_period_ms = 100
 TOML
 sed 's/stale_policy = "flag"/stale_policy = "stop"/' /tmp/node.toml > /tmp/node_stop.toml
 

@@ -5,9 +5,12 @@
 // counter, one DEPTH lost on the way (the next, a counter step of 2, must be
 // answered: the node's default max_counter_delta), one counter jump of 4
 // (rejected), a PARAM set (tooth_count 2, set id 9), then a pause long
-// enough to go stale, then fresh DEPTH frames. The node runs with the
-// guest's node.toml (depth timeout 200 ms, stale FORCE every 100 ms, the
-// default counter rule).
+// enough to go stale, then fresh DEPTH frames. The first 40 DEPTH frames
+// are each followed, 2 ms later, by the load cell's MEASURED_FORCE (the
+// model's force, to the frame's 0.1 N): the node's soil identifier must
+// answer with SOIL_ESTIMATE frames. The node runs with the guest's
+// node.toml (depth timeout 200 ms, stale FORCE every 100 ms, the default
+// counter rule, identifier enabled with a 100 ms estimate period).
 #include <cmath>
 #include <deque>
 #include <cstdio>
@@ -29,6 +32,8 @@ constexpr can::Micros kStep = 10000;  // 100 Hz DEPTH
 // The node's accepted counter step (node::kDefaultMaxCounterDelta; the
 // guest's node.toml leaves it at its default).
 constexpr int kMaxCounterDelta = 2;
+constexpr std::uint32_t kMeasuredForceId = 0x304, kSoilEstimateId = 0x305;
+constexpr int kMeasuredSamples = 40;  // one per DEPTH 1..40 mm
 
 Modeld reference_model(std::uint16_t teeth) {
   Soil soil;
@@ -52,7 +57,15 @@ int make_input(const std::string& path) {
     emit(node_test::depth_frame(z, counter));
     counter = static_cast<std::uint8_t>((counter + 1) & 15);
   };
-  for (int i = 1; i <= 40; ++i) depth(0.001 * i);
+  const Modeld truth = reference_model(1);
+  for (int i = 1; i <= kMeasuredSamples; ++i) {
+    depth(0.001 * i);
+    can::Frame load;  // 2 ms after its DEPTH, before the next
+    can::encode_measured_force(can::MeasuredForceMsg{truth.force(0.001 * i).force, static_cast<std::uint8_t>((i - 1) & 15)},
+                               load);
+    load.id = kMeasuredForceId;
+    out << can::format_candump_line(can::LogFrame{t - kStep + 2000, "vcan0", load}) << "\n";
+  }
   can::Frame bad = node_test::depth_frame(0.041, counter);
   bad.data[7] ^= 0xFF;  // bad CRC
   emit(bad);
@@ -129,9 +142,22 @@ int check(const std::string& path) {
   std::deque<Pending> pending;
   bool have_counter = false;
   std::uint8_t last_counter = 0;
+  int estimates = 0, estimate_counter_breaks = 0;
+  can::SoilEstimateMsg last_estimate{};
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const can::Frame& f = frames[i].frame;
     if (f.id == 0x303) param_seen = true;
+    if (f.id == kSoilEstimateId) {  // CRC checked by the decoder; counter from 0, +1 each
+      can::SoilEstimateMsg e;
+      if (can::decode_soil_estimate(f, e) != can::DecodeError::none) {
+        expect(false, "a SOIL_ESTIMATE frame does not decode (line " + std::to_string(i + 1) + ")");
+        continue;
+      }
+      if (e.counter != (estimates & 15)) ++estimate_counter_breaks;
+      ++estimates;
+      last_estimate = e;
+      continue;
+    }
     if (f.id == 0x302) have_status = can::decode_status(f, last_status) == can::DecodeError::none || have_status;
     if (f.id == 0x301) {
       can::ForceMsg fm;
@@ -188,6 +214,22 @@ int check(const std::string& path) {
          "STATUS counters crc/dlc/sequence = " + std::to_string(last_status.crc_errors) + "/" +
              std::to_string(last_status.dlc_errors) + "/" + std::to_string(last_status.sequence_errors) +
              ", expected 1/1/2 (the repeat and the jump; the lost frame is not an error)");
+  // The soil identifier: a few estimates over the 400 ms of load-cell data
+  // (100 ms period), none after it; the last near the configured soil.
+  const Soil configured = [] {
+    Soil soil;
+    soil.cohesion = 800;
+    return soil;
+  }();
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  std::printf("check: %d SOIL_ESTIMATE frames, last phi %.2f deg (+- %.2f), C' %.0f Pa (+- %.0f), flags 0x%02X\n",
+              estimates, last_estimate.friction_angle / kDeg, last_estimate.friction_angle_sigma / kDeg,
+              last_estimate.bulk_cohesion, last_estimate.bulk_cohesion_sigma, last_estimate.flags);
+  expect(estimates >= 3 && estimates <= 6, "expected 3 to 6 SOIL_ESTIMATE frames, saw " + std::to_string(estimates));
+  expect(estimate_counter_breaks == 0, "SOIL_ESTIMATE counter not 0, 1, 2, ...");
+  expect(last_estimate.valid && std::fabs(last_estimate.friction_angle - configured.friction_angle) < 1.0 * kDeg,
+         "last SOIL_ESTIMATE phi " + std::to_string(last_estimate.friction_angle / kDeg) + " deg, expected " +
+             std::to_string(configured.friction_angle / kDeg) + " +- 1");
   expect(last_status.param_set_id == 9, "STATUS param set id " + std::to_string(last_status.param_set_id) + ", expected 9");
   return failures == 0 ? 0 : 1;
 }
@@ -197,10 +239,13 @@ int simulate(const std::string& in_path, const std::string& out_path) {
   node::NodeConfig cfg;
   cfg.depth_timeout = 200000;
   cfg.stale_force_period = 100000;
+  cfg.identifier.enabled = true;
+  cfg.identifier.estimate_period = 100000;
   Soil soil;
   soil.cohesion = 800;
   node::NodeCore core(cfg);
   core.install_model(reference_model(1), 0);
+  if (!core.configure_identifier(soil, Intruder{}, Options{}).ok()) return 1;
   std::ifstream in(in_path);
   std::ofstream out(out_path);
   std::string line, why;
