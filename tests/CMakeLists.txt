@@ -32,6 +32,9 @@ malt_test(test_firmware_unit LABEL unit
   LIBS malt)
 target_include_directories(test_firmware_unit PRIVATE ${PROJECT_SOURCE_DIR}/firmware_lib/src)
 
+# The online soil identifier on synthetic runs (docs/identifier.md).
+malt_test(test_identifier LABEL unit SOURCES firmware/test_identifier.cpp LIBS malt)
+
 malt_test(test_firmware_reference LABEL reference
   SOURCES firmware/test_general_failure.cpp firmware/test_reference.cpp firmware/test_corners.cpp
           firmware/test_float_accuracy.cpp
@@ -78,7 +81,9 @@ set_tests_properties(link_guard_refuses_forbidden_links PROPERTIES LABELS unit T
 if(TARGET malt_node_config)
   malt_test(test_can_node LABEL unit
     SOURCES can/test_can_codec.cpp can/test_dbc_agreement.cpp can/test_node_core.cpp can/test_node_config.cpp
+          can/test_identifier_quantum.cpp can/test_node_identifier.cpp
     LIBS malt_node_config)
+  target_include_directories(test_can_node PRIVATE ${PROJECT_SOURCE_DIR}/tests/firmware)
   target_compile_definitions(test_can_node PRIVATE MALT_DBC_PATH="${PROJECT_SOURCE_DIR}/msgs/can/malt_node.dbc"
                                                    MALT_EXAMPLE_CONFIG="${PROJECT_SOURCE_DIR}/config/node.example.toml")
   if(MALT_COUNT_ALLOCATIONS)
@@ -155,6 +160,11 @@ if(TARGET malt_sim_run)
   # against each other (measured: 12 s + 14 s alone, 237 s each together).
   malt_test(test_dem_runs LABEL dem PROCESSORS 2 SOURCES sim/test_dem_runs.cpp LIBS malt_sim_run)
   target_compile_definitions(test_dem_runs PRIVATE MALT_SCENES_DIR="${PROJECT_SOURCE_DIR}/sim/scenes")
+endif()
+if(TARGET malt_cli)  # `malt identify` on a CSV of known answer, bad rows named
+  add_test(NAME identify_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estimator/identify_cli.sh $<TARGET_FILE:malt_cli>
+                                     ${CMAKE_CURRENT_BINARY_DIR}/identify_cli)
+  set_tests_properties(identify_cli PROPERTIES LABELS unit TIMEOUT 60)
 endif()
 if(TARGET malt_sim AND TARGET malt_cli)
   add_test(NAME sim_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/sim_cli.sh $<TARGET_FILE:malt_sim>
