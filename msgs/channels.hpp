@@ -7,4 +7,5 @@ constexpr const char* dem_sample = "MALT_DEM_SAMPLE";
 constexpr const char* dem_end = "MALT_DEM_END";
 constexpr const char* validation = "MALT_VALIDATION";
 constexpr const char* force_estimate = "MALT_FORCE_ESTIMATE";
+constexpr const char* repose_result = "MALT_REPOSE_RESULT";
 }  // namespace malt::channels

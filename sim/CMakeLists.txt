@@ -36,10 +36,11 @@ malt_warnings(malt_sim_scene)
 
 # Protocols (bed preparation, penetration), checkpoints, LCM messages and
 # the run's event log (msgs/: shared with the estimator, which sim does not link).
-add_library(malt_sim_run protocols/bed_analysis.cpp protocols/penetration_run.cpp protocols/bed_reuse.cpp io/checkpoint.cpp
-  io/saved_run.cpp io/prepared_bed.cpp io/run_messages.cpp io/run_log.cpp)
+add_library(malt_sim_run protocols/bed_analysis.cpp protocols/penetration_run.cpp protocols/bed_reuse.cpp protocols/repose_run.cpp io/checkpoint.cpp
+  io/saved_run.cpp io/prepared_bed.cpp io/run_messages.cpp io/run_log.cpp io/repose_checkpoint.cpp
+  io/repose_result.cpp)
 target_include_directories(malt_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(malt_sim_run PUBLIC malt_sim_scene malt_sim_io malt_msgs malt_lcmlog)
+target_link_libraries(malt_sim_run PUBLIC malt_sim_scene malt_sim_io malt_sim_analysis malt_msgs malt_lcmlog)
 malt_warnings(malt_sim_run)
 
 # The command-line program.

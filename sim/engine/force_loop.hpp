@@ -211,6 +211,7 @@ void World::grain_pass(std::uint32_t first, std::uint32_t last, const LawConstan
   const double dt = s_.timestep, half_dt = 0.5 * s_.timestep, blowup = s_.blowup_overlap;
   const Vec3 apex = intruder_.apex, v_intruder = intruder_.velocity;
   const Vec3 box = with_intruder ? surface_->half_extent() : Vec3(Vec3::Zero());
+  const bool with_walls = walls_.any();
   std::size_t next_failure = 0;
   const std::size_t failures = mine.failures.size();
   for (std::uint32_t i = first; i < last; ++i) {
@@ -259,6 +260,7 @@ void World::grain_pass(std::uint32_t first, std::uint32_t last, const LawConstan
         forget(hist_.intruder[i]);
       }
     }
+    if (with_walls) walls_on_grain<E>(i, law, dt, blowup, f, t, bad, partner);
     const bool finite = std::isfinite(f.x()) & std::isfinite(f.y()) & std::isfinite(f.z()) &
                         std::isfinite(t.squaredNorm()) & std::isfinite(xi.squaredNorm());  // one branch
     if (!finite && bad == nullptr) {
@@ -276,6 +278,36 @@ void World::grain_pass(std::uint32_t first, std::uint32_t last, const LawConstan
     kick(i, vi, wi, f, t, half_dt);
     if (bad != nullptr) record_failure(i, bad, partner, partner_id, failed, error);
   }
+}
+
+/// The cylinder (moving up at its lift speed) and the saucer: the same
+/// wall_contact() as the floor and the intruder, with the walls' friction.
+template <class E>
+void World::walls_on_grain(std::uint32_t i, const LawConstants& law, double dt, double blowup, Vec3& f, Vec3& t,
+                           const char*& bad, const char*& partner) {
+  const Vec3 xi = p_.x[i], vi = v_half_[i], wi = w_half_[i];
+  const double ri = p_.r[i], mi = p_.m[i];
+  auto touch = [&](bool present, const SurfaceQuery& q, const Vec3& v_wall, PairHistory& h,
+                   const char* name) {
+    if (!present || q.gap >= ri) {
+      forget(h);
+      return;
+    }
+    const ContactResult c = wall_contact<E>(law, q.normal, q.gap, ri, mi, vi, wi, v_wall, walls_.friction, dt, h);
+    f += c.force;
+    t += c.torque;
+    if (c.active && c.overlap > blowup * ri && bad == nullptr) {
+      bad = "overlap blow-up against a wall of the sand pile";
+      partner = name;
+    }
+  };
+  const CylinderWall& cyl = walls_.cylinder;
+  const SaucerWall& sau = walls_.saucer;
+  const Vec3 cyl_axis(cyl.axis_x, cyl.axis_y, 0.0), sau_axis(sau.axis_x, sau.axis_y, 0.0);
+  const SurfaceQuery qc = cyl.present ? cylinder_query(cyl, s_.domain.image(xi - cyl_axis)) : SurfaceQuery{};
+  touch(cyl.present, qc, Vec3(0, 0, cyl.lift_speed), hist_.cylinder[i], "cylinder");
+  const SurfaceQuery qs = sau.present ? saucer_query(sau, s_.domain.image(xi - sau_axis)) : SurfaceQuery{};
+  touch(sau.present, qs, Vec3::Zero(), hist_.saucer[i], "saucer");
 }
 
 /// The step's velocities from the half-step ones vi, wi, and the next

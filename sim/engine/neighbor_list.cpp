@@ -202,13 +202,14 @@ CellOrder sort_by_cell(Particles& p, ParticleHistories& hist, const CellGrid& gr
   std::vector<std::uint32_t> fill(s.start.begin(), s.start.end() - 1);
   for (std::size_t i = 0; i < n; ++i) s.order[fill[s.cell_before[i]]++] = static_cast<std::uint32_t>(i);
   p.permute(s.order);
-  std::vector<PairHistory> fl(n), in(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    fl[k] = hist.floor[s.order[k]];
-    in[k] = hist.intruder[s.order[k]];
+  // Every per-grain wall history follows its grain (one without walls may
+  // not be sized yet: it is then made, empty).
+  for (std::vector<PairHistory>* walls : {&hist.floor, &hist.intruder, &hist.cylinder, &hist.saucer}) {
+    if (walls->size() != n) walls->assign(n, PairHistory{});
+    std::vector<PairHistory> sorted(n);
+    for (std::size_t k = 0; k < n; ++k) sorted[k] = (*walls)[s.order[k]];
+    walls->swap(sorted);
   }
-  hist.floor.swap(fl);
-  hist.intruder.swap(in);
   hist.x_at_build = p.x;
   return s;
 }

@@ -31,6 +31,8 @@ struct NeighborEntry {
 struct ParticleHistories {
   std::vector<PairHistory> floor;     ///< contact with the floor
   std::vector<PairHistory> intruder;  ///< contact with the intruder
+  std::vector<PairHistory> cylinder;  ///< contact with the sand pile's cylinder (engine/walls.hpp)
+  std::vector<PairHistory> saucer;    ///< contact with the sand pile's saucer
   std::vector<Vec3> x_at_build;       ///< position at the last rebuild (skin check)
 };
 

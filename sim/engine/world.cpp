@@ -58,12 +58,19 @@ void World::set_intruder(const IntruderGeometry& g, const Vec3& apex, const Vec3
   for (auto& h : hist_.intruder) h = PairHistory{};
 }
 
+void World::set_walls(const Walls& w) {
+  walls_ = w;
+  for (auto* h : {&hist_.cylinder, &hist_.saucer}) h->assign(p_.size(), PairHistory{});
+}
+
 void World::add_particle(const Vec3& x, double radius) {
   Vec3 pos = x;
   s_.domain.wrap(pos);
   p_.add(pos, radius, s_.material.density);
   hist_.floor.emplace_back();
   hist_.intruder.emplace_back();
+  hist_.cylinder.resize(hist_.floor.size());
+  hist_.saucer.resize(hist_.floor.size());
   half_ready_ = false;
 }
 
@@ -124,7 +131,7 @@ double World::elastic_energy() const {
 std::size_t World::memory_bytes() const {
   const std::size_t n = p_.size();
   return n * (5 * sizeof(Vec3) + 4 * sizeof(double) + sizeof(std::uint32_t)) +
-         hist_.floor.capacity() * sizeof(PairHistory) * 2 + hist_.x_at_build.capacity() * sizeof(Vec3) +
+         hist_.floor.capacity() * sizeof(PairHistory) * 4 + hist_.x_at_build.capacity() * sizeof(Vec3) +
          list_.bytes() +
          (recv_f_.capacity() + recv_t_.capacity() + slot_f_.capacity() + slot_t_.capacity() + v_half_.capacity() +
           w_half_.capacity()) * sizeof(Vec3) +
@@ -175,6 +182,7 @@ bool World::step(StepError& error) {
     }
   }
   if (intruder_.present) intruder_.apex += dt * intruder_.velocity;
+  if (walls_.cylinder.present) walls_.cylinder.bottom += dt * walls_.cylinder.lift_speed;
   if (list_.moved_too_far(moved2)) {
     list_.build(p_, hist_, s_.domain, build_threads());
     make_half_step_velocities();  // the particles were re-sorted: in their new order

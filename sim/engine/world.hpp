@@ -13,6 +13,7 @@
 #include "engine/particles.hpp"
 #include "engine/pair_block.hpp"
 #include "engine/partner_plan.hpp"
+#include "engine/walls.hpp"
 #include "geometry/intruder_surface.hpp"
 
 namespace malt::sim {
@@ -69,6 +70,14 @@ class World {
   explicit World(const WorldSettings& s);
   void set_intruder(const IntruderGeometry& g, const Vec3& apex, const Vec3& velocity);
   void remove_intruder() { intruder_.present = false; }
+  /// The sand pile's cylinder and saucer (engine/walls.hpp); a lifted
+  /// cylinder's bottom rises by lift_speed Δt each step. Putting in walls
+  /// forgets every grain's wall contacts.
+  void set_walls(const Walls& w);
+  const Walls& walls() const { return walls_; }
+  /// The walls as they move (checkpoints restore them; the protocol takes
+  /// the cylinder out once lifted clear).
+  Walls& walls_state() { return walls_; }
   void set_grains(const GrainInteraction& g) { s_.grains = g; }
   void set_effects(std::uint32_t mask);
 
@@ -128,6 +137,7 @@ class World {
   NeighborList list_;
   IntruderState intruder_;
   std::unique_ptr<IntruderSurface> surface_;
+  Walls walls_;
   // What each grain receives from the pairs in other grains' lists (force,
   // torque), added to f and t and zeroed in the force loop's last pass; and
   // the slots of the entries whose partner is fed by more than one thread
@@ -181,6 +191,10 @@ class World {
   MALT_SIM_INLINE void give(std::uint32_t j, std::uint32_t slot, const Vec3& f, const Vec3& t);
   MALT_SIM_INLINE void note_pair_blowup(ThreadScratch& mine, std::uint32_t i, std::uint32_t partner);
   MALT_SIM_INLINE void sum_shared_slots();
+  /// Grain i against the cylinder and the saucer (walls present only).
+  template <class E>
+  [[gnu::noinline]] void walls_on_grain(std::uint32_t i, const LawConstants& law, double dt, double blowup, Vec3& f, Vec3& t,
+                      const char*& bad, const char*& partner);
   template <std::uint32_t Mask>
   [[gnu::noinline]] void grain_pass(std::uint32_t first, std::uint32_t last, const LawConstants& law,
                                     const GrainInteraction& grains, bool with_intruder, ThreadScratch& mine,

@@ -207,6 +207,22 @@ bool open_payload(const std::string& all, const std::string& name, std::string& 
 
 }  // namespace
 
+void append_history_bytes(std::string& bytes, const PairHistory& h) {
+  Out o;
+  o.history(h);
+  bytes += o.b;
+}
+
+bool read_history_bytes(const std::string& bytes, std::size_t& at, PairHistory& h) {
+  In in{bytes, at};
+  h = in.history();
+  if (!in.ok) return false;
+  at = in.at;
+  return true;
+}
+
+std::uint64_t checkpoint_checksum(const std::string& bytes) { return fnv1a(bytes); }
+
 bool read_checkpoint_file(const std::string& path, std::string& bytes, std::string& error) {
   // A regular file: a resume reads it twice (the scene, then the state).
   return read_input_file(path, "checkpoint", InputKind::regular_file, bytes, error);

@@ -14,6 +14,7 @@
 // written to <path>.tmp, flushed and renamed, so a crash never leaves a torn
 // checkpoint under the real name.
 #pragma once
+#include <cstdint>
 #include <string>
 
 #include "protocols/penetration_run.hpp"
@@ -64,5 +65,12 @@ bool checkpoint_origin_from_bytes(const std::string& bytes, const std::string& n
                                   std::string& error);
 bool load_checkpoint_from_bytes(const std::string& bytes, const std::string& name, PenetrationRun& run,
                                 std::string& error, CheckpointUse use = CheckpointUse::resume);
+
+/// For files that carry a checkpoint inside them (io/repose_checkpoint.hpp):
+/// one contact history in this format's layout, read back from `at` (false
+/// past the end), and the format's checksum.
+void append_history_bytes(std::string& bytes, const PairHistory& h);
+bool read_history_bytes(const std::string& bytes, std::size_t& at, PairHistory& h);
+std::uint64_t checkpoint_checksum(const std::string& bytes);
 
 }  // namespace malt::sim

@@ -17,9 +17,10 @@ const char* phase_name(Phase p) {
 
 PenetrationRun::PenetrationRun(const Scene& scene) : scene_(scene), world_(scene.world) {}
 
-void PenetrationRun::start() {
+void PenetrationRun::start(const RainColumn* column) {
   // A loose lattice with random jitter (deterministic from the seed), every
-  // grain at rest: the column falls and settles onto the floor.
+  // grain at rest: the column falls and settles onto the floor (or, into a
+  // column, onto its base).
   const std::vector<double> radii = grain_radii(scene_);
   double r_max = 0;
   for (double r : radii) r_max = std::fmax(r_max, r);
@@ -29,14 +30,31 @@ void PenetrationRun::start() {
   const double ax = d.lx / nx, ay = d.ly / ny;
   std::mt19937_64 rng(scene_.seed ^ 0x5eedULL);
   std::uniform_real_distribution<double> jitter(-0.08 * a, 0.08 * a);
+  const std::size_t per_layer = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+  auto site = [&](std::size_t k) {  // lattice site k, layer by layer, before jitter
+    const std::size_t in_layer = k % per_layer;
+    return Vec3((static_cast<double>(in_layer % static_cast<std::size_t>(nx)) + 0.5) * ax,
+                (static_cast<double>(in_layer / static_cast<std::size_t>(nx)) + 0.5) * ay,
+                static_cast<double>(k / per_layer));  // z: the layer
+  };
+  // Into a column: only the sites whose jittered grain stays inside it.
+  auto inside = [&](const Vec3& x) {
+    if (column == nullptr) return true;
+    return std::hypot(x.x() - column->axis_x, x.y() - column->axis_y) < column->radius - r_max - 0.12 * a;
+  };
+  std::size_t sites_in_layer = 0;
+  for (std::size_t k = 0; k < per_layer; ++k) sites_in_layer += inside(site(k)) ? 1 : 0;
+  const double base = column != nullptr ? column->base : 0.0;
   double top = 0;
-  for (std::size_t k = 0; k < radii.size(); ++k) {
-    const std::size_t layer = k / static_cast<std::size_t>(nx * ny), in_layer = k % static_cast<std::size_t>(nx * ny);
-    const double x = (static_cast<double>(in_layer % static_cast<std::size_t>(nx)) + 0.5) * ax + jitter(rng);
-    const double y = (static_cast<double>(in_layer / static_cast<std::size_t>(nx)) + 0.5) * ay + jitter(rng);
-    const double z = 1.1 * r_max + static_cast<double>(layer) * a + 0.5 * std::fabs(jitter(rng));
-    world_.add_particle(Vec3(x, y, z), radii[k]);
-    top = std::fmax(top, z);
+  std::size_t next = 0;
+  for (std::size_t k = 0; k < radii.size() && sites_in_layer > 0; ++k) {
+    Vec3 x = site(next++);
+    while (!inside(x)) x = site(next++);
+    x.x() += jitter(rng);
+    x.y() += jitter(rng);
+    x.z() = base + 1.1 * r_max + x.z() * a + 0.5 * std::fabs(jitter(rng));  // the order of the whole-box rain
+    world_.add_particle(x, radii[k]);
+    top = std::fmax(top, x.z() - base);
   }
   state_ = RunState{};
   state_.phase = Phase::settle;

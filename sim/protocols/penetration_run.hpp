@@ -44,6 +44,14 @@ struct RunState {
 
 enum class RunStatus { done, interrupted, failed };
 
+/// Where the rain falls when not over the whole box: the lattice sites of a
+/// vertical column (the sand pile's cylinder), from a base height up.
+struct RainColumn {
+  double axis_x{0}, axis_y{0};  ///< [m]
+  double radius{0};             ///< grain centres stay this close to the axis, less a grain [m]
+  double base{0};               ///< the surface the grains fall onto (the saucer) [m]
+};
+
 struct RunHooks {
   std::function<void(const Sample&)> on_sample;             ///< each new sample (live publication)
   std::function<void(const World&, const RunState&)> on_progress;  ///< called about every 1000 steps
@@ -53,8 +61,8 @@ struct RunHooks {
 class PenetrationRun {
  public:
   explicit PenetrationRun(const Scene& scene);
-  /// A fresh run: rains the grains.
-  void start();
+  /// A fresh run: rains the grains (over the whole box, or into `column`).
+  void start(const RainColumn* column = nullptr);
   /// Runs until done (or until the phase `until` begins), `stop` becomes
   /// true (interrupted) or the engine fails.
   RunStatus run(const std::atomic<bool>& stop, const RunHooks& hooks, std::string& error,

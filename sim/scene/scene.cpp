@@ -120,6 +120,8 @@ bool sizes_fit_the_box(TomlReader& r, const Scene& s) {
   // The box is periodic in x and y: an intruder as wide as it or wider
   // would meet its own periodic image (the LIGGGHTS deck writer refuses the
   // same, liggghts/deck_writer.cpp).
+  // A sand pile has no intruder (repose_geometry_holds checks its walls).
+  if (s.repose.present) return true;
   const Vec3 half = IntruderSurface(s.penetration.intruder).half_extent();
   const std::pair<const char*, double> widths[] = {{"bed.size_x", 2.0 * half.x()}, {"bed.size_y", 2.0 * half.y()}};
   // Named at the key that sets the width: l_c along y for a prism, else R or l.
@@ -137,7 +139,109 @@ bool sizes_fit_the_box(TomlReader& r, const Scene& s) {
   return true;
 }
 
+
+/// Number-weighted mean and largest grain diameter, and the mean grain volume [m, m, m³].
+struct GrainSizes {
+  double d_mean{0}, d_max{0}, volume_mean{0};
+};
+GrainSizes grain_sizes(const BedSpec& bed) {
+  GrainSizes g;
+  double weight = 0;
+  for (std::size_t k = 0; k < bed.diameters.size() && k < bed.number_ratio.size(); ++k) {
+    const double d = bed.diameters[k] * bed.diameter_scale;
+    g.d_mean += bed.number_ratio[k] * d;
+    g.volume_mean += bed.number_ratio[k] * M_PI / 6.0 * d * d * d;
+    weight += bed.number_ratio[k];
+    g.d_max = std::fmax(g.d_max, d);
+  }
+  if (weight > 0) {
+    g.d_mean /= weight;
+    g.volume_mean /= weight;
+  }
+  return g;
+}
+
+/// The bulk height the grains would make spread over the whole box at
+/// packing 0.55: what lies on the floor if every grain fell off the saucer [m].
+double spread_height(const Scene& s, long grains) {
+  return static_cast<double>(grains) * grain_sizes(s.bed).volume_mean / (0.55 * s.bed.size_x * s.bed.size_y);
+}
+
+/// [repose]: the defaults that scale with the grain size, then the
+/// geometry that no single key's range can check. Each error names the
+/// line of a key that takes part.
+bool repose_geometry_holds(TomlReader& r, Scene& s) {
+  ReposeSpec& p = s.repose;
+  p.present = r.at("repose") != nullptr;
+  if (!p.present) return true;
+  const GrainSizes g = grain_sizes(s.bed);
+  const double d = g.d_mean, d_max = g.d_max;
+  const double sqrt_gd = std::sqrt(std::fmax(s.world.gravity, 1e-9) * d);
+  auto given = [&](const char* key) { return r.at(std::string("repose.") + key) != nullptr; };
+  if (!given("cylinder_radius")) p.cylinder_radius = 10.0 * d;
+  if (!given("cylinder_height")) p.cylinder_height = 2.0 * p.cylinder_radius;
+  if (!given("lift_speed")) p.lift_speed = 0.5 * sqrt_gd;
+  if (!given("saucer_radius")) p.saucer_radius = p.cylinder_radius;
+  if (!given("fill_height")) p.fill_height = 0.9 * p.cylinder_height;
+  if (!given("stop_speed")) p.stop_speed = 0.035 * sqrt_gd;
+  if (!given("bin_width")) p.bin_width = d;
+  if (!given("fit_from")) p.fit_from = 0.2 * p.saucer_radius;
+  if (!given("fit_to")) p.fit_to = 0.85 * p.saucer_radius;
+  if (r.at("bed.particles") == nullptr) s.bed.particles = repose_grain_count(s);
+  const double need_below = spread_height(s, s.bed.particles) + 2.0 * d_max;
+  if (!given("saucer_height")) p.saucer_height = 2.0 * need_below;
+  const auto mm = [](double x) { return num(x * 1e3) + " mm"; };
+  if (p.cylinder_radius < 3.0 * d_max)
+    return r.fail(r.first_of({"repose.cylinder_radius", "bed.diameters", "bed.diameter_scale"}),
+                  "repose.cylinder_radius",
+                  "= " + mm(p.cylinder_radius) + " is too narrow for the grains: it must be at least 3 of the "
+                  "largest grains (" + mm(3.0 * d_max) + ")");
+  // A saucer narrower than the cylinder leaves a gap at its edge through
+  // which the rain would leak before the lift; a wider one is allowed (the
+  // pile then spreads over it before grains fall off).
+  if (p.saucer_radius < p.cylinder_radius)
+    return r.fail(r.first_of({"repose.saucer_radius", "repose.cylinder_radius"}), "repose.saucer_radius",
+                  "= " + mm(p.saucer_radius) + " is smaller than repose.cylinder_radius (" + mm(p.cylinder_radius) +
+                      "): the grains would leak past the saucer's edge while they are rained in");
+  if (p.fill_height > p.cylinder_height)
+    return r.fail(r.first_of({"repose.fill_height", "repose.cylinder_height"}), "repose.fill_height",
+                  "= " + mm(p.fill_height) + " is above the cylinder's top (repose.cylinder_height = " +
+                      mm(p.cylinder_height) + ")");
+  // The periodic images of the saucer's pile (and of the walls) must never
+  // touch it: two grain diameters of clearance on each side.
+  const double widest = 2.0 * std::fmax(p.saucer_radius, p.cylinder_radius) + 4.0 * d_max;
+  const std::pair<const char*, double> sides[] = {{"bed.size_x", s.bed.size_x}, {"bed.size_y", s.bed.size_y}};
+  for (const auto& [key, side] : sides)
+    if (side < widest)
+      return r.fail(r.first_of({key, "repose.saucer_radius", "repose.cylinder_radius"}), key,
+                    "= " + mm(side) + " is too small for the sand pile: its periodic images would touch it (the " +
+                        "saucer or cylinder, " + mm(2.0 * std::fmax(p.saucer_radius, p.cylinder_radius)) +
+                        " across, needs a box of at least " + mm(widest) + ")");
+  // Grains that roll off the saucer fall to the floor and stay there: the
+  // saucer must be high enough that their heap never reaches it.
+  if (p.saucer_height < need_below)
+    return r.fail(r.first_of({"repose.saucer_height", "bed.particles", "bed.size_x"}), "repose.saucer_height",
+                  "= " + mm(p.saucer_height) + " leaves too little room below the saucer for the grains that fall " +
+                      "off it: at least " + mm(need_below) + " (all grains spread over the box, plus two grains)");
+  if (!(p.fit_to > p.fit_from))
+    return r.fail(r.first_of({"repose.fit_to", "repose.fit_from"}), "repose.fit_to",
+                  "= " + mm(p.fit_to) + " must be beyond repose.fit_from (" + mm(p.fit_from) + ")");
+  if (p.fit_to > p.saucer_radius)
+    return r.fail(r.first_of({"repose.fit_to", "repose.saucer_radius"}), "repose.fit_to",
+                  "= " + mm(p.fit_to) + " is beyond the saucer's edge (" + mm(p.saucer_radius) + ")");
+  if (s.bed.particles < 1)
+    return r.fail(r.first_of({"repose.fill_height", "repose.cylinder_radius"}), "repose.fill_height",
+                  "holds no grain");
+  return true;
+}
 }  // namespace
+
+long repose_grain_count(const Scene& s) {
+  const ReposeSpec& p = s.repose;
+  const double v = grain_sizes(s.bed).volume_mean;
+  if (!(v > 0)) return 0;
+  return std::lround(0.6 * M_PI * p.cylinder_radius * p.cylinder_radius * p.fill_height / v);
+}
 
 bool parse_scene(const std::string& toml_text, const std::string& source, Scene& out, std::string& error) {
   toml::table root;
@@ -200,6 +304,22 @@ bool parse_scene(const std::string& toml_text, const std::string& source, Scene&
       text("output.lcm_url", s.output.lcm_url),
       number("output.vtk_every_depth", s.output.vtk_every_depth, 0, 100),
       number("output.checkpoint_every_s", s.output.checkpoint_every_s, 0, 1e6),
+      number("repose.cylinder_radius", s.repose.cylinder_radius, 1e-5, 100),
+      number("repose.cylinder_height", s.repose.cylinder_height, 1e-5, 100),
+      number("repose.lift_speed", s.repose.lift_speed, 1e-6, 100),
+      number("repose.saucer_radius", s.repose.saucer_radius, 1e-5, 100),
+      number("repose.saucer_height", s.repose.saucer_height, 1e-5, 100),
+      number("repose.fill_height", s.repose.fill_height, 1e-5, 100),
+      number("repose.wall_friction", s.repose.wall_friction, 0, 10),
+      number("repose.relax_time", s.repose.relax_time, 0, 1e4),
+      number("repose.stop_speed", s.repose.stop_speed, 1e-9, 10),
+      number("repose.stop_hold", s.repose.stop_hold, 0, 1e4),
+      number("repose.discharge_time_max", s.repose.discharge_time_max, 1e-3, 1e4),
+      number("repose.bin_width", s.repose.bin_width, 1e-6, 10),
+      integer("repose.sectors", s.repose.sectors, 1, 360),
+      number("repose.fit_from", s.repose.fit_from, 0, 100),
+      number("repose.fit_to", s.repose.fit_to, 1e-6, 100),
+      number("repose.vtk_every_s", s.repose.vtk_every_s, 0, 1e4),
   };
   std::vector<const char*> names;
   for (const Key& k : keys) names.push_back(k.name);
@@ -222,7 +342,7 @@ bool parse_scene(const std::string& toml_text, const std::string& source, Scene&
     error = r.where(n) + why;
     return false;
   }
-  if (!sizes_fit_the_box(r, s)) {
+  if (!sizes_fit_the_box(r, s) || !repose_geometry_holds(r, s)) {
     error = r.error;
     return false;
   }

@@ -51,6 +51,33 @@ struct OutputSpec {
   std::string vtk_every_depth_where; ///< "file:line: " of that key, for the runner's bound on VTK files
 };
 
+/// The sand pile of `malt-sim repose` (Sec. 2.1.2): [repose]. Lengths in
+/// metres; a key left out takes the default named in docs/simulator.md,
+/// scaled with the mean grain diameter d (parse_scene fills them in).
+struct Scene;
+struct ReposeSpec {
+  bool present{false};         ///< the scene has a [repose] section
+  double cylinder_radius{0};   ///< default 10 d (20 grains across; the paper's is 100) [m]
+  double cylinder_height{0};   ///< default the diameter (the paper's 200 x 200 mm) [m]
+  double lift_speed{0};        ///< default 0.5 sqrt(g d) [m/s]
+  double saucer_radius{0};     ///< default the cylinder's radius; never smaller [m]
+  double saucer_height{0};     ///< height of the saucer above the floor; default: room below for every grain [m]
+  double fill_height{0};       ///< grains rained to fill this height at packing 0.6 (default 0.9 x height) [m]
+  double wall_friction{0.3};   ///< grain-wall friction of cylinder and saucer [-]
+  double relax_time{1.0};      ///< after switching to the type's mu_gg and chi (paper: 1 s) [s]
+  double stop_speed{0};        ///< discharge stopped: every grain on the saucer slower (default 0.035 sqrt(g d)) [m/s]
+  double stop_hold{0.1};       ///< ... for this long [s]
+  double discharge_time_max{5};  ///< give up waiting after this long from the start of the lift [s]
+  double bin_width{0};         ///< surface grains: radial bin (default d) [m]
+  int sectors{8};              ///< surface grains: azimuth sectors [-]
+  double fit_from{0};          ///< fit range from the axis (default 0.2 R_saucer) [m]
+  double fit_to{0};            ///< ... to (default 0.85 R_saucer) [m]
+  double vtk_every_s{0};       ///< VTK frames while discharging every this much simulated time (0: phase ends only) [s]
+};
+
+/// The grains of a [repose] scene's cylinder when [bed] particles is not
+/// given: fill_height of the cylinder at packing 0.6.
+long repose_grain_count(const Scene& s);
 
 struct Scene {
   std::string name{"scene"};
@@ -64,6 +91,7 @@ struct Scene {
   PreparationSpec preparation;
   PenetrationSpec penetration;
   OutputSpec output;
+  ReposeSpec repose;
   int threads{0};                  ///< OpenMP threads (0: all cores)
 };
 
