@@ -45,9 +45,10 @@ malt_warnings(malt_sim_run)
 
 # The command-line program.
 find_package(CLI11 REQUIRED)
-add_executable(malt_sim cli/main.cpp cli/sim_runner.cpp cli/import_liggghts.cpp)
+add_executable(malt_sim cli/main.cpp cli/sim_runner.cpp cli/import_liggghts.cpp cli/repose_runner.cpp
+  cli/calibrate.cpp)
 set_target_properties(malt_sim PROPERTIES OUTPUT_NAME malt-sim)
-target_link_libraries(malt_sim PRIVATE malt_sim_run malt_sim_io CLI11::CLI11)
+target_link_libraries(malt_sim PRIVATE malt_sim_run malt_sim_io CLI11::CLI11 tomlplusplus::tomlplusplus)
 malt_warnings(malt_sim)
 
 # Output meshes and snapshots (STL, legacy VTK) and the LIGGGHTS deck of a

@@ -142,13 +142,16 @@ endif()
 if(TARGET malt_sim_engine)
   malt_test(test_sim_unit LABEL unit
     SOURCES sim/test_contact_kernel.cpp sim/test_collisions.cpp sim/test_intruder_surface.cpp sim/test_world.cpp
-    sim/test_partner_plan.cpp sim/test_pair_block.cpp sim/test_neighbor_list.cpp
+    sim/test_partner_plan.cpp sim/test_pair_block.cpp sim/test_neighbor_list.cpp sim/test_walls.cpp
     LIBS malt_sim_engine)
   malt_test(test_sim_analysis LABEL unit SOURCES sim/test_strain_rate.cpp sim/test_pile_slope.cpp
     sim/test_failure_mode.cpp LIBS malt_sim_analysis)
 endif()
 if(TARGET malt_sim_run)
-  malt_test(test_sim_run LABEL unit SOURCES sim/test_scene_and_run.cpp LIBS malt_sim_run)
+  malt_test(test_sim_run LABEL unit SOURCES sim/test_scene_and_run.cpp sim/test_repose_scene.cpp LIBS malt_sim_run)
+  # Whole sand piles (a few hundred grains, seconds each): dem.
+  malt_test(test_repose_runs LABEL dem PROCESSORS 2 SOURCES sim/test_repose_runs.cpp LIBS malt_sim_run)
+  target_compile_definitions(test_repose_runs PRIVATE MALT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/sim/data")
   # A whole DEM run (~9 s): label dem, run by the ci preset, not under sanitizers.
   # Whole runs use every core (OpenMP): PROCESSORS keeps ctest -j from
   # running anything beside them, since two OpenMP jobs on two cores spin

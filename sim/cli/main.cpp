@@ -2,11 +2,14 @@
 //   malt-sim run SCENE.toml [--out DIR] [--lcm-url URL] [--threads N] [--force]
 //   malt-sim run --resume DIR/checkpoint.bin     (writes into DIR again unless --out)
 //   malt-sim prepare SCENE.toml --out DIR        (then: malt-sim run OTHER.toml --bed DIR/bed.bin)
+//   malt-sim repose SCENE.toml [--out DIR] | --resume DIR/checkpoint.bin   (a sand pile: φ)
+//   malt-sim calibrate --target-phi DEG SCENE.toml [--seeds 1,2,3]       (χ for a target φ)
 //   malt-sim import-liggghts SCENE.toml force.dat --packing P --surface H   (a LIGGGHTS run, same outputs)
 #include <CLI/CLI.hpp>
 
 #include "cli/exit_codes.hpp"
 #include "cli/import_liggghts.hpp"
+#include "cli/repose_runner.hpp"
 #include "cli/sim_runner.hpp"
 
 using malt::sim::ExitCode;
@@ -61,6 +64,36 @@ int main(int argc, char** argv) {
     imp.out_given = import_out->count() > 0;
     rc = malt::sim::import_liggghts(imp);
   });
+  malt::sim::RunnerOptions pile;
+  CLI::App* repose = app.add_subcommand("repose", "A sand pile (Sec. 2.1.2): rain, relax, lift the cylinder, fit phi");
+  repose->add_option("scene", pile.scene_path, "Scene file (TOML) with a [repose] section");
+  repose->add_option("--resume", pile.resume_path, "Continue from this sand-pile checkpoint instead");
+  CLI::Option* repose_out = repose->add_option("--out", pile.out_dir, "Output folder (overrides output.directory)");
+  repose->add_option("--lcm-url", pile.lcm_url, "Also publish the result live on this LCM URL");
+  repose->add_option("--threads", pile.threads, "OpenMP threads (default: the scene's, 0 = all cores)");
+  repose->add_flag("--quiet", pile.quiet, "No progress line");
+  repose->add_option("--stop-after-steps", pile.stop_after_steps, "Act as if interrupted after N steps (tests)");
+  repose->callback([&] {
+    pile.out_given = repose_out->count() > 0;
+    if (pile.scene_path.empty() == pile.resume_path.empty()) {
+      std::fprintf(stderr, "malt-sim repose: give a scene file or --resume CHECKPOINT (one of them)\n");
+      rc = ExitCode::bad_input;
+      return;
+    }
+    rc = malt::sim::run_repose(pile);
+  });
+  malt::sim::CalibrateOptions cal;
+  CLI::App* calibrate = app.add_subcommand("calibrate", "Find chi (at the scene's mu_gg) that gives a target phi");
+  calibrate->add_option("scene", cal.scene_path, "Scene file (TOML) with a [repose] section")->required();
+  calibrate->add_option("--target-phi", cal.target_phi_deg, "Target angle of repose [deg]")->required();
+  calibrate->add_option("--chi-max", cal.chi_max, "Upper end of the bracket [0, chi_max] (default 1.5)");
+  calibrate->add_option("--iterations", cal.iterations, "Bisection steps after the two ends (default 6)");
+  calibrate->add_option("--tolerance", cal.tolerance_deg, "Stop when a midpoint is this close to the target [deg]");
+  calibrate->add_option("--seeds", cal.seeds, "Seeds to run at each chi (default: the scene's)")->delimiter(',');
+  calibrate->add_option("--out", cal.out_dir, "Study folder (default: output.directory + -calibrate)");
+  calibrate->add_option("--threads", cal.threads, "OpenMP threads");
+  calibrate->add_flag("--quiet", cal.quiet, "No progress lines");
+  calibrate->callback([&] { rc = malt::sim::calibrate(cal); });
   CLI11_PARSE(app, argc, argv);  // a bad command line: CLI11's own status and message
   return malt::sim::exit_status(rc);
 }

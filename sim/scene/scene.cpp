@@ -342,6 +342,7 @@ bool parse_scene(const std::string& toml_text, const std::string& source, Scene&
     error = r.where(n) + why;
     return false;
   }
+  s.repose.present = r.at("repose") != nullptr;
   if (!sizes_fit_the_box(r, s) || !repose_geometry_holds(r, s)) {
     error = r.error;
     return false;

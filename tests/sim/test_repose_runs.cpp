@@ -1,0 +1,123 @@
+// Whole sand piles (protocols/repose_run.hpp) on tiny soft beds: φ moves the
+// right way with μ_gg, and a run interrupted, checkpointed and resumed ends
+// bit for bit where an uninterrupted one does.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+
+#include "io/repose_checkpoint.hpp"
+#include "protocols/repose_run.hpp"
+#include "scene/scene.hpp"
+
+namespace {
+using namespace malt::sim;
+
+const std::string kTiny = std::string(MALT_TEST_DATA) + "/tiny_pile.toml";
+
+Scene tiny(double friction, double chi, double radius) {
+  Scene s;
+  std::string text, error;
+  EXPECT_TRUE(read_scene_text(kTiny, text, error)) << error;
+  // A wider saucer and box than the file's, same grains and protocol.
+  auto set = [&](const std::string& key, const std::string& value) {
+    const std::size_t at = text.find("\n" + key + " = ");
+    ASSERT_NE(at, std::string::npos) << key;
+    const std::size_t end = text.find('\n', at + 1);
+    text.replace(at + 1, end - at - 1, key + " = " + value);
+  };
+  set("friction", std::to_string(friction));
+  set("rolling_shape", std::to_string(chi));
+  set("cylinder_radius", std::to_string(radius));
+  set("fit_to", std::to_string(0.9 * radius));
+  set("size_x", std::to_string(4 * radius));
+  set("size_y", std::to_string(4 * radius));
+  EXPECT_TRUE(parse_scene(text, kTiny, s, error)) << error;
+  return s;
+}
+
+struct Pile {
+  PileSlope fit;
+  long on_saucer;
+};
+
+Pile run_pile(const Scene& s) {
+  ReposeRun run(s);
+  run.start();
+  std::atomic<bool> stop{false};
+  std::string error;
+  EXPECT_EQ(run.run(stop, {}, error), RunStatus::done) << error;
+  return {run.fit(), run.grains_on_saucer()};
+}
+
+TEST(ReposeRun, MoreFrictionHoldsASteeperPile) {
+  // Two clearly different settings: μ_gg 0.1, χ 0.05 (type A) against 0.8, 0.6 (type C).
+  const Pile slippery = run_pile(tiny(0.1, 0.05, 0.01));
+  const Pile rough = run_pile(tiny(0.8, 0.6, 0.01));
+  EXPECT_GT(rough.on_saucer, 3 * slippery.on_saucer + 10);
+  ASSERT_TRUE(rough.fit.ok);
+  EXPECT_GT(rough.fit.phi_deg, 5.0);
+  if (slippery.fit.ok) {
+    EXPECT_GT(rough.fit.phi_deg, slippery.fit.phi_deg + 3.0);
+  }
+}
+
+TEST(ReposeRun, InterruptedAndResumedEndsBitForBitWhereAWholeRunDoes) {
+  const Scene s = tiny(0.3, 0.3, 0.0069);
+  ReposeRun whole(s);
+  whole.start();
+  std::atomic<bool> stop{false};
+  std::string error;
+  ASSERT_EQ(whole.run(stop, {}, error), RunStatus::done) << error;
+
+  const std::string dir = testing::TempDir() + "/repose_resume";
+  std::filesystem::create_directories(dir);
+  std::string text;
+  ASSERT_TRUE(read_scene_text(kTiny, text, error));
+  for (long stop_at : {3000L, 7000L}) {  // during the settle, and after the lift began
+    ReposeRun first(s);
+    first.start();
+    std::atomic<bool> halt{false};
+    ReposeHooks hooks;
+    hooks.on_progress = [&](const World& w, const ReposeState&) {
+      if (w.steps() >= stop_at) halt.store(true);
+    };
+    ASSERT_EQ(first.run(halt, hooks, error), RunStatus::interrupted);
+    const std::string path = dir + "/checkpoint.bin";
+    ASSERT_TRUE(save_repose_checkpoint(path, text, first, error, dir)) << error;
+    ReposeRun resumed(s);
+    ASSERT_TRUE(load_repose_checkpoint(path, resumed, error)) << error;
+    EXPECT_EQ(resumed.world().steps(), first.world().steps());
+    ASSERT_EQ(resumed.run(stop, {}, error), RunStatus::done) << error;
+    ASSERT_EQ(resumed.world().steps(), whole.world().steps());
+    const Particles& a = whole.world().particles();
+    const Particles& b = resumed.world().particles();
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a.id[i], b.id[i]);
+      ASSERT_EQ(a.x[i], b.x[i]) << "grain " << i << " after resuming at step " << stop_at;
+    }
+    EXPECT_EQ(whole.fit().phi_deg, resumed.fit().phi_deg);
+  }
+}
+
+TEST(ReposeRun, ADamagedCheckpointIsRefused) {
+  const Scene s = tiny(0.3, 0.3, 0.0069);
+  ReposeRun run(s);
+  run.start();
+  std::string text, error;
+  ASSERT_TRUE(read_scene_text(kTiny, text, error));
+  std::string bytes = repose_checkpoint_bytes(text, run, "/tmp");
+  bytes[bytes.size() / 2] ^= 0x5a;
+  const std::string path = testing::TempDir() + "/damaged_pile.bin";
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  std::fwrite(bytes.data(), 1, bytes.size(), f);
+  std::fclose(f);
+  ReposeRun other(s);
+  EXPECT_FALSE(load_repose_checkpoint(path, other, error));
+  EXPECT_NE(error.find("checksum"), std::string::npos) << error;
+}
+
+}  // namespace
