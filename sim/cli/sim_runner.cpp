@@ -105,6 +105,10 @@ bool load_scene_of_run(const RunnerOptions& opt, SceneOfRun& out, std::string& e
     out.source = opt.scene_path;
   }
   if (!parse_scene(out.text, out.source, out.scene, error)) return false;
+  if (out.scene.repose.present) {  // its intruder is not checked against the box: a pile has none
+    error = out.source + ": has a [repose] section: it is a sand pile (malt-sim repose), not a penetration";
+    return false;
+  }
   Scene& scene = out.scene;
   if (!resumed_dir.empty()) {
     scene.output.directory = resumed_dir;
