@@ -42,8 +42,23 @@ void PenetrationRun::start(const RainColumn* column) {
     if (column == nullptr) return true;
     return std::hypot(x.x() - column->axis_x, x.y() - column->axis_y) < column->radius - r_max - 0.12 * a;
   };
-  std::size_t sites_in_layer = 0;
-  for (std::size_t k = 0; k < per_layer; ++k) sites_in_layer += inside(site(k)) ? 1 : 0;
+  // A column with no site inside it would never be filled: look at the
+  // sites of its bounding square only (a box may hold millions per layer).
+  std::size_t sites_in_layer = 1;
+  if (column != nullptr) {
+    sites_in_layer = 0;
+    const auto index = [](double v, double step, int count) {
+      return std::min(count - 1, std::max(0, static_cast<int>(v / step)));
+    };
+    const int x0 = index(column->axis_x - column->radius, ax, nx), x1 = index(column->axis_x + column->radius, ax, nx);
+    const int y0 = index(column->axis_y - column->radius, ay, ny), y1 = index(column->axis_y + column->radius, ay, ny);
+    for (int iy = y0; iy <= y1; ++iy)
+      for (int ix = x0; ix <= x1; ++ix)
+        sites_in_layer += inside(site(static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx) +
+                                      static_cast<std::size_t>(ix)))
+                              ? 1
+                              : 0;
+  }
   const double base = column != nullptr ? column->base : 0.0;
   double top = 0;
   std::size_t next = 0;
