@@ -17,9 +17,10 @@ const char* phase_name(Phase p) {
 
 PenetrationRun::PenetrationRun(const Scene& scene) : scene_(scene), world_(scene.world) {}
 
-void PenetrationRun::start() {
+void PenetrationRun::start(const RainColumn* column) {
   // A loose lattice with random jitter (deterministic from the seed), every
-  // grain at rest: the column falls and settles onto the floor.
+  // grain at rest: the column falls and settles onto the floor (or, into a
+  // column, onto its base).
   const std::vector<double> radii = grain_radii(scene_);
   double r_max = 0;
   for (double r : radii) r_max = std::fmax(r_max, r);
@@ -33,14 +34,42 @@ void PenetrationRun::start() {
   const double ax = d.lx / static_cast<double>(nx), ay = d.ly / static_cast<double>(ny);
   std::mt19937_64 rng(scene_.seed ^ 0x5eedULL);
   std::uniform_real_distribution<double> jitter(-0.08 * a, 0.08 * a);
+  auto site = [&](std::size_t k) {  // lattice site k, layer by layer, before jitter
+    const std::size_t in_layer = k % per_layer;
+    return Vec3((static_cast<double>(in_layer % nx) + 0.5) * ax, (static_cast<double>(in_layer / nx) + 0.5) * ay,
+                static_cast<double>(k / per_layer));  // z: the layer
+  };
+  // Into a column: only the sites whose jittered grain stays inside it.
+  auto inside = [&](const Vec3& x) {
+    if (column == nullptr) return true;
+    return std::hypot(x.x() - column->axis_x, x.y() - column->axis_y) < column->radius - r_max - 0.12 * a;
+  };
+  // A column with no site inside it would never be filled: look at the
+  // sites of its bounding square only (a box may hold millions per layer).
+  std::size_t sites_in_layer = 1;
+  if (column != nullptr) {
+    sites_in_layer = 0;
+    const auto index = [](double v, double step, std::size_t count) {
+      return std::min(count - 1, static_cast<std::size_t>(std::fmax(0.0, v / step)));
+    };
+    const std::size_t x0 = index(column->axis_x - column->radius, ax, nx);
+    const std::size_t x1 = index(column->axis_x + column->radius, ax, nx);
+    const std::size_t y0 = index(column->axis_y - column->radius, ay, ny);
+    const std::size_t y1 = index(column->axis_y + column->radius, ay, ny);
+    for (std::size_t iy = y0; iy <= y1; ++iy)
+      for (std::size_t ix = x0; ix <= x1; ++ix) sites_in_layer += inside(site(iy * nx + ix)) ? 1 : 0;
+  }
+  const double base = column != nullptr ? column->base : 0.0;
   double top = 0;
-  for (std::size_t k = 0; k < radii.size(); ++k) {
-    const std::size_t layer = k / per_layer, in_layer = k % per_layer;
-    const double x = (static_cast<double>(in_layer % nx) + 0.5) * ax + jitter(rng);
-    const double y = (static_cast<double>(in_layer / nx) + 0.5) * ay + jitter(rng);
-    const double z = 1.1 * r_max + static_cast<double>(layer) * a + 0.5 * std::fabs(jitter(rng));
-    world_.add_particle(Vec3(x, y, z), radii[k]);
-    top = std::fmax(top, z);
+  std::size_t next = 0;
+  for (std::size_t k = 0; k < radii.size() && sites_in_layer > 0; ++k) {
+    Vec3 x = site(next++);
+    while (!inside(x)) x = site(next++);
+    x.x() += jitter(rng);
+    x.y() += jitter(rng);
+    x.z() = base + 1.1 * r_max + x.z() * a + 0.5 * std::fabs(jitter(rng));  // the order of the whole-box rain
+    world_.add_particle(x, radii[k]);
+    top = std::fmax(top, x.z() - base);
   }
   state_ = RunState{};
   state_.phase = Phase::settle;
