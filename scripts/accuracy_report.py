@@ -556,6 +556,12 @@ def finish(L, parsed, md_path, png_path, runs, context):
         w("Benchmarks that reported an error: " + ", ".join(f"`{r.name}` ({r.error})" for r in errors))
         w("")
 
+    w("## The online identifier")
+    w("")
+    w("What the soil identifier's accuracy costs in data (settle depth against the noise level) and in time "
+      "(ns per update and per estimate, `bench_identifier`) is in [identifier.md](identifier.md).")
+    w("")
+
     with open(md_path, "w") as f:
         f.write("\n".join(L))
 

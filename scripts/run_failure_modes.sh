@@ -45,7 +45,7 @@ particles = int(round(size_x * size_y * bed_height * 0.6 / grain_volume))
 cohesive = c == "cohesive"
 dt = 1.5e-5 * scale / 0.6                       # slope_cone's step, scaled with the grains (Rayleigh time ~ r)
 print(f"""[scene]
-name = "tp45-{t}-{c}-seed{seed}"
+name = "tp45-{t}-{c}"
 seed = {seed}
 bed_type = "{t}"
 repose_angle_deg = {phi}

@@ -75,13 +75,17 @@ TEST(ReposeRun, InterruptedAndResumedEndsBitForBitWhereAWholeRunDoes) {
   std::filesystem::create_directories(dir);
   std::string text;
   ASSERT_TRUE(read_scene_text(kTiny, text, error));
-  for (long stop_at : {3000L, 7000L}) {  // during the settle, and after the lift began
+  // During the settle (step 3000), and once the lift has begun (the first
+  // progress call in the lift or discharge): by phase, not by a step count,
+  // since how long the pile takes depends on the contact law.
+  for (long stop_at : {3000L, -1L}) {
     ReposeRun first(s);
     first.start();
     std::atomic<bool> halt{false};
     ReposeHooks hooks;
-    hooks.on_progress = [&](const World& w, const ReposeState&) {
-      if (w.steps() >= stop_at) halt.store(true);
+    hooks.on_progress = [&](const World& w, const ReposeState& st) {
+      const bool lifting = st.phase == ReposePhase::lift || st.phase == ReposePhase::discharge;
+      if (stop_at > 0 ? w.steps() >= stop_at : lifting) halt.store(true);
     };
     ASSERT_EQ(first.run(halt, hooks, error), RunStatus::interrupted);
     const std::string path = dir + "/checkpoint.bin";
