@@ -8,7 +8,9 @@
 #   e.g. scripts/run_failure_modes.sh "A D" "dry" "1 2"    (defaults: "A B C D" "dry cohesive" "1 2 3")
 # Environment: SCALE (grain diameter scale, default 0.5: 0.85-1.15 mm grains),
 # L (the prism's half width l [m], default 0.004, 8 mean grains across its
-# width), THREADS (per run, default 1), OUT (default out/failure_modes).
+# width), MODULUS (Young's modulus [Pa], default 1e7; the time step scales
+# as its -1/2 power), THREADS (per run, default 1), OUT (default
+# out/failure_modes).
 # The paper's bed is 300 x 300 x 180 mm of 2 mm grains and its TP 45 deg
 # has l = 37.5 mm (37 grains across); this one keeps the paper's shape
 # ratios (l_c = 2 l, a box 5 widths across) at the grain count one core
@@ -20,6 +22,7 @@ cohesions=${2:-"dry cohesive"}
 seeds=${3:-"1 2 3"}
 scale=${SCALE:-0.5}
 l=${L:-0.004}
+modulus=${MODULUS:-1e7}
 threads=${THREADS:-1}
 out=${OUT:-out/failure_modes}
 sim=build/ci/sim/malt-sim
@@ -32,10 +35,10 @@ declare -A phi=([A]=17.3 [B]=25.0 [C]=35.6 [D]=38.6)
 
 scene() {  # type cohesion seed -> scene text
   local t=$1 c=$2 seed=$3
-  python3 - "$t" "$c" "$seed" "$scale" "$l" "$threads" "$out" "${mu[$t]}" "${chi[$t]}" "${phi[$t]}" <<'EOF'
+  python3 - "$t" "$c" "$seed" "$scale" "$l" "$threads" "$out" "${mu[$t]}" "${chi[$t]}" "${phi[$t]}" "$modulus" <<'EOF'
 import sys
-t, c, seed, scale, l, threads, out, mu, chi, phi = sys.argv[1:]
-scale, l, mu = float(scale), float(l), float(mu)
+t, c, seed, scale, l, threads, out, mu, chi, phi, modulus = sys.argv[1:]
+scale, l, mu, modulus = float(scale), float(l), float(mu), float(modulus)
 width = 2 * l
 size_x, size_y = 5 * width, 6 * l              # 5 widths across; l_c = 2 l and 2 l of bed beyond each end
 depth = 2.5 * l                                 # 2.5 tip heights (Theta = 45: h = l)
@@ -43,7 +46,9 @@ bed_height = depth + 3 * l                      # room below the final tip
 grain_volume = 3.14159265 / 6 * (2e-3 * scale) ** 3 * 1.07   # mean of d^3 over 1.7/2.0/2.3 mm in 1:2:1
 particles = int(round(size_x * size_y * bed_height * 0.6 / grain_volume))
 cohesive = c == "cohesive"
-dt = 1.5e-5 * scale / 0.6                       # slope_cone's step, scaled with the grains (Rayleigh time ~ r)
+# slope_cone's step (1e7 Pa, 0.6 x grains), scaled with the grains and the
+# modulus as the Rayleigh time is: ~ r / sqrt(E)
+dt = 1.5e-5 * scale / 0.6 * (1e7 / modulus) ** 0.5
 print(f"""[scene]
 name = "tp45-{t}-{c}"
 seed = {seed}
@@ -52,7 +57,7 @@ repose_angle_deg = {phi}
 failure_mode = -1
 threads = {threads}
 [material]
-youngs_modulus = 1e7
+youngs_modulus = {modulus:g}
 restitution = 0.9
 [effects]
 cohesion = {"true" if cohesive else "false"}

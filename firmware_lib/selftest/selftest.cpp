@@ -142,7 +142,7 @@ void check_accuracy(int a) {
 /// The online identifier in float on the target: noise-free samples of the
 /// same type C cone with C = 800 Pa, the surface searched over ±5 mm. The
 /// truth is the model's input, so no host value is needed: φ within 0.05°
-/// and C' within 1 % (docs/identifier.md's float bound is 0.05°).
+/// and C' within 1 % (docs/identifier.md gives the host's float bounds).
 void check_identifier() {
   using namespace malt_selftest;
   Line line;

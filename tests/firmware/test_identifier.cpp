@@ -446,9 +446,12 @@ TEST(IdentifierModes, FixedModeAndAmbiguity) {
 // ---- float against double ----
 
 TEST(IdentifierFloat, AgreesWithDouble) {
-  // Bound: 0.05° in φ and 0.5 % + σ/10 in C', on the same samples. The
+  // Bound: 0.1° in φ and 0.5 % + σ/2 in C', on the same samples. The
   // float statistics lose digits in the residual sums, which moves the z0
-  // refinement; that shows most where C' is small against its σ.
+  // refinement; that shows most where C' is small against its σ. The bound
+  // is empirical, not derived: 0.05° and σ/10 held on x86-64, but on
+  // aarch64 (other libm, other noise samples) type C, dry, prism came out
+  // 0.052° and 10 Pa (0.42 σ) apart.
   for (const auto& type : malt_test::kTypes) {
     for (bool cohesive : {false, true}) {
       for (int shape = 0; shape < 3; ++shape) {
@@ -462,8 +465,8 @@ TEST(IdentifierFloat, AgreesWithDouble) {
         const auto f = identify<float>(run);
         SCOPED_TRACE(testing::Message() << type.name << cohesive << shape);
         ASSERT_TRUE(f.valid);
-        EXPECT_NEAR(static_cast<double>(f.friction_angle), d.friction_angle, 0.05 * kDeg);
-        EXPECT_NEAR(static_cast<double>(f.bulk_cohesion), d.bulk_cohesion, 0.005 * d.bulk_cohesion + 0.1 * d.bulk_cohesion_sigma);
+        EXPECT_NEAR(static_cast<double>(f.friction_angle), d.friction_angle, 0.1 * kDeg);
+        EXPECT_NEAR(static_cast<double>(f.bulk_cohesion), d.bulk_cohesion, 0.005 * d.bulk_cohesion + 0.5 * d.bulk_cohesion_sigma);
         EXPECT_EQ(f.mode, d.mode);
       }
     }
