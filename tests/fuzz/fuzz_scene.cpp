@@ -1,8 +1,8 @@
 // libFuzzer target: arbitrary text as a DEM scene file. Never a crash; an
 // accepted scene keeps what parse_scene promises (one ratio per diameter,
-// some ratio > 0, a box that holds the grains and the intruder), and a
-// small one rains its bed and steps. Seeds: tests/fuzz/corpus/scenes and
-// sim/scenes.
+// some ratio > 0, a box that holds the grains and, unless it is a sand
+// pile, the intruder), and a small penetration scene rains its bed and
+// steps. Seeds: tests/fuzz/corpus/scenes, sim/scenes and tests/sim/data.
 #include <omp.h>
 
 #include <algorithm>
@@ -30,9 +30,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (double d : b.diameters) d_max = std::max(d_max, d * b.diameter_scale);
   const Vec3 half = IntruderSurface(s.penetration.intruder).half_extent();
   if (b.diameters.size() != b.number_ratio.size() || !(ratio > 0) ||
-      b.size_x < kMinGrainsAcross * d_max || b.size_y < kMinGrainsAcross * d_max ||
-      !(2 * half.x() < b.size_x && 2 * half.y() < b.size_y))
+      b.size_x < kMinGrainsAcross * d_max || b.size_y < kMinGrainsAcross * d_max)
     std::abort();
+  // A sand pile (malt-sim repose) has no intruder: the box need not hold one,
+  // and it is not a penetration run.
+  if (s.repose.present) return 0;
+  if (!(2 * half.x() < b.size_x && 2 * half.y() < b.size_y)) std::abort();
   if (b.particles > 300) return 0;  // keep each input fast
   PenetrationRun run(s);
   run.start();
