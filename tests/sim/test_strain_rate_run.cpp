@@ -14,41 +14,13 @@
 #include "io/run_messages.hpp"
 #include "protocols/penetration_run.hpp"
 #include "scene/scene.hpp"
+#include "tiny_scene.hpp"
 
 namespace {
 using namespace malt::sim;
 
-// The tiny scene of test_scene_and_run.cpp (~250 soft grains, well under a
-// second), penetrating 2 mm in two 1 mm windows of 1 mm cells.
-const std::string kTiny = R"(
-[scene]
-name = "tiny-strain"
-seed = 3
-[material]
-youngs_modulus = 1e7
-[grains]
-friction = 0.5
-rolling_shape = 0.3
-[bed]
-size_x = 0.012
-size_y = 0.012
-particles = 250
-[engine]
-timestep = 2e-5
-[preparation]
-settle_speed = 0.05
-relax_time = 0.004
-[intruder]
-shape = "cone"
-tip_half_angle_deg = 30
-base_half_width = 0.003
-body_length = 0.01
-[penetration]
-velocity = 0.1
-start_gap = 0.0005
-target_depth = 0.002
-sample_dz = 0.0005
-)";
+// The run tests' tiny scene, penetrating 2 mm in two 1 mm windows of 1 mm cells.
+const std::string kTiny = malt::sim::test::kTinyScene;
 
 const std::string kProbe =
     "[strain_rate]\nenabled = true\ncell = 0.001\nhalf_thickness = 0.002\nwindow_depth = 0.001\nevery_steps = 5\n";
