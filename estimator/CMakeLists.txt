@@ -3,10 +3,8 @@
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 
-add_library(malt_paper paper/conditions.cpp)
-target_include_directories(malt_paper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(malt_paper PUBLIC malt)
-malt_warnings(malt_paper)
+# malt_paper (the paper's Tables 1, 2 and 7) lives in msgs/paper/: the
+# simulator's study runner needs the same tables and may not link estimator/.
 
 # The model's input fields as files and command lines name them, and the
 # one message a refused value gets (node configuration, `malt predict`).

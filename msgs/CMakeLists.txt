@@ -53,3 +53,11 @@ malt_warnings(malt_lcmlog)
 add_library(malt_run_header run_header_model.cpp)
 target_link_libraries(malt_run_header PUBLIC malt_msgs malt)
 malt_warnings(malt_run_header)
+
+# The paper's conditions (Tables 1, 2 and 7) as model inputs and as DEM
+# parameters: the estimator's CLI and validator and the simulator's study
+# runner (malt-sim study) name a condition and take its values from here.
+add_library(malt_paper paper/conditions.cpp)
+target_include_directories(malt_paper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(malt_paper PUBLIC malt)
+malt_warnings(malt_paper)

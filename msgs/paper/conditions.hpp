@@ -1,6 +1,8 @@
-// The paper's simulation conditions (Table 1, Table 2) as model inputs, so
-// the CLI, the validator and the simulator name a condition the same way:
-// type A-D, dry or cohesive, shape, tip angle, interface friction.
+// The paper's simulation conditions (Table 1, Table 2, Table 7) as model
+// inputs and as DEM parameters, so the CLI, the validator and the
+// simulator's study runner name a condition the same way: type A-D, dry or
+// cohesive, shape, tip angle, interface friction. In msgs/ because both
+// estimator/ and sim/ use it and sim/ may not link estimator/.
 #pragma once
 #include <optional>
 #include <string>
@@ -16,6 +18,17 @@ struct Condition {
   double tip_half_angle_deg{30.0};   ///< Θ [deg], one of 15, 30, 45, 60, 75 in the paper
   double interface_friction{0.3};    ///< μ_og [-]
 };
+
+/// One column of Table 1: the DEM parameters of a bed type.
+struct BedType {
+  char type;
+  double phi_deg;         ///< angle of repose φ [deg]
+  double grain_friction;  ///< μ_gg [-]
+  double rolling_shape;   ///< χ of Eq. 2 [-]
+  double cohesion;        ///< C of the cohesive condition [Pa] (C / μ_gg = 1000 Pa); dry: 0
+};
+/// Table 1's column of a type; nullptr for an unknown type.
+const BedType* bed_type(char type);
 
 /// Table 1 bed of a type (φ, μ_gg, C); std::nullopt for an unknown type.
 std::optional<Soil> soil_for(char type, bool cohesive);

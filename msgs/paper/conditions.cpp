@@ -5,22 +5,26 @@
 
 namespace malt::paper {
 
+const BedType* bed_type(char type) {
+  // Table 1 / Sec. 2.1: angle of repose, grain friction, shape parameter, cohesive C.
+  static constexpr BedType kTypes[] = {
+      {'A', 17.3, 0.1, 0.05, 100}, {'B', 25.0, 0.2, 0.2, 200}, {'C', 35.6, 0.8, 0.6, 800}, {'D', 38.6, 1.0, 1.0, 1000}};
+  for (const BedType& t : kTypes)
+    if (t.type == type) return &t;
+  return nullptr;
+}
+
 std::optional<Soil> soil_for(char type, bool cohesive) {
-  struct Row { char type; double phi_deg, mu_gg, cohesion; };
-  // Table 1 / Sec. 2.1: angle of repose, grain friction, cohesive C.
-  static constexpr Row kRows[] = {{'A', 17.3, 0.1, 100}, {'B', 25.0, 0.2, 200}, {'C', 35.6, 0.8, 800}, {'D', 38.6, 1.0, 1000}};
-  for (const Row& r : kRows) {
-    if (r.type != type) continue;
-    Soil s;
-    s.friction_angle = r.phi_deg * limits::deg;
-    s.grain_density = 2500;
-    s.packing_fraction = 0.6;
-    s.gravity = 9.8;
-    s.grain_friction = r.mu_gg;
-    s.cohesion = cohesive ? r.cohesion : 0.0;
-    return s;
-  }
-  return std::nullopt;
+  const BedType* r = bed_type(type);
+  if (r == nullptr) return std::nullopt;
+  Soil s;
+  s.friction_angle = r->phi_deg * limits::deg;
+  s.grain_density = 2500;
+  s.packing_fraction = 0.6;
+  s.gravity = 9.8;
+  s.grain_friction = r->grain_friction;
+  s.cohesion = cohesive ? r->cohesion : 0.0;
+  return s;
 }
 
 Intruder intruder_for(Shape shape, double tip_half_angle_deg, double interface_friction) {
