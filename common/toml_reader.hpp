@@ -136,10 +136,12 @@ struct TomlReader {
     rad = deg * kDeg;
     return true;
   }
-  /// Every "section.key" of the file must be one of `known` (names or a range of names).
+  /// Every "section.key" of the file must be one of `known` (names or a range
+  /// of names); the section `except` (if any) is left to its own reader.
   template <typename Names = std::initializer_list<const char*>>
-  bool known_keys(const Names& known) {
+  bool known_keys(const Names& known, const char* except = nullptr) {
     for (const auto& [section, value] : root) {
+      if (except != nullptr && section.str() == except) continue;
       const toml::table* t = value.as_table();
       if (t == nullptr) return fail(&value, std::string(section.str()), "must be a [section]");
       for (const auto& [key, v] : *t) {

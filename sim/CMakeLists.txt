@@ -45,12 +45,20 @@ target_link_libraries(malt_sim_run PUBLIC malt_sim_scene malt_sim_analysis malt_
   PRIVATE nlohmann_json::nlohmann_json)
 malt_warnings(malt_sim_run)
 
+# Studies (malt-sim study): the study file and its matrix, the scenes made
+# from the paper's Tables 1, 2 and 7 (malt_paper, in msgs/), the study's log.
+add_library(malt_sim_study study/study_file.cpp study/study_plan.cpp study/study_log.cpp)
+target_include_directories(malt_sim_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(malt_sim_study PUBLIC malt_sim_run malt_paper)
+malt_warnings(malt_sim_study)
+
 # The command-line program.
 find_package(CLI11 REQUIRED)
 add_executable(malt_sim cli/main.cpp cli/sim_runner.cpp cli/import_liggghts.cpp cli/repose_runner.cpp
-  cli/calibrate.cpp)
+  cli/calibrate.cpp cli/run_folder.cpp cli/study_runner.cpp)
 set_target_properties(malt_sim PROPERTIES OUTPUT_NAME malt-sim)
-target_link_libraries(malt_sim PRIVATE malt_sim_run malt_sim_io CLI11::CLI11 tomlplusplus::tomlplusplus)
+target_link_libraries(malt_sim PRIVATE malt_sim_run malt_sim_io malt_sim_study CLI11::CLI11 tomlplusplus::tomlplusplus
+  nlohmann_json::nlohmann_json)
 malt_warnings(malt_sim)
 
 # Output meshes and snapshots (STL, legacy VTK) and the LIGGGHTS deck of a
@@ -69,5 +77,5 @@ malt_warnings(malt-sim-deck)
 # estimator library would also put all of estimator/ in sim's include path.
 foreach(program malt_sim malt-sim-deck)
   malt_forbid_links(${program} REASON "sim shares code with the estimator through msgs/ and common/ only"
-    LIBRARIES malt_paper malt_validate malt_can malt_node_config malt_replay malt_commands)
+    LIBRARIES malt_validate malt_can malt_node_config malt_replay malt_commands)
 endforeach()

@@ -166,6 +166,21 @@ if(TARGET malt_sim_run)
   malt_test(test_dem_runs LABEL dem PROCESSORS 2 SOURCES sim/test_dem_runs.cpp LIBS malt_sim_run)
   target_compile_definitions(test_dem_runs PRIVATE MALT_SCENES_DIR="${PROJECT_SOURCE_DIR}/sim/scenes")
 endif()
+if(TARGET malt_sim_study)
+  # Study files, their matrix, selection and refusals, the scenes they make.
+  malt_test(test_sim_study LABEL unit SOURCES sim/test_study.cpp LIBS malt_sim_study)
+endif()
+if(TARGET malt_sim AND TARGET malt_sim_study)
+  # A tiny study through the binary: interrupted, resumed, merged (dem).
+  malt_test(test_study_runs LABEL dem PROCESSORS 2 SOURCES sim/test_study_runs.cpp LIBS malt_sim_study)
+  target_compile_definitions(test_study_runs PRIVATE MALT_SIM_BINARY="$<TARGET_FILE:malt_sim>"
+    MALT_STUDIES_DIR="${PROJECT_SOURCE_DIR}/sim/studies")
+  add_dependencies(test_study_runs malt_sim)
+  if(TARGET malt_cli)
+    target_compile_definitions(test_study_runs PRIVATE MALT_CLI_BINARY="$<TARGET_FILE:malt_cli>")
+    add_dependencies(test_study_runs malt_cli)
+  endif()
+endif()
 if(TARGET malt_cli)  # `malt identify` on a CSV of known answer, bad rows named
   add_test(NAME identify_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estimator/identify_cli.sh $<TARGET_FILE:malt_cli>
                                      ${CMAKE_CURRENT_BINARY_DIR}/identify_cli)

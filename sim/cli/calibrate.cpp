@@ -13,6 +13,7 @@
 
 #include "atomic_file.hpp"
 #include "cli/repose_runner.hpp"
+#include "cli/run_folder.hpp"
 #include "input_file.hpp"
 #include "output_directory.hpp"
 #include "scene/scene.hpp"
@@ -60,21 +61,14 @@ struct Study {
         std::ostringstream scene;
         scene << "# made by malt-sim calibrate from " << opt.scene_path << "\n" << t << "\n";
         std::string error;
-        if (!ensure_directory(dir, error) ||
-            !write_file_atomically(dir + "/scene.toml", [&](std::ostream& o, std::string&) {
-              return static_cast<bool>(o << scene.str());
-            }, error)) {
+        if (!write_run_scene(dir, scene.str(), error)) {
           report(error);
           rc = ExitCode::failed;
           return false;
         }
         RunnerOptions r;
-        std::error_code ec;
-        if (std::filesystem::exists(dir + "/checkpoint.bin", ec)) {
-          r.resume_path = dir + "/checkpoint.bin";
-        } else {
-          r.scene_path = dir + "/scene.toml";
-        }
+        r.resume_path = checkpoint_to_resume(dir);
+        if (r.resume_path.empty()) r.scene_path = dir + "/scene.toml";
         r.out_dir = dir;
         r.out_given = true;
         r.threads = opt.threads;

@@ -5,12 +5,18 @@
 //   malt-sim repose SCENE.toml [--out DIR] | --resume DIR/checkpoint.bin   (a sand pile: φ)
 //   malt-sim calibrate --target-phi DEG SCENE.toml [--seeds 1,2,3]       (χ for a target φ)
 //   malt-sim import-liggghts SCENE.toml force.dat --packing P --surface H   (a LIGGGHTS run, same outputs)
+//   malt-sim study STUDY.toml [--out DIR] [--jobs N] [--threads-per-job N] [--select key=v1,v2]...
+//                             [--lcm-url URL] [--dry-run] [--quiet]
+//       every selected condition of a study file (the paper's 280 by default) as its own process,
+//       one prepared bed per type, cohesion and seed; the same command resumes; OUT/study.lcm holds
+//       every finished run (docs/simulator.md, "Studies: malt-sim study")
 #include <CLI/CLI.hpp>
 
 #include "cli/exit_codes.hpp"
 #include "cli/import_liggghts.hpp"
 #include "cli/repose_runner.hpp"
 #include "cli/sim_runner.hpp"
+#include "cli/study_runner.hpp"
 
 using malt::sim::ExitCode;
 
@@ -94,6 +100,20 @@ int main(int argc, char** argv) {
   calibrate->add_option("--threads", cal.threads, "OpenMP threads");
   calibrate->add_flag("--quiet", cal.quiet, "No progress lines");
   calibrate->callback([&] { rc = malt::sim::calibrate(cal); });
+  malt::sim::StudyOptions st;
+  CLI::App* study = app.add_subcommand("study", "Run a study file's conditions, resumably, several at a time");
+  study->add_option("study", st.study_path, "Study file (TOML)")->required();
+  study->add_option("--out", st.out_dir, "Study folder (default out/study/<study.name>)");
+  study->add_option("--jobs", st.jobs, "Runs at a time (default: one per core / --threads-per-job)");
+  study->add_option("--threads-per-job", st.threads_per_job, "Each run's --threads (default 1)");
+  study->add_option("--select", st.selects, "key=v1,v2: keep these values of a factor (type, cohesion, shape, "
+                                            "theta, mu_og, seed); replaces the file's [select] of that key");
+  study->add_option("--lcm-url", st.lcm_url, "Every run also publishes live on this LCM URL");
+  study->add_flag("--dry-run", st.dry_run, "Print the conditions' beds and the estimated cost; run nothing");
+  study->add_flag("--quiet", st.quiet, "No progress line");
+  study->add_option("--stop-one-after-steps", st.stop_one_after_steps,
+                    "Tests: the first run started afresh acts as if interrupted after N steps");
+  study->callback([&] { rc = malt::sim::run_study(st); });
   CLI11_PARSE(app, argc, argv);  // a bad command line: CLI11's own status and message
   return malt::sim::exit_status(rc);
 }

@@ -408,6 +408,8 @@ double planned_vtk_files(const Scene& s) {
   return 2.0 * std::fmin(by_depth, steps);
 }
 
+double mean_grain_volume(const BedSpec& bed) { return grain_sizes(bed).volume_mean; }
+
 std::vector<double> grain_radii(const Scene& s) {
   std::mt19937_64 rng(s.seed);
   std::discrete_distribution<int> pick(s.bed.number_ratio.begin(), s.bed.number_ratio.end());

@@ -132,6 +132,10 @@ bool load_scene(const std::string& path, Scene& out, std::string& error);
 /// The file's text (checkpoints keep the scene text itself).
 bool read_scene_text(const std::string& path, std::string& text, std::string& error);
 
+/// The number-weighted mean volume of one grain of the bed (diameters
+/// times diameter_scale, weighted by number_ratio) [m³].
+double mean_grain_volume(const BedSpec& bed);
+
 /// The grain radii of the bed in rain order (deterministic from the seed).
 std::vector<double> grain_radii(const Scene& s);
 
