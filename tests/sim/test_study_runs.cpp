@@ -4,6 +4,7 @@
 // not match refused. Label dem.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -20,14 +21,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// Where run() puts a command's output: one file per test process.
+fs::path output_file() { return fs::temp_directory_path() / ("malt_study_test_" + std::to_string(::getpid()) + ".out"); }
+
 int run(const std::string& command) {
-  const int status = std::system((command + " >" + (fs::temp_directory_path() / "study_test.out").string() +
-                                  " 2>&1").c_str());
+  const int status = std::system((command + " >" + output_file().string() + " 2>&1").c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 std::string output() {
-  std::ifstream in(fs::temp_directory_path() / "study_test.out");
+  std::ifstream in(output_file());
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
@@ -111,6 +114,7 @@ TEST(StudyRuns, InterruptedConditionResumesAndTheLogHoldsEveryRunOnce) {
   ends = runs_in((out / "study.lcm").string(), headers);
   EXPECT_EQ(ends.size(), 2U);
   fs::remove_all(out);
+  fs::remove(output_file());
 }
 
 }  // namespace
