@@ -2,8 +2,10 @@
 # libraries it is built from.
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+# Boost.Math (header only) for the F distribution of the study ANOVA.
+find_package(Boost 1.74 REQUIRED)
 
-add_library(malt_paper paper/conditions.cpp)
+add_library(malt_paper paper/conditions.cpp paper/paper_tables.cpp)
 target_include_directories(malt_paper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_paper PUBLIC malt)
 malt_warnings(malt_paper)
@@ -18,9 +20,10 @@ malt_warnings(malt_input_fields)
 # The validation pipeline: runs from LCM in, k and R² out.
 add_library(malt_validate
   validate/run_collector.cpp validate/regression.cpp validate/validator.cpp
-  validate/report.cpp validate/synthetic.cpp validate/sources.cpp)
+  validate/report.cpp validate/synthetic.cpp validate/sources.cpp validate/anova.cpp
+  validate/study_anova.cpp validate/study.cpp validate/study_report.cpp)
 target_include_directories(malt_validate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(malt_validate PUBLIC malt_paper malt_input_fields malt_msgs malt_lcmlog malt_run_header Eigen3::Eigen)
+target_link_libraries(malt_validate PUBLIC malt_paper malt_input_fields malt_msgs malt_lcmlog malt_run_header Eigen3::Eigen Boost::headers)
 malt_warnings(malt_validate)
 
 # The CAN node: codec (scaling from the signal table that mirrors

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   dpkg-dev file   # cpack's Debian packages: dpkg-shlibdeps, and file to find the ELF files
   libgtest-dev libgmock-dev libbenchmark-dev
-  libeigen3-dev liblcm-dev liblcm-bin
+  libeigen3-dev liblcm-dev liblcm-bin libboost-math-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   can-utils libsocketcan-dev
   qemu-system-x86 linux-image-amd64 busybox-static cpio kmod

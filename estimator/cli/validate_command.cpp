@@ -18,6 +18,8 @@
 #include "output_directory.hpp"
 #include "validate/report.hpp"
 #include "validate/sources.hpp"
+#include "validate/study.hpp"
+#include "validate/study_report.hpp"
 #include "validate/synthetic.hpp"
 #include "validate/validator.hpp"
 
@@ -46,7 +48,62 @@ struct ValidateArgs {
   std::string out_dir{"out/validation"};
   std::string publish;
   bool plot{false};
+  std::string study_report;             ///< folder for study.md etc.; "" = none
+  std::string anova_terms{"paper"};     ///< paper | pairwise
+  std::string sums_of_squares{"2"};     ///< 1 | 2 | 3
 };
+
+/// python3 with matplotlib is there to draw the study's figures.
+bool have_matplotlib() { return std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0; }
+
+/// `--study-report DIR`: the study read like the paper's Tables 4-6
+/// (docs/validation.md, "Reading a study like the paper's tables").
+int write_study_report(const ValidateArgs& a, const validate::RunCollector& collector, const std::string& source) {
+  validate::StudyReportOptions options;
+  options.all_pairwise = a.anova_terms == "pairwise";
+  options.sums = a.sums_of_squares == "1"   ? validate::SumsOfSquares::type1
+                 : a.sums_of_squares == "3" ? validate::SumsOfSquares::type3
+                                            : validate::SumsOfSquares::type2;
+  if (collector.runs().empty()) {
+    std::fprintf(stderr, "malt validate: --study-report: %s holds no runs (no dem_run_header_t on %s)\n",
+                 source.c_str(), channels::dem_header);
+    return kNoRunsExit;
+  }
+  validate::Diagnostics scratch;  // validate_run's notes are in the collector's diagnostics already
+  const validate::Study study = validate::build_study(collector.runs(), scratch);
+  if (study.complete_runs() == 0) {
+    std::fprintf(stderr,
+                 "malt validate: --study-report: none of the %zu runs in %s is complete (ended with status 0 and "
+                 "fitted); no study written\n",
+                 study.runs.size(), source.c_str());
+    return kNoRunsExit;
+  }
+  std::string error;
+  OutputDirectory dir;
+  if (!dir.open(a.study_report, "malt validate --study-report", error)) {
+    std::fprintf(stderr, "malt validate: %s\n", error.c_str());
+    return 1;
+  }
+  const auto& diag = collector.diagnostics();
+  if (!write_file_atomically(dir.file("study.md"), validate::study_markdown(study, diag, options), error) ||
+      !write_file_atomically(dir.file("groups.csv"), validate::study_groups_csv(study), error) ||
+      !write_file_atomically(dir.file("runs.csv"), validate::study_runs_csv(study), error) ||
+      !write_file_atomically(dir.file("anova.csv"), validate::study_anova_csv(study, options), error) ||
+      !write_file_atomically(dir.file("curves.csv"), validate::study_curves_csv(study), error)) {
+    std::fprintf(stderr, "malt validate: %s\n", error.c_str());
+    return 1;
+  }
+  std::printf("study: %zu runs (%zu complete) in %zu groups; wrote %s/study.md, groups.csv, runs.csv, anova.csv, "
+              "curves.csv\n",
+              study.runs.size(), study.complete_runs(), study.groups.size(), dir.path().c_str());
+  const std::string cmd = std::string("/usr/bin/python3 '") + scripts_dir() + "/plot_study.py' '" + dir.path() + "'";
+  if (!have_matplotlib()) {
+    std::printf("study: figures not drawn (no /usr/bin/python3 with matplotlib); to draw them: %s\n", cmd.c_str());
+  } else if (std::system(cmd.c_str()) != 0) {
+    std::fprintf(stderr, "malt validate: plotting the study failed (%s)\n", cmd.c_str());
+  }
+  return 0;
+}
 
 std::int64_t now_us() {
   return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
@@ -75,6 +132,11 @@ bool publish_results(const std::string& url, const std::vector<validate::RunResu
 int run_validate(const ValidateArgs& a) {
   if (a.log.empty() == a.url.empty()) {
     std::fprintf(stderr, "malt validate: give exactly one of --log FILE or --url URL\n");
+    return 2;
+  }
+  if (!a.study_report.empty() && absolute_directory(a.study_report) == absolute_directory(a.out_dir)) {
+    std::fprintf(stderr, "malt validate: --study-report needs a folder of its own, not --out's (%s)\n",
+                 a.out_dir.c_str());
     return 2;
   }
   std::string error;
@@ -140,6 +202,10 @@ int run_validate(const ValidateArgs& a) {
     const std::string cmd = std::string("/usr/bin/python3 '") + scripts_dir() + "/plot_validation.py' '" + base +
                             "curves.csv' '" + base + "validation.png'";
     if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "malt validate: plotting failed (%s)\n", cmd.c_str());
+  }
+  if (!a.study_report.empty()) {
+    const int rc = write_study_report(a, collector, a.log.empty() ? a.url : a.log);
+    if (rc != 0) return rc;
   }
   if (!a.publish.empty() && !publish_results(a.publish, results)) {
     std::fprintf(stderr, "malt validate: could not publish results to %s\n", a.publish.c_str());
@@ -227,6 +293,16 @@ void add_validate_command(CLI::App& app) {
   cmd->add_option("--out", a->out_dir, "Output folder (validation.md, validation.csv, curves.csv)")->capture_default_str();
   cmd->add_option("--publish", a->publish, "Publish validation_result_t on MALT_VALIDATION at this LCM URL");
   cmd->add_flag("--plot", a->plot, "Also write validation.png (log-log F_p against depth, DEM and model)");
+  cmd->add_option("--study-report", a->study_report,
+                  "Also read the runs as a study like the paper's Tables 4-6 into this folder (study.md, groups.csv, "
+                  "runs.csv, anova.csv, curves.csv, figures)");
+  cmd->add_option("--anova-terms", a->anova_terms,
+                  "Study ANOVA terms: paper (shape+cohesion+type+friction+type:friction) or pairwise (all estimable)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"paper", "pairwise"}));
+  cmd->add_option("--sums-of-squares", a->sums_of_squares, "Study ANOVA sums of squares: type 1, 2 or 3")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"1", "2", "3"}));
   cmd->callback([a]() {
     const int rc = run_validate(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);

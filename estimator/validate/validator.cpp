@@ -11,6 +11,36 @@ namespace malt::validate {
 
 const char* variant_name(Variant v) { return v == Variant::unmodified ? "unmodified" : "modified"; }
 
+ForcePairs force_pairs(const Run& run, Variant variant, Diagnostics* diagnostics) {
+  const auto& h = run.header;
+  Soil soil;
+  Intruder tool;
+  model_inputs(h, soil, tool);
+  ForcePairs p;
+  const Options options = variant == Variant::unmodified ? Options::unmodified() : Options::modified(failure_mode_of(h));
+  Modeld model;
+  const ConfigResult cfg = Modeld::configure(soil, tool, options, model);
+  if (!cfg.ok()) {
+    p.message = "header rejected by the model: " + fields::rejection(cfg, soil, tool, options);
+    return p;
+  }
+  for (const Sample& s : run.samples) {
+    if (s.depth <= 0) continue;
+    const ForceResult<double> f = model.force(s.depth);
+    if (is_error(f.status)) {
+      if (diagnostics != nullptr)
+        diagnostics->note("sample_rejected", "run '" + h.run_id + "' sample " + std::to_string(s.index) + ": depth " +
+                                                 status_name(f.status));
+      continue;
+    }
+    p.depth.push_back(s.depth);
+    p.dem.push_back(s.force_z);
+    p.model.push_back(f.force);
+  }
+  p.ok = true;
+  return p;
+}
+
 std::vector<RunResult> validate_run(const Run& run, Diagnostics& diagnostics) {
   const auto& h = run.header;
   Soil soil;
@@ -31,28 +61,14 @@ std::vector<RunResult> validate_run(const Run& run, Diagnostics& diagnostics) {
     r.tip_half_angle_deg = h.tip_half_angle / limits::deg;
     r.interface_friction = h.interface_friction;
     r.variant = variant;
-    const Options options = variant == Variant::unmodified ? Options::unmodified() : Options::modified(failure_mode_of(h));
-    Modeld model;
-    const ConfigResult cfg = Modeld::configure(soil, tool, options, model);
-    if (!cfg.ok()) {
-      r.message = "header rejected by the model: " + fields::rejection(cfg, soil, tool, options);
+    const ForcePairs pairs = force_pairs(run, variant, &diagnostics);
+    if (!pairs.ok) {
+      r.message = pairs.message;
       diagnostics.note("header_rejected", "run '" + h.run_id + "': " + r.message);
       out.push_back(r);
       break;  // same inputs: the other variant would fail the same way
     }
-    std::vector<double> dem, predicted;
-    for (const Sample& s : run.samples) {
-      if (s.depth <= 0) continue;
-      const ForceResult<double> f = model.force(s.depth);
-      if (is_error(f.status)) {
-        diagnostics.note("sample_rejected", "run '" + h.run_id + "' sample " + std::to_string(s.index) + ": depth " +
-                                                status_name(f.status));
-        continue;
-      }
-      dem.push_back(s.force_z);
-      predicted.push_back(f.force);
-    }
-    r.fit = fit_through_origin(dem, predicted);
+    r.fit = fit_through_origin(pairs.dem, pairs.model);
     r.ok = r.fit.ok && incomplete.empty();
     if (!incomplete.empty()) {
       r.message = incomplete + " (k over the received samples: " + std::to_string(r.fit.k) + ")";

@@ -28,6 +28,17 @@ struct RunResult {
   std::string message;  ///< why it was rejected, when !ok
 };
 
+/// F_DEM and F_model of a run's usable samples (depth > 0, accepted by the
+/// model) for one variant: what Eq. 10 regresses, per run or pooled over a
+/// group. `ok` false (with `message`) when the model rejects the header;
+/// rejected samples are noted in `diagnostics` when it is given.
+struct ForcePairs {
+  std::vector<double> depth, dem, model;  ///< [m], [N], [N]
+  bool ok{false};
+  std::string message;
+};
+ForcePairs force_pairs(const Run& run, Variant variant, Diagnostics* diagnostics);
+
 /// Both variants for one run. Samples at depth <= 0 are not used (no force
 /// is predicted above the surface). Rejections are noted in `diagnostics`.
 std::vector<RunResult> validate_run(const Run& run, Diagnostics& diagnostics);
