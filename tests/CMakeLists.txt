@@ -110,7 +110,7 @@ endif()
 if(TARGET malt_validate)
   malt_test(test_validation LABEL unit
     SOURCES estimator/test_regression.cpp estimator/test_event_log.cpp estimator/test_validator.cpp
-            estimator/test_input_fields.cpp
+            estimator/test_input_fields.cpp estimator/test_study_anova.cpp
     LIBS malt_validate)
 endif()
 

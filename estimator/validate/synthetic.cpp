@@ -76,7 +76,7 @@ std::vector<LcmMessage> synthetic_stream(const std::vector<paper::Condition>& co
   std::int64_t utime = 1700000000000000;
   int run_number = 0;
   for (const paper::Condition& c : conditions) {
-    const std::string run_id = "synth-" + std::to_string(run_number++) + "-" + paper::label(c);
+    const std::string run_id = "synth-" + std::to_string(run_number++) + "-" + paper::label(c) + opt.run_id_suffix;
     const malt_rt::dem_run_header_t h = header_for(c, run_id);
     out.push_back(encode(utime, channels::dem_header, h));
     Soil soil;

@@ -17,6 +17,7 @@ struct SyntheticOptions {
   std::uint32_t seed{1};     ///< fixed seed: the same stream every run
   int samples_per_run{50};   ///< samples from z = 0 to the tip height
   bool faults{false};        ///< add corrupt, duplicate, orphan, unknown and rejected input
+  std::string run_id_suffix; ///< appended to every run id, e.g. "-seed2" (a study's seed)
 };
 
 struct LcmMessage {
