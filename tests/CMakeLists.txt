@@ -110,7 +110,7 @@ endif()
 if(TARGET malt_validate)
   malt_test(test_validation LABEL unit
     SOURCES estimator/test_regression.cpp estimator/test_event_log.cpp estimator/test_validator.cpp
-            estimator/test_input_fields.cpp estimator/test_study_anova.cpp
+            estimator/test_input_fields.cpp estimator/test_study_anova.cpp estimator/test_study.cpp
     LIBS malt_validate)
 endif()
 
@@ -119,6 +119,10 @@ if(TARGET malt_cli)
   malt_test(test_validate_publish LABEL unit SOURCES estimator/test_validate_publish.cpp LIBS malt_validate)
   target_compile_definitions(test_validate_publish PRIVATE MALT_CLI_PATH="$<TARGET_FILE:malt_cli>")
   add_dependencies(test_validate_publish malt_cli)
+  # `malt validate --study-report`: the files, and the errors of empty logs.
+  malt_test(test_study_report_cli LABEL unit SOURCES estimator/test_study_report_cli.cpp LIBS malt_validate)
+  target_compile_definitions(test_study_report_cli PRIVATE MALT_CLI_PATH="$<TARGET_FILE:malt_cli>")
+  add_dependencies(test_study_report_cli malt_cli)
 endif()
 
 # Interop with LCM's stock tools (lcm-logplayer, lcm-logger), over UDP multicast

@@ -51,6 +51,7 @@ struct ValidateArgs {
   std::string study_report;             ///< folder for study.md etc.; "" = none
   std::string anova_terms{"paper"};     ///< paper | pairwise
   std::string sums_of_squares{"2"};     ///< 1 | 2 | 3
+  bool no_figures{false};               ///< skip scripts/plot_study.py
 };
 
 /// python3 with matplotlib is there to draw the study's figures.
@@ -97,7 +98,9 @@ int write_study_report(const ValidateArgs& a, const validate::RunCollector& coll
               "curves.csv\n",
               study.runs.size(), study.complete_runs(), study.groups.size(), dir.path().c_str());
   const std::string cmd = std::string("/usr/bin/python3 '") + scripts_dir() + "/plot_study.py' '" + dir.path() + "'";
-  if (!have_matplotlib()) {
+  if (a.no_figures) {
+    std::printf("study: figures not drawn (--no-figures); to draw them: %s\n", cmd.c_str());
+  } else if (!have_matplotlib()) {
     std::printf("study: figures not drawn (no /usr/bin/python3 with matplotlib); to draw them: %s\n", cmd.c_str());
   } else if (std::system(cmd.c_str()) != 0) {
     std::fprintf(stderr, "malt validate: plotting the study failed (%s)\n", cmd.c_str());
@@ -303,6 +306,7 @@ void add_validate_command(CLI::App& app) {
   cmd->add_option("--sums-of-squares", a->sums_of_squares, "Study ANOVA sums of squares: type 1, 2 or 3")
       ->capture_default_str()
       ->check(CLI::IsMember({"1", "2", "3"}));
+  cmd->add_flag("--no-figures", a->no_figures, "Study: do not run scripts/plot_study.py");
   cmd->callback([a]() {
     const int rc = run_validate(*a);
     if (rc != 0) throw CLI::RuntimeError(rc);
