@@ -60,8 +60,8 @@ endif()
 # --- tools: the programs and what they read at run time ---------------------
 install(TARGETS malt_cli malt_can_node malt_sim malt-sim-deck
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
-# `malt validate --plot` runs this script (estimator/cli/scripts_dir.cpp).
-install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_validation.py
+# `malt validate --plot` and `--study-report` run these (estimator/cli/scripts_dir.cpp).
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_validation.py ${PROJECT_SOURCE_DIR}/scripts/plot_study.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/malt/scripts COMPONENT tools)
 install(FILES ${PROJECT_SOURCE_DIR}/config/node.example.toml ${PROJECT_SOURCE_DIR}/msgs/can/malt_node.dbc
         DESTINATION ${CMAKE_INSTALL_DATADIR}/malt COMPONENT tools)

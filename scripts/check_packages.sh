@@ -67,7 +67,8 @@ grep -qx "Version: $version" <<<"$pc" || fail "malt.pc: version is not $version"
 step "malt-tools: programs, systemd unit, example config, dependencies"
 has "$deb_tools" usr/bin/malt usr/bin/malt-can-node usr/bin/malt-sim usr/bin/malt-sim-deck \
   usr/lib/systemd/system/malt-can-node.service usr/share/malt/node.example.toml usr/share/malt/malt_node.dbc \
-  usr/share/malt/scripts/plot_validation.py usr/share/malt/scenes/small_cone.toml
+  usr/share/malt/scripts/plot_validation.py usr/share/malt/scripts/plot_study.py \
+  usr/share/malt/scenes/small_cone.toml
 unit=$(file_in "$deb_tools" usr/lib/systemd/system/malt-can-node.service)
 grep -qx 'ExecStart=/usr/bin/malt-can-node --config /etc/malt/node.toml' <<<"$unit" ||
   fail "malt-can-node.service: ExecStart is not /usr/bin/malt-can-node --config /etc/malt/node.toml"

@@ -44,7 +44,7 @@ TEST(StudyReportCli, WritesEveryFileWithOursBesideThePapers) {
   const std::string dir = fresh_dir("study_report_ok");
   const std::string malt = MALT_CLI_PATH;
   ASSERT_EQ(run(malt + " synth --k 1.3 --out " + dir + "/runs.lcm", dir + "/synth.txt"), 0);
-  ASSERT_EQ(run(malt + " validate --log " + dir + "/runs.lcm --out " + dir + "/out --study-report " + dir + "/study",
+  ASSERT_EQ(run(malt + " validate --log " + dir + "/runs.lcm --out " + dir + "/out --no-figures --study-report " + dir + "/study",
                 dir + "/validate.txt"),
             0)
       << slurp(dir + "/validate.txt");
@@ -62,6 +62,18 @@ TEST(StudyReportCli, WritesEveryFileWithOursBesideThePapers) {
   EXPECT_EQ(lines, 1u + 8u * 2u);  // header, 8 groups x 2 variants
   EXPECT_NE(slurp(dir + "/study/anova.csv").find("paper,modified,\"type II\",\"Intruder Shape\",0.004558,2"),
             std::string::npos);
+}
+
+TEST(StudyReportCli, DrawsTheFiguresWhereMatplotlibIsThere) {
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "no /usr/bin/python3 with matplotlib";
+  const std::string dir = fresh_dir("study_report_figures");
+  const std::string malt = MALT_CLI_PATH;
+  ASSERT_EQ(run(malt + " synth --out " + dir + "/runs.lcm", dir + "/synth.txt"), 0);
+  ASSERT_EQ(run(malt + " validate --log " + dir + "/runs.lcm --out " + dir + "/out --study-report " + dir + "/study",
+                dir + "/validate.txt"),
+            0);
+  EXPECT_FALSE(slurp(dir + "/study/figures/fig_cone_mu0.3.png").empty()) << slurp(dir + "/validate.txt");
 }
 
 TEST(StudyReportCli, AnEmptyLogIsAClearError) {
