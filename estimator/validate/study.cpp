@@ -57,8 +57,7 @@ Study build_study(const std::vector<const Run*>& runs, Diagnostics& diagnostics)
       sr.result[1].variant = Variant::modified;
     }
     sr.group = group_of(results.front());
-    const auto it = index.emplace(sr.group, index.size()).first;
-    (void)it;
+    index.emplace(sr.group, index.size());
     study.runs.push_back(sr);
   }
   study.groups.resize(index.size());

@@ -100,10 +100,11 @@ TEST(PaperTables, Table5GivesTheQuotedModifiedMeanAndItsStdWithinRounding) {
   const Stat s = stat_of(values(paper_table5_responses()));
   EXPECT_NEAR(s.mean, paper::kQuotes.modified_mean, 5e-4);  // 0.20821
   // The printed k give 0.15409, the paper quotes 0.155: the k it averaged
-  // were not rounded. Rounding each k by up to 0.005 moves the std by up to
-  // about 0.003 (|d std| <= max |d x| for a sample std), so 0.155 is within it.
+  // were not rounded. Moving each |k - 1| by at most 0.005 moves a sample
+  // std by at most 0.005 sqrt(n / (n - 1)) = 0.00505 (the std is the norm of
+  // the centred vector over sqrt(n - 1)), so 0.155 is within rounding.
   EXPECT_NEAR(s.std, 0.15409, 5e-5);
-  EXPECT_NEAR(s.std, paper::kQuotes.modified_std, 0.005);
+  EXPECT_NEAR(s.std, paper::kQuotes.modified_std, 0.005 * std::sqrt(56.0 / 55.0));
 }
 
 TEST(PaperTables, Table5GivesTheQuotedShapeMeansAtTheSameConditions) {
