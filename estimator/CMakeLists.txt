@@ -2,6 +2,8 @@
 # libraries it is built from.
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+# Boost.Math (header only) for the F distribution of the study ANOVA.
+find_package(Boost 1.74 REQUIRED)
 
 # malt_paper (the paper's Tables 1, 2 and 7) lives in msgs/paper/: the
 # simulator's study runner needs the same tables and may not link estimator/.
@@ -16,9 +18,10 @@ malt_warnings(malt_input_fields)
 # The validation pipeline: runs from LCM in, k and R² out.
 add_library(malt_validate
   validate/run_collector.cpp validate/regression.cpp validate/validator.cpp
-  validate/report.cpp validate/synthetic.cpp validate/sources.cpp)
+  validate/report.cpp validate/synthetic.cpp validate/sources.cpp validate/anova.cpp
+  validate/study_anova.cpp validate/study.cpp validate/study_report.cpp)
 target_include_directories(malt_validate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(malt_validate PUBLIC malt_paper malt_input_fields malt_msgs malt_lcmlog malt_run_header Eigen3::Eigen)
+target_link_libraries(malt_validate PUBLIC malt_paper malt_input_fields malt_msgs malt_lcmlog malt_run_header Eigen3::Eigen Boost::headers)
 malt_warnings(malt_validate)
 
 # The CAN node: codec (scaling from the signal table that mirrors
