@@ -144,9 +144,11 @@ ExitCode run_repose(const RunnerOptions& opt, double* phi_deg) {
     if (!opt.quiet && seconds_between(last_print, now) >= 2.0) {
       last_print = now;
       const double wall = seconds_between(wall0, now);
-      std::fprintf(stderr, "[%s] t = %.4f s, step %ld, %.0f steps/s, fastest on the saucer %.4f m/s\n",
+      // Measured now, in every phase: st.max_speed is the stop criterion's
+      // last check, which only the discharge makes (it read 0 until then).
+      std::fprintf(stderr, "[%s] t = %.4f s, step %ld, %.0f steps/s, %ld grains on the saucer, fastest %.4f m/s\n",
                    repose_phase_name(st.phase), w.time(), w.steps(),
-                   static_cast<double>(w.steps() - step0) / wall, st.max_speed);
+                   static_cast<double>(w.steps() - step0) / wall, run.grains_on_saucer(), run.fastest_on_saucer());
     }
   };
   const RunStatus status = run.run(stop, hooks, error);

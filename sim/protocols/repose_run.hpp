@@ -35,7 +35,7 @@ struct ReposeState {
   double lift_start{0};     ///< simulated time the lift began [s]
   double calm_since{-1};    ///< since when the saucer's grains are all slower than stop_speed (-1: not calm) [s]
   bool stopped{false};      ///< the discharge stopped (false: discharge_time_max reached first)
-  double max_speed{0};      ///< fastest grain on the saucer at the last check [m/s]
+  double max_speed{0};      ///< fastest grain on the saucer at the stop criterion's last check [m/s]
   double next_frame{0};     ///< next VTK frame while discharging (simulated time) [s]
   long frames{0};           ///< VTK frames written so far
 };
@@ -72,11 +72,13 @@ class ReposeRun {
   PileSlope fit() const { return fit_pile_slope(world().particles(), surface_settings()); }
   /// Grains whose centre is above the saucer's plane and within its radius.
   long grains_on_saucer() const;
+  /// The fastest of those now [m/s] (state().max_speed is the value the
+  /// stop criterion last saw, updated only while discharging).
+  double fastest_on_saucer() const;
 
  private:
   void begin(ReposePhase p, const ReposeHooks& hooks, const char* frame_label);
   void check_discharge(const ReposeHooks& hooks);
-  double fastest_on_saucer() const;
 
   Scene scene_;
   PenetrationRun prep_;
