@@ -281,20 +281,20 @@ void World::grain_pass(std::uint32_t first, std::uint32_t last, const LawConstan
 }
 
 /// The cylinder (moving up at its lift speed) and the saucer: the same
-/// wall_contact() as the floor and the intruder, with the walls' friction.
+/// wall_contact() as the floor and the intruder, each with its friction.
 template <class E>
 void World::walls_on_grain(std::uint32_t i, const LawConstants& law, const GrainInteraction& grains, double dt,
                            double blowup, Vec3& f, Vec3& t, const char*& bad, const char*& partner) {
   const Vec3 xi = p_.x[i], vi = v_half_[i], wi = w_half_[i];
   const double ri = p_.r[i], mi = p_.m[i];
-  auto touch = [&](bool present, const SurfaceQuery& q, const Vec3& v_wall, PairHistory& h,
+  auto touch = [&](bool present, const SurfaceQuery& q, const Vec3& v_wall, double friction, PairHistory& h,
                    const char* name) {
     if (!present || q.gap >= ri) {
       forget(h);
       return;
     }
     const ContactResult c =
-        wall_contact<E>(law, grains, q.normal, q.gap, ri, mi, vi, wi, v_wall, walls_.friction, dt, h);
+        wall_contact<E>(law, grains, q.normal, q.gap, ri, mi, vi, wi, v_wall, friction, dt, h);
     f += c.force;
     t += c.torque;
     if (c.active && c.overlap > blowup * ri && bad == nullptr) {
@@ -306,9 +306,9 @@ void World::walls_on_grain(std::uint32_t i, const LawConstants& law, const Grain
   const SaucerWall& sau = walls_.saucer;
   const Vec3 cyl_axis(cyl.axis_x, cyl.axis_y, 0.0), sau_axis(sau.axis_x, sau.axis_y, 0.0);
   const SurfaceQuery qc = cyl.present ? cylinder_query(cyl, s_.domain.image(xi - cyl_axis)) : SurfaceQuery{};
-  touch(cyl.present, qc, Vec3(0, 0, cyl.lift_speed), hist_.cylinder[i], "cylinder");
+  touch(cyl.present, qc, Vec3(0, 0, cyl.lift_speed), walls_.friction, hist_.cylinder[i], "cylinder");
   const SurfaceQuery qs = sau.present ? saucer_query(sau, s_.domain.image(xi - sau_axis)) : SurfaceQuery{};
-  touch(sau.present, qs, Vec3::Zero(), hist_.saucer[i], "saucer");
+  touch(sau.present, qs, Vec3::Zero(), walls_.saucer_friction, hist_.saucer[i], "saucer");
 }
 
 /// The step's velocities from the half-step ones vi, wi, and the next

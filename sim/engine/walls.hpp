@@ -40,7 +40,8 @@ struct SaucerWall {
 struct Walls {
   CylinderWall cylinder;
   SaucerWall saucer;
-  double friction{0.3};  ///< grain-wall Coulomb friction of both walls [-]
+  double friction{0.3};         ///< grain-cylinder Coulomb friction [-]
+  double saucer_friction{0.3};  ///< grain-saucer Coulomb friction [-]
   bool any() const { return cylinder.present || saucer.present; }
 };
 

@@ -110,7 +110,8 @@ std::string repose_json(const ReposeRun& run, const PileSlope& fit, double wall)
     << ", \"youngs_modulus_Pa\": " << json_number(s.world.material.youngs_modulus)
     << ", \"timestep_s\": " << json_number(s.world.timestep) << "},\n  \"grains\": {\"friction\": "
     << json_number(s.world.grains.friction) << ", \"rolling_shape\": " << json_number(s.world.grains.rolling_shape)
-    << ", \"wall_friction\": " << json_number(r.wall_friction) << "},\n  \"seed\": " << s.seed
+    << ", \"wall_friction\": " << json_number(r.wall_friction)
+    << ", \"saucer_friction\": " << json_number(r.saucer_friction) << "},\n  \"seed\": " << s.seed
     << ",\n  \"grain_count\": " << run.world().particles().size()
     << ",\n  \"grains_on_saucer\": " << run.grains_on_saucer() << ",\n  \"simulated_time_s\": "
     << json_number(run.world().time()) << ",\n  \"steps\": " << run.world().steps()

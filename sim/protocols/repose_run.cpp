@@ -22,6 +22,7 @@ Walls ReposeRun::initial_walls() const {
   const Domain& d = scene_.world.domain;
   Walls w;
   w.friction = r.wall_friction;
+  w.saucer_friction = r.saucer_friction;
   w.saucer.present = true;
   w.saucer.axis_x = 0.5 * d.lx;
   w.saucer.axis_y = 0.5 * d.ly;

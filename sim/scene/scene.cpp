@@ -213,6 +213,7 @@ bool repose_geometry_holds(TomlReader& r, Scene& s) {
   if (!given("cylinder_height")) p.cylinder_height = 2.0 * p.cylinder_radius;
   if (!given("lift_speed")) p.lift_speed = 0.5 * sqrt_gd;
   if (!given("saucer_radius")) p.saucer_radius = p.cylinder_radius;
+  if (!given("saucer_friction")) p.saucer_friction = p.wall_friction;
   if (!given("fill_height")) p.fill_height = 0.9 * p.cylinder_height;
   if (!given("stop_speed")) p.stop_speed = 0.035 * sqrt_gd;
   if (!given("bin_width")) p.bin_width = d;
@@ -350,6 +351,7 @@ bool parse_scene(const std::string& toml_text, const std::string& source, Scene&
       number("repose.saucer_height", s.repose.saucer_height, 1e-5, 100),
       number("repose.fill_height", s.repose.fill_height, 1e-5, 100),
       number("repose.wall_friction", s.repose.wall_friction, 0, 10),
+      number("repose.saucer_friction", s.repose.saucer_friction, 0, 10),
       number("repose.relax_time", s.repose.relax_time, 0, 1e4),
       number("repose.stop_speed", s.repose.stop_speed, 1e-9, 10),
       number("repose.stop_hold", s.repose.stop_hold, 0, 1e4),

@@ -67,3 +67,18 @@ TEST(ReposeScene, BadGeometryIsRefusedWithFileLineAndKey) {
 }
 
 }  // namespace
+
+namespace {
+TEST(ReposeScene, TheSaucersFrictionIsTheWallsUnlessGiven) {
+  Scene s;
+  std::string error;
+  ASSERT_TRUE(parse_scene(kBase + "[repose]\nwall_friction = 0.4\n", "pile.toml", s, error)) << error;
+  EXPECT_EQ(s.repose.saucer_friction, 0.4);
+  ASSERT_TRUE(parse_scene(kBase + "[repose]\nwall_friction = 0.4\nsaucer_friction = 1.0\n", "pile.toml", s, error))
+      << error;
+  EXPECT_EQ(s.repose.wall_friction, 0.4);
+  EXPECT_EQ(s.repose.saucer_friction, 1.0);
+  const std::string e = refused("saucer_friction = -0.1\n");
+  EXPECT_NE(e.find("pile.toml:9: repose.saucer_friction"), std::string::npos) << e;
+}
+}  // namespace
