@@ -176,6 +176,10 @@ if(TARGET malt_sim AND TARGET malt_cli)
                                 $<TARGET_FILE:malt_cli>)
   set_tests_properties(sim_cli PROPERTIES LABELS dem PROCESSORS 2 TIMEOUT 300)  # whole runs: not under sanitizers
 endif()
+if(TARGET malt_sim)  # malt-sim calibrate on the tiny pile: three small piles
+  add_test(NAME calibrate_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/calibrate_cli.sh $<TARGET_FILE:malt_sim>)
+  set_tests_properties(calibrate_cli PROPERTIES LABELS dem PROCESSORS 2 TIMEOUT 300)
+endif()
 
 # DEM simulator output: intruder meshes (STL), VTK snapshots, LIGGGHTS deck.
 if(TARGET malt_sim_io)

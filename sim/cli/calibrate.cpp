@@ -1,8 +1,9 @@
 // malt-sim calibrate: χ at the scene's μ_gg for a target φ (Sec. 2.1.2 as a
 // measurement: how a user turns a measured soil into DEM parameters).
-// φ grows with χ (Table 1), so the target is bracketed in [0, χ_max] and
-// the bracket halved: each χ is a sand pile per seed, in its own folder
-// OUT/chi_<χ>_seed<s>/ (scene.toml made from the scene with that χ and
+// φ grows with χ (Table 1), so the target is bracketed in [χ_min, χ_max]
+// (χ_min 0 unless a pile without rolling resistance runs off the saucer
+// entirely and has no φ) and the bracket halved: each χ is a sand pile per
+// seed, in its own folder OUT/chi_<χ>_seed<s>/ (scene.toml made from the scene with that χ and
 // seed). A folder whose result.json exists is read, not run again; one
 // with a checkpoint is resumed; so the same command resumes the study.
 #include <cmath>
@@ -113,8 +114,10 @@ ExitCode calibrate(const CalibrateOptions& opt) {
     return ExitCode::bad_input;
   }
   if (!(opt.target_phi_deg > 0 && opt.target_phi_deg < 90) || !(opt.chi_max > 0 && opt.chi_max <= 10) ||
-      opt.iterations < 0 || opt.iterations > 30 || !(opt.tolerance_deg >= 0)) {
-    report("--target-phi must be in (0, 90) deg, --chi-max in (0, 10], --iterations in [0, 30], --tolerance >= 0");
+      !(opt.chi_min >= 0 && opt.chi_min < opt.chi_max) || opt.iterations < 0 || opt.iterations > 30 ||
+      !(opt.tolerance_deg >= 0)) {
+    report("--target-phi must be in (0, 90) deg, --chi-max in (0, 10], --chi-min in [0, chi_max), "
+           "--iterations in [0, 30], --tolerance >= 0");
     return ExitCode::bad_input;
   }
   Study s{opt, {}, opt.out_dir.empty() ? scene.output.directory + "-calibrate" : opt.out_dir, opt.seeds, {}, true};
@@ -128,7 +131,7 @@ ExitCode calibrate(const CalibrateOptions& opt) {
     report(error);
     return directory.in_use() ? ExitCode::in_use : ExitCode::failed;
   }
-  double lo = 0, hi = opt.chi_max, phi_lo = 0, phi_hi = 0, spread_lo = 0, spread_hi = 0, spread = 0;
+  double lo = opt.chi_min, hi = opt.chi_max, phi_lo = 0, phi_hi = 0, spread_lo = 0, spread_hi = 0, spread = 0;
   ExitCode rc = ExitCode::done;
   if (!s.phi_at(lo, phi_lo, spread_lo, rc) || !s.phi_at(hi, phi_hi, spread_hi, rc)) return rc;
   const double target = opt.target_phi_deg;

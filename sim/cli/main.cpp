@@ -86,7 +86,8 @@ int main(int argc, char** argv) {
   CLI::App* calibrate = app.add_subcommand("calibrate", "Find chi (at the scene's mu_gg) that gives a target phi");
   calibrate->add_option("scene", cal.scene_path, "Scene file (TOML) with a [repose] section")->required();
   calibrate->add_option("--target-phi", cal.target_phi_deg, "Target angle of repose [deg]")->required();
-  calibrate->add_option("--chi-max", cal.chi_max, "Upper end of the bracket [0, chi_max] (default 1.5)");
+  calibrate->add_option("--chi-min", cal.chi_min, "Lower end of the bracket [chi_min, chi_max] (default 0)");
+  calibrate->add_option("--chi-max", cal.chi_max, "Upper end of the bracket [chi_min, chi_max] (default 1.5)");
   calibrate->add_option("--iterations", cal.iterations, "Bisection steps after the two ends (default 6)");
   calibrate->add_option("--tolerance", cal.tolerance_deg, "Stop when a midpoint is this close to the target [deg]");
   calibrate->add_option("--seeds", cal.seeds, "Seeds to run at each chi (default: the scene's)")->delimiter(',');

@@ -24,7 +24,9 @@ struct CalibrateOptions {
   std::string scene_path;
   std::string out_dir;        ///< default: the scene's output.directory + "-calibrate"
   double target_phi_deg{0};
-  double chi_max{1.5};        ///< the bracket is [0, chi_max] [-]
+  double chi_min{0.0};        ///< the bracket is [chi_min, chi_max]: a χ_min whose pile stands (one with
+                              ///< no surface grains has no φ, and the study stops there) [-]
+  double chi_max{1.5};        ///< [-]
   int iterations{6};          ///< bisection steps after the two ends [-]
   double tolerance_deg{0.25}; ///< stop early when the midpoint's φ is this close to the target [deg]
   std::vector<unsigned> seeds;  ///< each χ is run once per seed (default: the scene's seed)
