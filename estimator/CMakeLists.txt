@@ -50,9 +50,16 @@ target_include_directories(malt_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_replay PUBLIC malt_can malt_validate malt_lcmlog malt_run_header nlohmann_json::nlohmann_json)
 malt_warnings(malt_replay)
 
+# `malt identify`'s inputs: penetration samples from CSV, candump or DEM LCM
+# logs, and the DEM bed they are set against.
+add_library(malt_identify identify/penetration_input.cpp identify/bed_reference.cpp)
+target_include_directories(malt_identify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(malt_identify PUBLIC malt_can malt_validate malt_run_header malt_files)
+malt_warnings(malt_identify)
+
 add_library(malt_commands cli/predict.cpp cli/identify_command.cpp cli/model_options.cpp cli/number_option.cpp cli/validate_command.cpp cli/replay_command.cpp)
 target_include_directories(malt_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(malt_commands PUBLIC malt_validate malt_replay malt_node_config malt_files CLI11::CLI11)
+target_link_libraries(malt_commands PUBLIC malt_validate malt_replay malt_identify malt_node_config malt_files CLI11::CLI11)
 target_compile_definitions(malt_commands PRIVATE MALT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 # Installed, the scripts are found from the program's own place (packaging/).
 target_sources(malt_commands PRIVATE cli/scripts_dir.cpp)

@@ -17,28 +17,36 @@ def main(argv):
     if len(argv) != 3:
         print(__doc__.strip(), file=sys.stderr)
         return 2
-    z, phi, dphi, coh, dcoh = [], [], [], [], []
+    runs = {}  # run -> (z, phi, dphi, coh, dcoh); one line per run of a DEM log
     with open(argv[1], newline="") as fh:
         for row in csv.DictReader(fh):
             if row["mode"] == "none" or int(row["flags"]) & 1:  # no estimate, or not enough range yet
                 continue
-            z.append(float(row["depth_m"]) * 1e3)
-            phi.append(float(row["phi_deg"]))
-            dphi.append(float(row["phi_sigma_deg"]))
-            coh.append(float(row["cohesion_Pa"]))
-            dcoh.append(float(row["cohesion_sigma_Pa"]))
-    if not z:
+            r = runs.setdefault(row.get("run", ""), ([], [], [], [], []))
+            r[0].append(float(row["depth_m"]) * 1e3)
+            r[1].append(float(row["phi_deg"]))
+            r[2].append(float(row["phi_sigma_deg"]))
+            r[3].append(float(row["cohesion_Pa"]))
+            r[4].append(float(row["cohesion_sigma_Pa"]))
+    if not runs:
         print("plot_identify: no trusted estimate in " + argv[1], file=sys.stderr)
         return 1
     fig, (a1, a2) = plt.subplots(2, 1, sharex=True, figsize=(7, 6))
-    a1.plot(z, phi, color="C0")
-    a1.fill_between(z, [p - d for p, d in zip(phi, dphi)], [p + d for p, d in zip(phi, dphi)], color="C0", alpha=0.25)
+    lo, hi = 90.0, 0.0
+    for i, (name, (z, phi, dphi, coh, dcoh)) in enumerate(sorted(runs.items())):
+        c = "C%d" % (i % 10)
+        label = name.split("/")[-1] if len(runs) > 1 else None
+        a1.plot(z, phi, color=c, label=label)
+        a1.fill_between(z, [p - d for p, d in zip(phi, dphi)], [p + d for p, d in zip(phi, dphi)], color=c, alpha=0.25)
+        a2.plot(z, coh, color=c)
+        a2.fill_between(z, [v - d for v, d in zip(coh, dcoh)], [v + d for v, d in zip(coh, dcoh)], color=c, alpha=0.25)
+        lo, hi = min(lo, min(phi)), max(hi, max(phi))
+    if len(runs) > 1:
+        a1.legend(fontsize=7)
     a1.set_ylabel("phi [deg]")
-    a2.plot(z, coh, color="C1")
-    a2.fill_between(z, [c - d for c, d in zip(coh, dcoh)], [c + d for c, d in zip(coh, dcoh)], color="C1", alpha=0.25)
     a2.set_ylabel("C' [Pa]")
     a2.set_xlabel("depth [mm]")
-    a1.set_ylim(max(0.0, min(phi) - 2), max(phi) + 2)
+    a1.set_ylim(max(0.0, lo - 2), hi + 2)
     fig.suptitle("malt identify: estimate and 1-sigma band (from " + argv[1].split("/")[-1] + ")")
     fig.tight_layout()
     fig.savefig(argv[2], dpi=110)

@@ -166,6 +166,10 @@ if(TARGET malt_sim_run)
   malt_test(test_dem_runs LABEL dem PROCESSORS 2 SOURCES sim/test_dem_runs.cpp LIBS malt_sim_run)
   target_compile_definitions(test_dem_runs PRIVATE MALT_SCENES_DIR="${PROJECT_SOURCE_DIR}/sim/scenes")
 endif()
+# `malt identify`'s inputs: candump and DEM LCM logs of known answer, bad lines named.
+malt_test(test_identify_input LABEL unit SOURCES estimator/test_identify_input.cpp LIBS malt_identify)
+target_include_directories(test_identify_input PRIVATE ${PROJECT_SOURCE_DIR}/tests/firmware)
+
 if(TARGET malt_cli)  # `malt identify` on a CSV of known answer, bad rows named
   add_test(NAME identify_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estimator/identify_cli.sh $<TARGET_FILE:malt_cli>
                                      ${CMAKE_CURRENT_BINARY_DIR}/identify_cli)
