@@ -148,6 +148,9 @@ int run_replay_command(const ReplayArgs& a) {
   opt.node = cfg.node;
   opt.speed = a.hil_interface.empty() ? a.speed : 0;  // HIL paces on the real bus below
   opt.max_gap = max_gap;
+  opt.soil = cfg.soil;  // the soil identifier's (identifier.enabled), configured as malt-can-node does
+  opt.intruder = cfg.intruder;
+  opt.model_options = cfg.options;
   OutputDirectory out_dir;  // created and locked: one writer at a time
   if (!out_dir.open(a.out_dir, "malt replay", error)) {
     std::fprintf(stderr, "malt replay: %s\n", error.c_str());
@@ -162,6 +165,11 @@ int run_replay_command(const ReplayArgs& a) {
     return 1;
   }
   const replay::Result result = replay::run_replay(input.frames, model, cfg.param_set_id, opt, outputs);
+  if (cfg.node.identifier.enabled && !result.identifier_on)
+    std::fprintf(stderr, "malt replay: the soil identifier refuses this model: %s (%s); replayed without it\n",
+                 status_name(result.identifier_config.status),
+                 result.identifier_config.field != Field::none ? field_name(result.identifier_config.field)
+                                                               : identifier_setting_name(result.identifier_config.setting));
   const replay::Comparison cmp = replay::compare(result);
   const std::string text = replay::report_text(a.input, input, result, cmp);
   std::fputs(text.c_str(), stdout);

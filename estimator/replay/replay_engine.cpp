@@ -45,8 +45,32 @@ Result run_replay(const std::vector<can::LogFrame>& input, const Modeld& initial
   Result r;
   node::NodeCore core(options.node);
   core.install_model(initial_model, set_id);
+  if (options.node.identifier.enabled) {  // as malt-can-node does at start
+    r.identifier_config = core.configure_identifier(options.soil, options.intruder, options.model_options);
+    r.identifier_on = r.identifier_config.ok();
+  }
+  r.configured_soil = options.soil;
+  r.configured_bulk_cohesion = initial_model.configured() ? initial_model.coefficients().bulk_cohesion : 0.0;
   if (input.empty()) return r;
   const can::IdConfig& ids = options.node.ids;
+  const can::Frame soil_probe = [&] {
+    can::Frame f;
+    can::address_tx(ids, can::Message::soil_estimate, f);
+    return f;
+  }();
+  auto note_soil = [&](const can::LogFrame& f, SoilEstimates& seen) {
+    if (f.frame.extended != soil_probe.extended ||
+        (ids.j1939 ? can::pgn_of(f.frame.id) != can::pgn_of(soil_probe.id) : f.frame.id != soil_probe.id))
+      return;
+    can::SoilEstimateMsg m;
+    if (can::decode_soil_estimate(f.frame, m) != can::DecodeError::none) {
+      ++seen.undecodable;
+      return;
+    }
+    ++seen.frames;
+    seen.last = m;
+    seen.last_time = f.time;
+  };
   const can::Micros period = options.tick_period > 0 ? options.tick_period : 5000;
   can::Micros next_tick = input.front().time;
   double recorded = -1;
@@ -61,6 +85,7 @@ Result run_replay(const std::vector<can::LogFrame>& input, const Modeld& initial
   auto emit = [&](const node::Outputs& out, can::Micros t, const can::DepthMsg* answered_depth) {
     for (int i = 0; i < out.count; ++i) {
       put(can::LogFrame{t, options.interface, out.frames[i]});
+      note_soil(can::LogFrame{t, options.interface, out.frames[i]}, r.replayed_soil);
       can::ForceMsg fm;
       if (out.frames[i].id != can::id_of(ids, can::Message::force) ||
           can::decode_force(out.frames[i], fm) != can::DecodeError::none)
@@ -100,6 +125,7 @@ Result run_replay(const std::vector<can::LogFrame>& input, const Modeld& initial
     }
     tick_until(in.time);
     put(in);  // inputs keep their recorded interface; the node's answers go on options.interface
+    note_soil(in, r.recorded_soil);
     const auto kind = can::classify_rx(ids, in.frame);
     can::MeasuredForceMsg measured;
     if (!kind && in.frame.id == can::id_of(ids, can::Message::measured_force) &&

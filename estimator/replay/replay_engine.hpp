@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "can/candump.hpp"
+#include "can/codec.hpp"
 #include "node/node_core.hpp"
 #include "replay/latency.hpp"
 #include "replay/timeline.hpp"
@@ -38,6 +39,15 @@ class Sink {
   virtual bool pair(const Pair& pair) = 0;
 };
 
+/// The SOIL_ESTIMATE frames one side of the replay carried: how many, and
+/// the last one decoded (what a reader of the bus ends with).
+struct SoilEstimates {
+  long frames{0};
+  long undecodable{0};
+  can::Micros last_time{0};
+  can::SoilEstimateMsg last{};
+};
+
 struct Result {
   /// Filled by the overload without a sink only (small replays, tests).
   std::vector<can::LogFrame> bus;  ///< inputs (their own interface) and the node's outputs, in order
@@ -55,6 +65,14 @@ struct Result {
   /// jumps already: this counts what reached the engine anyway).
   long clock_jumps{0};
   bool stopped{false};  ///< the sink refused an output: the replay ended early
+  /// The soil identifier (docs/identifier.md): whether the replayed node ran
+  /// it (node.identifier.enabled, configured like malt-can-node), what it
+  /// sent, and the SOIL_ESTIMATE frames recorded in the input (a live node's).
+  bool identifier_on{false};
+  IdentifierConfigResult identifier_config{};
+  SoilEstimates replayed_soil, recorded_soil;
+  Soil configured_soil{};              ///< EngineOptions::soil: the soil the replay started from
+  double configured_bulk_cohesion{0};  ///< its C' (Table 7), from the initial model [Pa]
 };
 
 struct EngineOptions {
@@ -65,6 +83,11 @@ struct EngineOptions {
   /// The longest silence the node is ticked through before a frame [us]
   /// (replay/timeline.hpp).
   can::Micros max_gap{kDefaultMaxGap};
+  /// The inputs of the initial model, for the node's soil identifier when
+  /// node.identifier.enabled (malt-can-node configures it from the same).
+  Soil soil{};
+  Intruder intruder{};
+  Options model_options{};
 };
 
 /// The replay, its outputs streamed to `sink`.

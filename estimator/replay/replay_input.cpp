@@ -18,7 +18,7 @@ namespace malt::replay {
 bool is_node_frame(const can::IdConfig& ids, const can::Frame& f) {
   if (f.extended != ids.j1939) return false;
   for (can::Message m : {can::Message::depth, can::Message::force, can::Message::status, can::Message::param,
-                         can::Message::measured_force}) {
+                         can::Message::measured_force, can::Message::soil_estimate}) {
     const std::uint32_t id = can::id_of(ids, m);
     if (ids.j1939 ? can::pgn_of(id) == can::pgn_of(f.id) : id == f.id) return true;
   }

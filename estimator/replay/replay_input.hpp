@@ -42,7 +42,7 @@ struct Input {
 };
 
 /// True when the frame uses one of the node's messages (DEPTH, FORCE, STATUS,
-/// PARAM, MEASURED_FORCE); J1939: by PGN, whatever the source address.
+/// PARAM, MEASURED_FORCE, SOIL_ESTIMATE); J1939: by PGN, whatever the source address.
 bool is_node_frame(const can::IdConfig& ids, const can::Frame& f);
 
 /// Reads a candump -l / -L log. Comment lines (# or ;) and DROPCOUNT lines are

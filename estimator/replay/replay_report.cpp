@@ -13,6 +13,64 @@
 
 namespace malt::replay {
 
+namespace {
+
+double deg(double rad) { return rad / limits::deg; }
+
+std::string soil_line(const char* what, const SoilEstimates& s) {
+  char buf[320];
+  if (!s.last.valid) {
+    std::snprintf(buf, sizeof buf, "    %s: %ld SOIL_ESTIMATE frames, the last without an estimate (flags 0x%02X)\n", what,
+                  s.frames, s.last.flags);
+    return buf;
+  }
+  std::snprintf(buf, sizeof buf,
+                "    %s: phi = %.2f +- %.2f deg, C' = %.0f +- %.0f Pa, %s failure, flags 0x%02X (last of %ld "
+                "SOIL_ESTIMATE frames, t = %.3f s)\n",
+                what, deg(s.last.friction_angle), deg(s.last.friction_angle_sigma), s.last.bulk_cohesion,
+                s.last.bulk_cohesion_sigma, s.last.failure_mode == 1 ? "punching" : "general", s.last.flags, s.frames,
+                static_cast<double>(s.last_time) * 1e-6);
+  return buf;
+}
+
+nlohmann::json soil_json(const SoilEstimates& s) {
+  return {{"frames", s.frames},
+          {"undecodable", s.undecodable},
+          {"valid", s.last.valid},
+          {"phi_deg", deg(s.last.friction_angle)},
+          {"phi_sigma_deg", deg(s.last.friction_angle_sigma)},
+          {"bulk_cohesion_Pa", s.last.bulk_cohesion},
+          {"bulk_cohesion_sigma_Pa", s.last.bulk_cohesion_sigma},
+          {"mode", s.last.failure_mode == 1 ? "punching" : "general"},
+          {"flags", s.last.flags}};
+}
+
+bool shows_soil(const Result& r) { return r.identifier_on || r.recorded_soil.frames > 0 || r.recorded_soil.undecodable > 0; }
+
+}  // namespace
+
+std::string identified_soil_text(const Result& r) {
+  if (!shows_soil(r)) return "";
+  std::string t = "  identified soil (SOIL_ESTIMATE frames as a reader of the bus decodes them; docs/identifier.md):\n";
+  char buf[320];
+  std::snprintf(buf, sizeof buf, "    configured: phi = %.2f deg, C = %.0f Pa, mu_gg = %.2f, C' = %.0f Pa (Table 7)%s\n",
+                deg(r.configured_soil.friction_angle), r.configured_soil.cohesion, r.configured_soil.grain_friction,
+                r.configured_bulk_cohesion, " (at the start; PARAM sets may change it)");
+  t += buf;
+  if (r.identifier_on)
+    t += r.replayed_soil.frames > 0 ? soil_line("replayed node", r.replayed_soil)
+                                    : "    replayed node: no SOIL_ESTIMATE (no MEASURED_FORCE paired with a fresh DEPTH)\n";
+  else
+    t += "    replayed node: identifier off (node.identifier.enabled = false in its configuration)\n";
+  if (r.recorded_soil.frames > 0) t += soil_line("recorded (the live node's)", r.recorded_soil);
+  if (r.recorded_soil.undecodable > 0 || r.replayed_soil.undecodable > 0) {
+    std::snprintf(buf, sizeof buf, "    SOIL_ESTIMATE frames that do not decode: %ld recorded, %ld replayed\n",
+                  r.recorded_soil.undecodable, r.replayed_soil.undecodable);
+    t += buf;
+  }
+  return t;
+}
+
 Comparison compare(const Result& r) {
   Comparison c;
   const std::vector<double>& recorded = r.compared_recorded;
@@ -75,6 +133,7 @@ std::string report_text(const std::string& name, const Input& in, const Result& 
                   "gaps jumped by the clock\n", in.discontinuities, r.clock_jumps);
     t << buf;
   }
+  t << identified_soil_text(r);
   if (r.stopped) t << "  STOPPED EARLY: an output could not be written\n";
   std::snprintf(buf, sizeof buf, "  input: %ld comment lines, %ld DROPCOUNT lines, %ld frames on unknown ids, %zu problems%s\n",
                 in.comment_lines, in.dropcount_lines, in.unknown_id_frames, in.issues.size(),
@@ -121,6 +180,14 @@ std::string report_json(const std::string& name, const Input& in, const Result& 
   j["input_problems"] = nlohmann::json::array();
   for (const InputIssue& i : in.issues) j["input_problems"].push_back({{"where", i.where}, {"what", i.what}});
   j["input_complete"] = in.complete;
+  if (shows_soil(r))
+    j["identified_soil"] = {{"identifier_on", r.identifier_on},
+                            {"configured",
+                             {{"phi_deg", deg(r.configured_soil.friction_angle)},
+                              {"cohesion_Pa", r.configured_soil.cohesion},
+                              {"bulk_cohesion_Pa", r.configured_bulk_cohesion}}},
+                            {"replayed", soil_json(r.replayed_soil)},
+                            {"recorded", soil_json(r.recorded_soil)}};
   return j.dump(2) + "\n";
 }
 

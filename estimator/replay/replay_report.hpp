@@ -18,6 +18,10 @@ struct Comparison {
 };
 
 Comparison compare(const Result& r);
+/// The identified soil next to the configured one: the replayed node's last
+/// SOIL_ESTIMATE (when its identifier is on) and the recorded one (a live
+/// node's, when the input has them). Empty when neither exists.
+std::string identified_soil_text(const Result& r);
 std::string report_text(const std::string& input_name, const Input& in, const Result& r, const Comparison& c);
 std::string report_json(const std::string& input_name, const Input& in, const Result& r, const Comparison& c);
 // The output logs of a replay kept in memory (Result::bus, Result::pairs);

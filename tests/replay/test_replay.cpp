@@ -278,6 +278,59 @@ TEST(ReplayEngine, RecordedAnswersOfALiveNodeGiveTheirLatency) {
   EXPECT_DOUBLE_EQ(r.recorded_latency.max_us, 300.0);
 }
 
+TEST(ReplayReport, IdentifiedSoilOfTheReplayedNodeNextToTheConfigured) {
+  // A load cell that reads the model's own force (DEPTH, then its
+  // MEASURED_FORCE 0.2 ms later): the replayed node, its identifier on as
+  // in malt-can-node, sends SOIL_ESTIMATE, and the report shows its last
+  // one next to the configured soil.
+  node::FileConfig cfg;
+  cfg.node.identifier.enabled = true;
+  Modeld model;
+  ASSERT_TRUE(Modeld::configure(cfg.soil, cfg.intruder, cfg.options, model).ok());
+  std::string text;
+  const double z_end = 1.5 * model.geometry().tip_height();
+  for (int i = 1; i <= 300; ++i) {
+    const double z = z_end * i / 300;
+    text += depth_line(1.0 + 0.01 * i, z * 1e3, i);
+    text += load_line(1.0 + 0.01 * i + 0.0002, model.force(z).force, i);
+  }
+  Input in;
+  std::string error;
+  ASSERT_TRUE(read_candump(write_temp("identify.log", text), cfg.node.ids, OnError::skip, in, error));
+  EXPECT_TRUE(in.issues.empty());
+  EngineOptions opt;
+  opt.node = cfg.node;
+  opt.soil = cfg.soil;
+  opt.intruder = cfg.intruder;
+  opt.model_options = cfg.options;
+  const Result r = run_replay(in.frames, model, cfg.param_set_id, opt);
+  ASSERT_TRUE(r.identifier_on);
+  EXPECT_GT(r.replayed_soil.frames, 10);
+  ASSERT_TRUE(r.replayed_soil.last.valid);
+  EXPECT_NEAR(r.replayed_soil.last.friction_angle, cfg.soil.friction_angle, 0.3 * limits::deg);
+  EXPECT_EQ(r.recorded_soil.frames, 0);
+  const std::string report = report_text("identify.log", in, r, compare(r));
+  EXPECT_NE(report.find("identified soil"), std::string::npos) << report;
+  EXPECT_NE(report.find("replayed node: phi = "), std::string::npos) << report;
+  EXPECT_NE(report.find("configured: phi = "), std::string::npos) << report;
+  EXPECT_NE(report_json("identify.log", in, r, compare(r)).find("\"identified_soil\""), std::string::npos);
+
+  // The replay's output bus is a recording of a live node: replayed again,
+  // its SOIL_ESTIMATE frames are the recorded ones, decoded the same.
+  Input again;
+  ASSERT_TRUE(read_candump(write_temp("identify_bus.log", bus_candump(r)), cfg.node.ids, OnError::skip, again, error));
+  const Result r2 = run_replay(again.frames, model, cfg.param_set_id, opt);
+  EXPECT_EQ(r2.recorded_soil.frames, r.replayed_soil.frames);
+  EXPECT_EQ(r2.recorded_soil.last.friction_angle, r.replayed_soil.last.friction_angle);
+  EXPECT_NE(report_text("bus", again, r2, compare(r2)).find("recorded (the live node's): phi = "), std::string::npos);
+}
+
+TEST(ReplayReport, NoIdentifiedSoilLineWithTheIdentifierOffAndNoneRecorded) {
+  const Result r = replay_text("plain.log", penetration(1.0, 40));
+  EXPECT_FALSE(r.identifier_on);
+  EXPECT_EQ(identified_soil_text(r), "");
+}
+
 TEST(ReplayEngine, EmptyInputGivesAnEmptyResult) {
   const Result r = replay_text("empty.log", "");
   EXPECT_TRUE(r.bus.empty());
