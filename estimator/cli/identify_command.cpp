@@ -137,8 +137,10 @@ void print_final(const SoilEstimate<double>& e) {
 /// The difference is the model's error seen from the other side (Eq. 4
 /// inverted on DEM forces), never a calibration.
 void print_against_bed(const SoilEstimate<double>& e, const identify::BedReference& bed) {
-  std::printf("  bed: %s, %s, %.1f grains across; phi = %.2f deg (%s), C = %.1f Pa (DEM), C' = %.1f Pa (Table 7 rule)\n",
-              bed.type.c_str(), bed.shape.c_str(), bed.grains_across, deg(bed.friction_angle), bed.phi_source.c_str(),
+  char across[48] = "grain size not in the header";
+  if (bed.grains_across > 0) std::snprintf(across, sizeof across, "%.1f grains across", bed.grains_across);
+  std::printf("  bed: %s, %s, %s; phi = %.2f deg (%s), C = %.1f Pa (DEM), C' = %.1f Pa (Table 7 rule)\n",
+              bed.type.c_str(), bed.shape.c_str(), across, deg(bed.friction_angle), bed.phi_source.c_str(),
               bed.cohesion, bed.bulk_cohesion);
   if (!e.valid) return;
   for (int m = 0; m < 2; ++m) {
@@ -167,6 +169,9 @@ int run(const IdentifyArgs& a) {
     std::fprintf(stderr, "malt identify: %s%s%s\n", i.where.c_str(), i.where.empty() ? "" : ": ", i.what.c_str());
   std::printf("%s: %s, %zu run%s\n", a.file.c_str(), identify::format_name(in.format), in.runs.size(),
               in.runs.size() == 1 ? "" : "s");
+  if (in.format == identify::InputFormat::candump)
+    std::printf("  %ld other frames, %ld MEASURED_FORCE without a fresh DEPTH before it (unused, as on the node)\n",
+                in.ignored_frames, in.unpaired_forces);
   std::ostringstream track;
   track << "run,depth_m,force_N,sample,phi_deg,phi_sigma_deg,cohesion_Pa,cohesion_sigma_Pa,mode,surface_offset_m,flags\n";
   long rejected = 0, identified = 0;

@@ -116,8 +116,7 @@ bool read_candump(const std::string& path, const CandumpSettings& settings, Pene
       continue;
     }
     if (!have_depth || f.time - depth_time > settings.depth_timeout || f.time < depth_time) {
-      out.issues.push_back({where, have_depth ? "MEASURED_FORCE with no fresh DEPTH (node.depth_timeout); skipped"
-                                              : "MEASURED_FORCE before any DEPTH; skipped"});
+      ++out.unpaired_forces;  // the node counts these too (measured_unpaired): not damage
       continue;
     }
     run.samples.push_back(Sample{depth, m.force, line_no});
