@@ -172,6 +172,8 @@ int run(const IdentifyArgs& a) {
   if (in.format == identify::InputFormat::candump)
     std::printf("  %ld other frames, %ld MEASURED_FORCE without a fresh DEPTH before it (unused, as on the node)\n",
                 in.ignored_frames, in.unpaired_forces);
+  if (in.format == identify::InputFormat::dem_lcm && in.other_channel_events > 0)
+    std::printf("  %ld events on other channels (not penetration runs), skipped\n", in.other_channel_events);
   std::ostringstream track;
   track << "run,depth_m,force_N,sample,phi_deg,phi_sigma_deg,cohesion_Pa,cohesion_sigma_Pa,mode,surface_offset_m,flags\n";
   long rejected = 0, identified = 0;
@@ -189,7 +191,13 @@ int run(const IdentifyArgs& a) {
       std::fprintf(stderr, "malt identify: %s\n", error.c_str());
       return 2;
     }
-    if (in.runs.size() > 1 || run.has_header) std::printf("\nrun '%s' (%zu samples)\n", run.name.c_str(), run.samples.size());
+    if (in.runs.size() > 1 || run.has_header) {
+      double deepest = 0;
+      for (const identify::Sample& s : run.samples) deepest = std::fmax(deepest, s.depth);
+      std::printf("\nrun '%s' (%zu samples, to %.2f mm", run.name.c_str(), run.samples.size(), deepest * 1e3);
+      if (run.has_header) std::printf(" = %.2f tip heights", deepest / identify::bed_reference(run.header).tip_height);
+      std::printf(")\n");
+    }
     const RunOutcome o = identify_run(a, in, run, soil, tool, options, setup.identifier, track);
     if (!o.configured) {
       bad_setting = true;

@@ -34,9 +34,9 @@ BedReference bed_reference(const malt_rt::dem_run_header_t& h) {
   Intruder tool;
   model_inputs(h, soil, tool);
   Modeld m;
-  b.bulk_cohesion = Modeld::configure(soil, tool, Options::modified(failure_mode_of(h)), m).ok()
-                        ? m.coefficients().bulk_cohesion
-                        : NAN;
+  const bool ok = Modeld::configure(soil, tool, Options::modified(failure_mode_of(h)), m).ok();
+  b.bulk_cohesion = ok ? m.coefficients().bulk_cohesion : NAN;
+  b.tip_height = ok ? m.geometry().tip_height() : NAN;
   return b;
 }
 

@@ -18,6 +18,7 @@ struct BedReference {
   std::string phi_source;
   double cohesion{0};       ///< the DEM's C [Pa]
   double bulk_cohesion{0};  ///< C' of Table 7 from the header's soil [Pa] (NaN if the model refuses it)
+  double tip_height{0};     ///< h of the intruder [m] (NaN if the model refuses it)
 };
 
 BedReference bed_reference(const malt_rt::dem_run_header_t& h);

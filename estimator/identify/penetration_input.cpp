@@ -141,9 +141,15 @@ bool read_dem_lcm(const std::string& path, PenetrationInput& out, std::string& e
     for (const validate::Sample& s : r->samples) run.samples.push_back(Sample{s.depth, s.force_z, s.index});
     out.runs.push_back(std::move(run));
   }
-  for (const std::string& m : collector.diagnostics().messages()) out.issues.push_back({"", m});
-  const std::int64_t unlisted =
-      collector.diagnostics().total() - static_cast<std::int64_t>(collector.diagnostics().messages().size());
+  // Other channels (a run's strain-rate field, say) are not damage: counted.
+  const std::string other = "unknown_channel: ";
+  std::int64_t listed = 0;
+  for (const std::string& m : collector.diagnostics().messages()) {
+    ++listed;
+    if (m.compare(0, other.size(), other) != 0) out.issues.push_back({"", m});
+  }
+  out.other_channel_events = collector.diagnostics().count("unknown_channel");
+  const std::int64_t unlisted = collector.diagnostics().total() - listed;
   if (unlisted > 0) out.issues.push_back({path, std::to_string(unlisted) + " more problems (counted, not listed)"});
   return true;
 }

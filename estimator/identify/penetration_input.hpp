@@ -46,6 +46,7 @@ struct PenetrationInput {
   std::vector<InputIssue> issues;
   long ignored_frames{0};  ///< candump: frames that are neither DEPTH nor MEASURED_FORCE
   long unpaired_forces{0}; ///< candump: MEASURED_FORCE with no fresh DEPTH before it (unused, as on the node)
+  long other_channel_events{0};  ///< DEM LCM: events on channels other than the run's (strain rate, ...)
   /// "file:line" (CSV, candump) or "file: run 'R' sample N" (LCM) of a sample.
   std::string where(const PenetrationRun& run, const Sample& s) const;
 };
