@@ -32,7 +32,9 @@ md="$work/replay.md"
   echo "ctest \`replay_golden_outputs\` replays them and compares every output byte for byte."
   echo "Latency in a replay is 0 by construction (virtual clock); a recording of a live bus"
   echo "shows its own (case live_recording); \`docs/socketcan-vm.md\` has the node's real"
-  echo "latency over vcan."
+  echo "latency over vcan. With \`identifier.enabled\` in \`--config\` the replayed node runs its soil"
+  echo "identifier as the live one does, and the report shows its last SOIL_ESTIMATE next to the"
+  echo "configured soil (none of these cases enables it; \`docs/identifier.md\`, \"In the replay report\")."
   echo
   echo "## Timestamps, outputs and run headers"
   echo
