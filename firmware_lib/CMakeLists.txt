@@ -40,6 +40,10 @@ if(NOT MALT_FIRMWARE_ONLY)
   target_include_directories(identifier_error_table PRIVATE ${PROJECT_SOURCE_DIR}/tests/firmware)
   target_link_libraries(identifier_error_table PRIVATE malt)
   malt_warnings(identifier_error_table)
+  # Whether σ(φ) covers the error, very cohesive against type C (docs/identifier.md, "Limits").
+  add_executable(identifier_coverage ${PROJECT_SOURCE_DIR}/tools/identifier_coverage.cpp)
+  target_link_libraries(identifier_coverage PRIVATE malt)
+  malt_warnings(identifier_coverage)
 endif()
 
 # Bare-metal Cortex-M4F self-test under QEMU (set by the cortex-m4f preset).
