@@ -45,6 +45,13 @@ rc=0
 grep -q "bad.log:5: " "$work/badlog.err"
 grep -q "bad.log:$(( $(wc -l <"$data/clean.log") + 2 )): .*truncated" "$work/badlog.err"
 grep -q 'chosen: general' "$work/badlog.out"
+# --config: the node's own TOML gives the identifier's settings (surface known here)
+config=$(cd "$(dirname "$0")/../../config" && pwd)/node.example.toml
+sed 's/^offset_half_range_m = .*/offset_half_range_m = 0.0/' "$config" >"$work/node.toml"
+out=$("$malt" identify "$data/clean.log" --every 1000 --config "$work/node.toml")
+grep -q 'z0 = 0.000 +- 0.000 mm' <<<"$out"
+out=$("$malt" identify "$data/clean.log" --every 1000 --config "$work/node.toml" --offset-range-mm 5)
+grep -q 'z0 = 0.439 ' <<<"$out"  # the option given wins over the file
 # DEM LCM: one identification per run, its bed from the header
 out=$("$malt" identify "$data/dem_synthetic.lcm" --every 1000 --track "$work/dem_track.csv")
 grep -q 'DEM LCM log, 16 runs' <<<"$out"
