@@ -33,6 +33,7 @@ def main(argv):
         return 1
     fig, (a1, a2) = plt.subplots(2, 1, sharex=True, figsize=(7, 6))
     lo, hi = 90.0, 0.0
+    c_lo, c_hi = 0.0, 0.0  # the estimates' range: a degenerate fit's band must not flatten the rest
     for i, (name, (z, phi, dphi, coh, dcoh)) in enumerate(sorted(runs.items())):
         c = "C%d" % (i % 10)
         label = name.split("/")[-1] if len(runs) > 1 else None
@@ -41,12 +42,15 @@ def main(argv):
         a2.plot(z, coh, color=c)
         a2.fill_between(z, [v - d for v, d in zip(coh, dcoh)], [v + d for v, d in zip(coh, dcoh)], color=c, alpha=0.25)
         lo, hi = min(lo, min(phi)), max(hi, max(phi))
+        c_lo, c_hi = min(c_lo, min(coh)), max(c_hi, max(coh))
     if len(runs) > 1:
         a1.legend(fontsize=7)
     a1.set_ylabel("phi [deg]")
     a2.set_ylabel("C' [Pa]")
     a2.set_xlabel("depth [mm]")
     a1.set_ylim(max(0.0, lo - 2), hi + 2)
+    pad = 0.15 * (c_hi - c_lo) if c_hi > c_lo else 10.0
+    a2.set_ylim(c_lo - pad, c_hi + pad)
     fig.suptitle("malt identify: estimate and 1-sigma band (from " + argv[1].split("/")[-1] + ")")
     fig.tight_layout()
     fig.savefig(argv[2], dpi=110)
