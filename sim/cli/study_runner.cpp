@@ -74,7 +74,7 @@ std::string log_of(const Task& t) { return t.dir + "/log.txt"; }
 
 /// The child's command line: this binary, one `prepare` or `run`.
 std::vector<std::string> child_arguments(const Task& t, const StudyPlan& plan, const std::vector<Task>& beds,
-                                         const StudyOptions& opt, bool stop_this_one) {
+                                         const StudyOptions& opt, bool stop_this_one, int threads) {
   std::vector<std::string> a = {"malt-sim"};
   if (t.is_bed) {
     a.insert(a.end(), {"prepare", t.dir + "/scene.toml"});
@@ -88,7 +88,7 @@ std::vector<std::string> child_arguments(const Task& t, const StudyPlan& plan, c
     }
     if (!opt.lcm_url.empty()) a.insert(a.end(), {"--lcm-url", opt.lcm_url});
   }
-  a.insert(a.end(), {"--out", t.dir, "--quiet", "--threads", std::to_string(opt.threads_per_job)});
+  a.insert(a.end(), {"--out", t.dir, "--quiet", "--threads", std::to_string(threads)});
   return a;
 }
 
@@ -251,8 +251,17 @@ struct Study {
         const bool stop_this = !t->is_bed && opt.stop_one_after_steps > 0 && !stop_used &&
                                checkpoint_to_resume(t->dir).empty();
         stop_used = stop_used || stop_this;
+        // A bed that is the only task left to start and the only one running
+        // gets every job's threads: its conditions wait for it, and the
+        // result is the same bits on any thread count (docs/simulator.md).
+        // Never while another child runs: spinning OpenMP threads of two
+        // processes on the same cores slow both far more than twice.
+        std::size_t beds_left = 0;
+        for (const Task& b : beds) beds_left += b.state == TaskState::pending ? 1 : 0;
+        const int threads = t->is_bed && running == 0 && beds_left == 1 ? opt.threads_per_job * jobs
+                                                                          : opt.threads_per_job;
         std::string error;
-        if (!launch(*t, child_arguments(*t, plan, beds, opt, stop_this), error)) {
+        if (!launch(*t, child_arguments(*t, plan, beds, opt, stop_this, threads), error)) {
           report(error);
           t->state = TaskState::failed;
           t->why = error;
