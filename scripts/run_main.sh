@@ -14,15 +14,16 @@ echo
 "$malt" predict --type C --shape cone --theta 30 --cohesive --csv out/force_C_cone_30_cohesive.csv
 /usr/bin/python3 scripts/plot_force.py out/force_C_cone_30.png out/force_C_cone_30_dry.csv out/force_C_cone_30_cohesive.csv
 
-# End to end: simulate a small bed and penetrate it (DEM, ~30 s on 2 cores),
-# publish the run through LCM (LCM's file provider: no network needed; the
-# same works over udpm, see tests/interop), validate the model against it and
-# print k and R² (Eq. 10), with the log-log plot of F_p against depth.
+# End to end, a tiny study (sim/studies/main.toml: the 30 deg cone in types B
+# and C, dry; about a minute on 2 cores): the DEM simulator prepares one bed
+# per type and penetrates it, each run in its own process; every run goes
+# into one LCM log (out/main/study/study.lcm), which the validator reads
+# like the paper's Tables 4-6, printing k and R² (Eq. 10) of both model
+# variants, with the log-log plot of F_p against depth. A rerun resumes:
+# finished conditions are kept (delete out/main/study to start again).
 echo
-echo "== DEM run (sim/scenes/slope_cone.toml) -> LCM -> validator"
-rm -f out/main/dem_live.lcm
-build/ci/sim/malt-sim run sim/scenes/slope_cone.toml --out out/main/dem --quiet \
-  --lcm-url "file://$PWD/out/main/dem_live.lcm?mode=w"
-"$malt" validate --url "file://$PWD/out/main/dem_live.lcm?mode=r&speed=0" --runs 1 --idle-timeout 5 \
-  --out out/main/validation --plot
-echo "plots: out/force_C_cone_30.png, out/main/validation/validation.png"
+echo "== DEM study (sim/studies/main.toml) -> LCM log -> validator"
+build/ci/sim/malt-sim study sim/studies/main.toml --out out/main/study --quiet
+"$malt" validate --log out/main/study/study.lcm --out out/main/validation --plot \
+  --study-report out/main/report
+echo "plots: out/force_C_cone_30.png, out/main/validation/validation.png, out/main/report/figures/"

@@ -393,6 +393,13 @@ ExitCode run_study(const StudyOptions& opt) {
     report("--jobs must be >= 0 (0: one per core), --threads-per-job >= 1");
     return ExitCode::bad_input;
   }
+  if (opt.lcm_url.rfind("file://", 0) == 0) {
+    // Every child would open the same file for writing: the runs would
+    // overwrite each other. The study's own log is the file to read.
+    report("--lcm-url " + opt.lcm_url + ": a file:// URL cannot take several runs at once; the study writes "
+           "every run into OUT/study.lcm (read it with malt validate --log), or publish on udpm://");
+    return ExitCode::bad_input;
+  }
   const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
   Study s{opt, spec, plan, opt.out_dir.empty() ? "out/study/" + spec.name : opt.out_dir, {}, {}, 1, false};
   s.jobs = opt.jobs > 0 ? opt.jobs : std::max(1, static_cast<int>(cores) / opt.threads_per_job);
