@@ -280,10 +280,10 @@ def summary():
              + ", ".join(f"{100 * e:.1f} %" for e in seed_rms))
     write_atomic(os.path.join(OUT, "summary.md"), "\n".join(lines) + "\n\n" + seeds + "\n")
     print("\n".join(lines) + "\n\n" + seeds)
-    plot(rows, seed_rms)
+    plot(rows, seed_rms, std_k)
 
 
-def plot(rows, seed_rms):
+def plot(rows, seed_rms, seed_k_std):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -291,22 +291,29 @@ def plot(rows, seed_rms):
     except ImportError:
         print("matplotlib missing: no plot (apt-get install python3-matplotlib)")
         return
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    # Cost as particle-steps: wall times here were taken on a shared machine.
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
     markers = dict(box="s", grains="o", floor="^", modulus="D", dt="v")
-    for axis in AXES:
-        pts = [r for r in rows if r["axis"] == axis and r["point"] != r["reference"]]
-        if pts:
-            ax.scatter([r["wall_s"] for r in pts], [100 * r["rms"] for r in pts], marker=markers[axis], label=axis)
-            for r in pts:
-                ax.annotate(f"{r['value']:g}", (r["wall_s"], 100 * r["rms"]), fontsize=7, xytext=(3, 3),
+    for ax, what, label in ((axes[0], "dk", "|Δk| vs most resolved of its axis"),
+                            (axes[1], "rms", "RMS error of F_p(z) vs most resolved [%]")):
+        for axis in AXES:
+            pts = [r for r in rows if r["axis"] == axis and r["point"] != r["reference"]]
+            if not pts:
+                continue
+            y = [abs(r["dk"]) if what == "dk" else 100 * r["rms"] for r in pts]
+            ax.scatter([r["particle_steps"] for r in pts], y, marker=markers[axis], label=axis)
+            for r, v in zip(pts, y):
+                ax.annotate(f"{r['value']:g}", (r["particle_steps"], v), fontsize=7, xytext=(3, 3),
                             textcoords="offset points")
-    if seed_rms:
-        ax.axhline(100 * max(seed_rms), color="grey", ls="--", lw=0.8, label="seed-to-seed (base)")
-    ax.set_xscale("log")
-    ax.set_xlabel("wall time of the run, one core [s]")
-    ax.set_ylabel("RMS error of F_p(z) vs most resolved [%]")
-    ax.set_title("type C dry, cone 30°: simulator accuracy against cost")
-    ax.legend(fontsize=8)
+        if what == "dk" and seed_k_std == seed_k_std:
+            ax.axhline(seed_k_std, color="grey", ls="--", lw=0.8, label="seed std of k (base)")
+        if what == "rms" and seed_rms:
+            ax.axhline(100 * max(seed_rms), color="grey", ls="--", lw=0.8, label="seed-to-seed (base)")
+        ax.set_xscale("log")
+        ax.set_xlabel("cost of the run [particle-steps]")
+        ax.set_ylabel(label)
+        ax.legend(fontsize=8)
+    fig.suptitle("type C dry, cone 30°: the simulator's accuracy against its cost (one factor at a time)")
     fig.tight_layout()
     fig.savefig(os.path.join(OUT, "accuracy_vs_time.png"), dpi=120)
 
