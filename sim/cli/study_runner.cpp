@@ -440,8 +440,13 @@ ExitCode run_study(const StudyOptions& opt) {
               cost, bed_cost, kNsPerParticleStep, s.jobs, opt.threads_per_job, fmt_seconds(seconds).c_str());
   if (opt.dry_run) {
     for (const PlannedBed& b : plan.beds)
-      std::printf("  bed %s: box %.1f mm, height %.1f mm, %ld grains\n", b.label.c_str(), b.box * 1e3,
-                  b.height * 1e3, b.particles);
+      std::printf("  bed %s: box %.1f mm, height %.1f mm, %ld grains, %.3g particle-steps to prepare\n",
+                  b.label.c_str(), b.box * 1e3, b.height * 1e3, b.particles, b.cost);
+    // Every condition with its own estimate, so one that costs too much at
+    // this scale is seen and left out by a selection, not dropped unseen.
+    for (const PlannedRun& r : plan.runs)
+      std::printf("  run %s: target depth %.1f mm, %.3g particle-steps, about %s on one core\n", r.label.c_str(),
+                  r.target_depth * 1e3, r.cost, fmt_seconds(r.cost * kNsPerParticleStep * 1e-9).c_str());
     return ExitCode::done;
   }
 
