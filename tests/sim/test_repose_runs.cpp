@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 
@@ -15,6 +16,9 @@ namespace {
 using namespace malt::sim;
 
 const std::string kTiny = std::string(MALT_TEST_DATA) + "/tiny_pile.toml";
+// The smooth tiny pile's end (tiny(0.3, 0.3, 0.0069)) before glued bases.
+constexpr long kSmoothSteps = 6800;
+constexpr std::uint64_t kSmoothHash = 1718220318015074945ULL;
 
 Scene tiny(double friction, double chi, double radius) {
   Scene s;
@@ -104,6 +108,32 @@ TEST(ReposeRun, InterruptedAndResumedEndsBitForBitWhereAWholeRunDoes) {
     }
     EXPECT_EQ(whole.fit().phi_deg, resumed.fit().phi_deg);
   }
+}
+
+/// FNV-1a 64 of every grain's id and position bits, in the grains' order.
+std::uint64_t positions_hash(const Particles& p) {
+  std::uint64_t h = 1469598103934665603ULL;
+  auto mix = [&](const void* data, std::size_t n) {
+    const auto* c = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < n; ++k) h = (h ^ c[k]) * 1099511628211ULL;
+  };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    mix(&p.id[i], sizeof p.id[i]);
+    mix(p.x[i].data(), 3 * sizeof(double));
+  }
+  return h;
+}
+
+TEST(ReposeRun, ASmoothSaucerEndsBitForBitWhereItDidBeforeGluedBasesExisted) {
+  // Pinned from the build before `repose.saucer_surface` (commit e23d439):
+  // with no grain pinned, the engine's extra pass never runs.
+  ReposeRun run(tiny(0.3, 0.3, 0.0069));
+  run.start();
+  std::atomic<bool> stop{false};
+  std::string error;
+  ASSERT_EQ(run.run(stop, {}, error), RunStatus::done) << error;
+  EXPECT_EQ(run.world().steps(), kSmoothSteps);
+  EXPECT_EQ(positions_hash(run.world().particles()), kSmoothHash);
 }
 
 TEST(ReposeRun, ADamagedCheckpointIsRefused) {
