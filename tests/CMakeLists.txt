@@ -152,7 +152,7 @@ if(TARGET malt_sim_engine)
   malt_test(test_sim_unit LABEL unit
     SOURCES sim/test_contact_kernel.cpp sim/test_collisions.cpp sim/test_intruder_surface.cpp sim/test_world.cpp
     sim/test_partner_plan.cpp sim/test_pair_block.cpp sim/test_neighbor_list.cpp sim/test_wall_moments.cpp
-    sim/test_walls.cpp
+    sim/test_walls.cpp sim/test_pinned_grains.cpp
     LIBS malt_sim_engine)
   malt_test(test_sim_analysis LABEL unit SOURCES sim/test_strain_rate.cpp sim/test_pile_slope.cpp
     sim/test_failure_mode.cpp LIBS malt_sim_analysis)

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -65,6 +66,37 @@ void World::set_intruder(const IntruderGeometry& g, const Vec3& apex, const Vec3
 void World::set_walls(const Walls& w) {
   walls_ = w;
   for (auto* h : {&hist_.cylinder, &hist_.saucer}) h->assign(p_.size(), PairHistory{});
+}
+
+void World::pin(const std::vector<std::uint32_t>& ids) {
+  pinned_ids_ = ids;
+  std::sort(pinned_ids_.begin(), pinned_ids_.end());
+  pinned_ids_.erase(std::unique(pinned_ids_.begin(), pinned_ids_.end()), pinned_ids_.end());
+  pin_flag_.clear();
+  pin_x_.clear();
+  if (pinned_ids_.empty()) return;
+  pin_flag_.assign(p_.size(), 0);
+  pin_x_.assign(p_.size(), Vec3::Zero());
+  for (std::uint32_t id : pinned_ids_) pin_flag_.at(id) = 1;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.id[i] < pin_flag_.size() && pin_flag_[p_.id[i]] != 0) pin_x_[p_.id[i]] = p_.x[i];
+  half_ready_ = false;  // the next step makes its half-step velocities again, the pinned ones zero
+}
+
+void World::hold_pinned() {
+  const std::size_t n = p_.size();
+  const bool halves = v_half_.size() == n && w_half_.size() == n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t id = p_.id[i];
+    if (id >= pin_flag_.size() || pin_flag_[id] == 0) continue;
+    p_.x[i] = pin_x_[id];
+    p_.v[i].setZero();
+    p_.w[i].setZero();
+    if (halves) {
+      v_half_[i].setZero();
+      w_half_[i].setZero();
+    }
+  }
 }
 
 void World::add_particle(const Vec3& x, double radius) {
@@ -155,6 +187,7 @@ void World::make_half_step_velocities() {
     v_half_[i] = p_.v[i] + half * p_.inv_m[i] * p_.f[i];
     w_half_[i] = p_.w[i] + half * p_.inv_i[i] * p_.t[i];
   }
+  if (!pinned_ids_.empty()) hold_pinned();  // a pinned grain's force must not move it
   half_ready_ = true;
 }
 
@@ -197,7 +230,11 @@ bool World::step(StepError& error) {
   }
   ++steps_;
   time_ += dt;
-  return (this->*forces_)(error);  // forces, then the second half kick (force_loop.hpp)
+  const bool ok = (this->*forces_)(error);  // forces, then the second half kick (force_loop.hpp)
+  // Pinned grains took their forces like any other (their neighbours need
+  // the pairs' histories); put them back where they stay, at rest.
+  if (!pinned_ids_.empty()) hold_pinned();
+  return ok;
 }
 
 int World::plan_threads() {

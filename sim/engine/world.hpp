@@ -78,6 +78,16 @@ class World {
   /// The walls as they move (checkpoints restore them; the protocol takes
   /// the cylinder out once lifted clear).
   Walls& walls_state() { return walls_; }
+  /// Pins the grains of these stable ids where they are now: from here on
+  /// each step puts them back there with zero velocity, spin and half-step
+  /// velocities (the sand pile's glued base, protocols/repose_run.hpp). The
+  /// other grains meet them as fixed, rough obstacles. Replaces any earlier
+  /// set; an empty one pins nothing, and then no pass runs at all (the same
+  /// bits as before pinning existed). Ids must be < the grain count.
+  void pin(const std::vector<std::uint32_t>& ids);
+  /// The pinned grains' stable ids, ascending.
+  const std::vector<std::uint32_t>& pinned() const { return pinned_ids_; }
+  bool is_pinned(std::uint32_t id) const { return id < pin_flag_.size() && pin_flag_[id] != 0; }
   void set_grains(const GrainInteraction& g) { s_.grains = g; }
   void set_effects(std::uint32_t mask);
 
@@ -153,6 +163,12 @@ class World {
   std::vector<Vec3> v_half_, w_half_;
   bool half_ready_{false};
   void make_half_step_velocities();
+  // Pinned grains by stable id (pin()): the flag and where each stays; the
+  // grains are re-sorted at rebuilds, so a pass goes by p_.id.
+  std::vector<std::uint32_t> pinned_ids_;
+  std::vector<std::uint8_t> pin_flag_;
+  std::vector<Vec3> pin_x_;
+  void hold_pinned();  ///< puts the pinned grains back, at rest (only when some are pinned)
   PartnerPlan plan_;
   // Per thread: the block of touching pairs being collected, and the grains
   // whose pairs blew up this step (first partner of each).

@@ -37,18 +37,17 @@ struct Reader {
 
 /// The inner checkpoint's bytes and where the pile's part starts.
 bool open_file(const std::string& all, const std::string& name, std::string& payload, std::string& inner,
-               std::size_t& rest, std::string& error) {
+               std::size_t& rest, std::uint32_t& version, std::string& error) {
   if (all.size() < kHead + 8 || std::memcmp(all.data(), kMagic, sizeof kMagic) != 0) {
     error = name + ": not a MALT-RT sand-pile checkpoint (bad magic or too short; malt-sim repose writes them)";
     return false;
   }
-  std::uint32_t version;
   std::uint64_t size, sum;
   std::memcpy(&version, all.data() + 8, 4);
   std::memcpy(&size, all.data() + 12, 8);
-  if (version != kReposeCheckpointVersion) {
-    error = name + ": sand-pile checkpoint version " + std::to_string(version) + ", this build reads version " +
-            std::to_string(kReposeCheckpointVersion) + " only";
+  if (version < 1 || version > kReposeCheckpointVersion) {
+    error = name + ": sand-pile checkpoint version " + std::to_string(version) + ", this build reads versions 1 to " +
+            std::to_string(kReposeCheckpointVersion);
     return false;
   }
   if (size != all.size() - kHead - 8) {
@@ -101,6 +100,9 @@ std::string repose_checkpoint_bytes(const std::string& scene_text, const ReposeR
     append_history_bytes(p, i < h.cylinder.size() ? h.cylinder[i] : PairHistory{});
     append_history_bytes(p, i < h.saucer.size() ? h.saucer[i] : PairHistory{});
   }
+  const std::vector<std::uint32_t>& pinned = run.world().pinned();
+  put(p, static_cast<std::uint64_t>(pinned.size()));
+  for (std::uint32_t id : pinned) put(p, id);
   std::string file(kMagic, sizeof kMagic);
   const std::uint32_t version = kReposeCheckpointVersion;
   const std::uint64_t size = p.size(), sum = checkpoint_checksum(p);
@@ -119,14 +121,17 @@ bool save_repose_checkpoint(const std::string& path, const std::string& scene_te
 bool read_repose_checkpoint_origin(const std::string& path, CheckpointOrigin& origin, std::string& error) {
   std::string all, payload, inner;
   std::size_t rest = 0;
-  return read_checkpoint_file(path, all, error) && open_file(all, path, payload, inner, rest, error) &&
+  std::uint32_t version = 0;
+  return read_checkpoint_file(path, all, error) && open_file(all, path, payload, inner, rest, version, error) &&
          checkpoint_origin_from_bytes(inner, path + " (inner checkpoint)", origin, error);
 }
 
 bool load_repose_checkpoint(const std::string& path, ReposeRun& run, std::string& error) {
   std::string all, payload, inner;
   std::size_t rest = 0;
-  if (!read_checkpoint_file(path, all, error) || !open_file(all, path, payload, inner, rest, error)) return false;
+  std::uint32_t version = 0;
+  if (!read_checkpoint_file(path, all, error) || !open_file(all, path, payload, inner, rest, version, error))
+    return false;
   // The pile's part first, so that nothing is loaded from a file whose end is bad.
   Reader in{payload, rest};
   ReposeState s;
@@ -149,6 +154,15 @@ bool load_repose_checkpoint(const std::string& path, ReposeRun& run, std::string
     hc.push_back(a);
     hs.push_back(b);
   }
+  std::vector<std::uint32_t> pinned;  // version 1: none (a smooth saucer)
+  if (version >= 2) {
+    const auto count = in.get<std::uint64_t>();
+    if (in.ok && count <= n) {
+      for (std::uint64_t k = 0; in.ok && k < count; ++k) pinned.push_back(in.get<std::uint32_t>());
+    } else {
+      in.ok = false;
+    }
+  }
   auto bad = [&](const std::string& why) {
     error = path + ": " + why;
     return false;
@@ -165,6 +179,15 @@ bool load_repose_checkpoint(const std::string& path, ReposeRun& run, std::string
   for (double t : {s.phase_start, s.lift_start, s.max_speed, s.next_frame})
     if (!std::isfinite(t) || t < 0) return bad("a time or speed of the pile's progress is not finite and >= 0");
   if (!std::isfinite(s.calm_since) || s.frames < 0) return bad("the pile's calm time or frame count is out of range");
+  for (std::size_t k = 0; k < pinned.size(); ++k)
+    if (pinned[k] >= n || (k > 0 && pinned[k] <= pinned[k - 1]))
+      return bad("pinned grain " + std::to_string(pinned[k]) + " is not a grain id (0.." + std::to_string(n - 1) +
+                 ", ascending, each once)");
+  const bool glued = run.scene().repose.saucer_surface == SaucerSurface::glued;
+  if (!pinned.empty() && (!glued || s.phase < ReposePhase::lift))
+    return bad(std::to_string(pinned.size()) + " pinned grains, but " +
+               (glued ? "a glued saucer pins them only as the lift begins"
+                      : "the scene's saucer is smooth (repose.saucer_surface)"));
   for (std::size_t i = 0; i < hc.size(); ++i)
     for (const PairHistory* h : {&hc[i], &hs[i]})
       if (!std::isfinite(h->shear.x) || !std::isfinite(h->shear.y) || !std::isfinite(h->shear.z) ||
@@ -182,6 +205,7 @@ bool load_repose_checkpoint(const std::string& path, ReposeRun& run, std::string
   w.set_walls(walls);
   w.histories().cylinder = std::move(hc);
   w.histories().saucer = std::move(hs);
+  w.pin(pinned);  // where the inner checkpoint put them: where they were pinned
   run.state() = s;
   return true;
 }

@@ -3,10 +3,14 @@
 // grains, contact histories, neighbour lists, clock) carried inside, then
 // the pile's progress, the walls' positions and every grain's cylinder and
 // saucer contact histories (in the grains' saved order, each in the layout
-// checkpoint.hpp declares), so that a resumed run continues bit for bit.
+// checkpoint.hpp declares), and the stable ids of the grains a glued saucer
+// pinned (World::pin: they stay where the inner checkpoint has them), so
+// that a resumed run continues bit for bit.
 //
-// Format (little-endian, version 1):
+// Format (little-endian, version 2):
 //   "MALTPILE" | u32 version | u64 payload bytes | payload | u64 FNV-1a of payload
+// Version 1 (before glued saucers) had no pinned ids; it still loads, as a
+// smooth saucer, which is all a build of its time could run.
 // written atomically (common/atomic_file). A wrong magic, version, size,
 // checksum, or any value out of range is refused by name, and the run it
 // was to be loaded into is left unusable only if the inner checkpoint was
@@ -19,7 +23,7 @@
 
 namespace malt::sim {
 
-constexpr unsigned kReposeCheckpointVersion = 1;
+constexpr unsigned kReposeCheckpointVersion = 2;
 
 std::string repose_checkpoint_bytes(const std::string& scene_text, const ReposeRun& run,
                                     const std::string& output_dir);

@@ -113,7 +113,9 @@ std::string repose_json(const ReposeRun& run, const PileSlope& fit, double wall)
     << ", \"wall_friction\": " << json_number(r.wall_friction)
     << ", \"saucer_friction\": " << json_number(r.saucer_friction) << "},\n  \"seed\": " << s.seed
     << ",\n  \"grain_count\": " << run.world().particles().size()
-    << ",\n  \"grains_on_saucer\": " << run.grains_on_saucer() << ",\n  \"simulated_time_s\": "
+    << ",\n  \"grains_on_saucer\": " << run.grains_on_saucer() << ",\n  \"saucer_surface\": "
+    << json_text(saucer_surface_name(r.saucer_surface)) << ",\n  \"pinned\": " << run.pinned()
+    << ",\n  \"simulated_time_s\": "
     << json_number(run.world().time()) << ",\n  \"steps\": " << run.world().steps()
     << ",\n  \"wall_time_s\": " << json_number(wall) << "\n}\n";
   return j.str();

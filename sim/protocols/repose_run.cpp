@@ -82,9 +82,23 @@ double ReposeRun::fastest_on_saucer() const {
   double v = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3 rel = d.image(p.x[i] - Vec3(s.axis_x, s.axis_y, 0.0));
-    if (rel.z() > s.z && std::hypot(rel.x(), rel.y()) <= s.radius) v = std::fmax(v, p.v[i].norm());
+    if (rel.z() > s.z && std::hypot(rel.x(), rel.y()) <= s.radius && !world().is_pinned(p.id[i]))
+      v = std::fmax(v, p.v[i].norm());
   }
   return v;
+}
+
+std::vector<std::uint32_t> ReposeRun::grains_touching_saucer() const {
+  const Particles& p = world().particles();
+  const SaucerWall& s = initial_walls().saucer;
+  const Domain& d = scene_.world.domain;
+  std::vector<std::uint32_t> ids;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3 rel = d.image(p.x[i] - Vec3(s.axis_x, s.axis_y, 0.0));
+    const double gap = rel.z() - s.z;  // the centre's height above the saucer's plane
+    if (gap > 0 && gap < p.r[i] && std::hypot(rel.x(), rel.y()) <= s.radius) ids.push_back(p.id[i]);
+  }
+  return ids;
 }
 
 void ReposeRun::begin(ReposePhase p, const ReposeHooks& hooks, const char* frame_label) {
@@ -139,6 +153,7 @@ RunStatus ReposeRun::run(const std::atomic<bool>& stop, const ReposeHooks& hooks
     switch (state_.phase) {
       case ReposePhase::relax:
         if (t - state_.phase_start >= r.relax_time) {
+          if (r.saucer_surface == SaucerSurface::glued) w.pin(grains_touching_saucer());
           begin(ReposePhase::lift, hooks, "relaxed");
           state_.lift_start = t;
           w.walls_state().cylinder.lift_speed = r.lift_speed;

@@ -4,6 +4,9 @@
 //              settle phases, into a RainColumn);
 //   relax:     the type's μ_gg and χ switched on (PenetrationRun's relax
 //              settings), relaxed for repose.relax_time (paper: 1 s);
+//              With repose.saucer_surface "glued", the grains touching the
+//              saucer at its end are pinned for the rest of the run
+//              (World::pin): a rough base that cannot roll or slide.
 //   lift:      the cylinder rises at repose.lift_speed until its lower rim
 //              is a cylinder height above the saucer, then it is taken out;
 //   discharge: until every grain on the saucer (centre above the saucer's
@@ -18,8 +21,10 @@
 // count that checkpoints and prepared beds are checked against.
 #pragma once
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "analysis/pile_slope.hpp"
 #include "protocols/penetration_run.hpp"
@@ -70,11 +75,19 @@ class ReposeRun {
   /// grains whose top is below the saucer are excluded).
   PileSurfaceSettings surface_settings() const;
   PileSlope fit() const { return fit_pile_slope(world().particles(), surface_settings()); }
-  /// Grains whose centre is above the saucer's plane and within its radius.
+  /// Grains whose centre is above the saucer's plane and within its radius
+  /// (pinned grains included).
   long grains_on_saucer() const;
-  /// The fastest of those now [m/s] (state().max_speed is the value the
-  /// stop criterion last saw, updated only while discharging).
+  /// The fastest of those now, pinned grains left out (they do not move)
+  /// [m/s] (state().max_speed is the value the stop criterion last saw,
+  /// updated only while discharging).
   double fastest_on_saucer() const;
+  /// Stable ids of the grains touching the saucer now: centre less than its
+  /// radius above the saucer's plane, within the saucer's radius (what a
+  /// glued saucer pins at the end of the relaxation).
+  std::vector<std::uint32_t> grains_touching_saucer() const;
+  /// Grains pinned by a glued saucer (0 before the lift or on a smooth one).
+  long pinned() const { return static_cast<long>(world().pinned().size()); }
 
  private:
   void begin(ReposePhase p, const ReposeHooks& hooks, const char* frame_label);

@@ -63,6 +63,13 @@ Key rolling_radius(const char* name, RollingRadius& field) {
           }};
 }
 
+/// The sand pile's saucer surface by name (scene.hpp: kSaucerSurfaces).
+Key saucer_surface(const char* name, SaucerSurface& field) {
+  return {name, [name, &field](TomlReader& r) {
+            return r.choice(name, field, kSaucerSurfaces, &SaucerSurfaceName::name, &SaucerSurfaceName::value);
+          }};
+}
+
 /// What no single key's range can say: the keys that must agree with each
 /// other. Each error names the line of a key that takes part (the first of
 /// them the file sets), or only the file when every one is a default.
@@ -352,6 +359,7 @@ bool parse_scene(const std::string& toml_text, const std::string& source, Scene&
       number("repose.fill_height", s.repose.fill_height, 1e-5, 100),
       number("repose.wall_friction", s.repose.wall_friction, 0, 10),
       number("repose.saucer_friction", s.repose.saucer_friction, 0, 10),
+      saucer_surface("repose.saucer_surface", s.repose.saucer_surface),
       number("repose.relax_time", s.repose.relax_time, 0, 1e4),
       number("repose.stop_speed", s.repose.stop_speed, 1e-9, 10),
       number("repose.stop_hold", s.repose.stop_hold, 0, 1e4),

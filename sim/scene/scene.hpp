@@ -73,6 +73,21 @@ struct OutputSpec {
 /// metres; a key left out takes the default named in docs/simulator.md,
 /// scaled with the mean grain diameter d (parse_scene fills them in).
 struct Scene;
+/// The saucer the pile stands on: "smooth" (the flat disk alone) or
+/// "glued" (the grains touching it at the end of the relaxation are pinned
+/// for the rest of the run, a rough fixed layer; the paper does not say
+/// which its saucer is, Sec. 2.1.2).
+enum class SaucerSurface { smooth, glued };
+struct SaucerSurfaceName {
+  const char* name;
+  SaucerSurface value;
+};
+constexpr SaucerSurfaceName kSaucerSurfaces[] = {{"smooth", SaucerSurface::smooth}, {"glued", SaucerSurface::glued}};
+inline const char* saucer_surface_name(SaucerSurface s) {
+  for (const SaucerSurfaceName& n : kSaucerSurfaces)
+    if (n.value == s) return n.name;
+  return "?";
+}
 struct ReposeSpec {
   bool present{false};         ///< the scene has a [repose] section
   double cylinder_radius{0};   ///< default 10 d (20 grains across; the paper's is 100) [m]
@@ -83,6 +98,7 @@ struct ReposeSpec {
   double fill_height{0};       ///< grains rained to fill this height at packing 0.6 (default 0.9 x height) [m]
   double wall_friction{0.3};   ///< grain-wall friction of the cylinder (and of the saucer unless saucer_friction) [-]
   double saucer_friction{0.3}; ///< grain-saucer friction; default wall_friction [-]
+  SaucerSurface saucer_surface{SaucerSurface::smooth};  ///< glued: a pinned layer of grains from the lift on
   double relax_time{1.0};      ///< after switching to the type's mu_gg and chi (paper: 1 s) [s]
   double stop_speed{0};        ///< discharge stopped: every grain on the saucer slower (default 0.035 sqrt(g d)) [m/s]
   double stop_hold{0.1};       ///< ... for this long [s]

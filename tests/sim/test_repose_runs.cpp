@@ -3,10 +3,14 @@
 // bit for bit where an uninterrupted one does.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "io/repose_checkpoint.hpp"
 #include "protocols/repose_run.hpp"
@@ -134,6 +138,133 @@ TEST(ReposeRun, ASmoothSaucerEndsBitForBitWhereItDidBeforeGluedBasesExisted) {
   ASSERT_EQ(run.run(stop, {}, error), RunStatus::done) << error;
   EXPECT_EQ(run.world().steps(), kSmoothSteps);
   EXPECT_EQ(positions_hash(run.world().particles()), kSmoothHash);
+}
+
+Scene glued(const Scene& smooth) {
+  Scene s = smooth;
+  s.repose.saucer_surface = SaucerSurface::glued;
+  return s;
+}
+
+/// Stable ids of the grains whose centre is less than a radius above the
+/// saucer's plane and within its radius, worked out here from the scene.
+std::vector<std::uint32_t> touching_saucer(const World& w, const Scene& s) {
+  const Particles& p = w.particles();
+  const double cx = 0.5 * s.world.domain.lx, cy = 0.5 * s.world.domain.ly;
+  std::vector<std::uint32_t> ids;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double h = p.x[i].z() - s.repose.saucer_height;
+    if (h > 0 && h < p.r[i] && std::hypot(p.x[i].x() - cx, p.x[i].y() - cy) <= s.repose.saucer_radius)
+      ids.push_back(p.id[i]);
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+TEST(ReposeRun, AGluedSaucerPinsExactlyTheGrainsTouchingItAtTheEndOfTheRelaxation) {
+  const Scene s = glued(tiny(0.3, 0.3, 0.0069));
+  ReposeRun run(s);
+  run.start();
+  std::vector<std::uint32_t> expected;
+  std::vector<Vec3> where;  // the pinned grains' centres at the pinning, by id order
+  bool none_before = true;
+  ReposeHooks hooks;
+  hooks.on_progress = [&](const World& w, const ReposeState& st) {
+    if (st.phase == ReposePhase::prepare || st.phase == ReposePhase::relax) none_before &= w.pinned().empty();
+  };
+  hooks.on_frame = [&](const World& w, const ReposeState&, const char* label) {
+    if (std::string(label) != "relaxed") return;  // pinned as the relaxation ends, before this frame
+    expected = touching_saucer(w, s);
+    EXPECT_EQ(w.pinned(), expected);
+    for (std::uint32_t id : expected)
+      for (std::size_t i = 0; i < w.particles().size(); ++i)
+        if (w.particles().id[i] == id) where.push_back(w.particles().x[i]);
+  };
+  std::atomic<bool> stop{false};
+  std::string error;
+  ASSERT_EQ(run.run(stop, hooks, error), RunStatus::done) << error;
+  EXPECT_TRUE(none_before);
+  ASSERT_GT(expected.size(), 10U);  // a base, not a grain or two
+  EXPECT_EQ(run.pinned(), static_cast<long>(expected.size()));
+  // They are where they were pinned, at rest, and counted on the saucer.
+  const Particles& p = run.world().particles();
+  std::size_t k = 0;
+  for (std::uint32_t id : expected) {
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.id[i] == id) {
+        EXPECT_EQ(p.x[i], where[k]) << "grain " << id;
+        EXPECT_EQ(p.v[i], Vec3::Zero()) << "grain " << id;
+      }
+    ++k;
+  }
+  EXPECT_GE(run.grains_on_saucer(), run.pinned());
+  // A smooth saucer pins nothing.
+  ReposeRun smooth(tiny(0.3, 0.3, 0.0069));
+  smooth.start();
+  ASSERT_EQ(smooth.run(stop, {}, error), RunStatus::done) << error;
+  EXPECT_EQ(smooth.pinned(), 0);
+}
+
+TEST(ReposeRun, AGluedPileInterruptedInTheDischargeAndResumedEndsBitForBitWhereAWholeRunDoes) {
+  const Scene s = glued(tiny(0.3, 0.3, 0.0069));
+  ReposeRun whole(s);
+  whole.start();
+  std::atomic<bool> stop{false};
+  std::string error;
+  ASSERT_EQ(whole.run(stop, {}, error), RunStatus::done) << error;
+  ASSERT_GT(whole.pinned(), 0);
+
+  const std::string dir = testing::TempDir() + "/repose_glued_resume";
+  std::filesystem::create_directories(dir);
+  std::string text;
+  ASSERT_TRUE(read_scene_text(kTiny, text, error));
+  ReposeRun first(s);
+  first.start();
+  std::atomic<bool> halt{false};
+  ReposeHooks hooks;
+  hooks.on_progress = [&](const World&, const ReposeState& st) {
+    if (st.phase == ReposePhase::discharge) halt.store(true);
+  };
+  ASSERT_EQ(first.run(halt, hooks, error), RunStatus::interrupted);
+  ASSERT_EQ(first.state().phase, ReposePhase::discharge);
+  const std::string path = dir + "/checkpoint.bin";
+  ASSERT_TRUE(save_repose_checkpoint(path, text, first, error, dir)) << error;
+  ReposeRun resumed(s);
+  ASSERT_TRUE(load_repose_checkpoint(path, resumed, error)) << error;
+  EXPECT_EQ(resumed.world().pinned(), first.world().pinned());
+  ASSERT_EQ(resumed.run(stop, {}, error), RunStatus::done) << error;
+  ASSERT_EQ(resumed.world().steps(), whole.world().steps());
+  EXPECT_EQ(resumed.world().pinned(), whole.world().pinned());
+  EXPECT_EQ(positions_hash(resumed.world().particles()), positions_hash(whole.world().particles()));
+  EXPECT_EQ(whole.fit().phi_deg, resumed.fit().phi_deg);
+}
+
+TEST(ReposeRun, AVersion1CheckpointLoadsAsASmoothSaucer) {
+  // Version 1 had no pinned ids: the same bytes less the (empty) list.
+  const Scene s = tiny(0.3, 0.3, 0.0069);
+  ReposeRun run(s);
+  run.start();
+  std::string text, error;
+  ASSERT_TRUE(read_scene_text(kTiny, text, error));
+  const std::string v2 = repose_checkpoint_bytes(text, run, "/tmp");
+  std::string payload = v2.substr(20, v2.size() - 28);
+  payload.resize(payload.size() - 8);  // the pinned count, 0
+  std::string v1 = v2.substr(0, 8);
+  const std::uint32_t version = 1;
+  const std::uint64_t size = payload.size(), sum = checkpoint_checksum(payload);
+  v1.append(reinterpret_cast<const char*>(&version), 4);
+  v1.append(reinterpret_cast<const char*>(&size), 8);
+  v1 += payload;
+  v1.append(reinterpret_cast<const char*>(&sum), 8);
+  const std::string path = testing::TempDir() + "/pile_v1.bin";
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  std::fwrite(v1.data(), 1, v1.size(), f);
+  std::fclose(f);
+  ReposeRun loaded(s);
+  ASSERT_TRUE(load_repose_checkpoint(path, loaded, error)) << error;
+  EXPECT_TRUE(loaded.world().pinned().empty());
+  EXPECT_EQ(loaded.world().particles().size(), run.world().particles().size());
 }
 
 TEST(ReposeRun, ADamagedCheckpointIsRefused) {

@@ -69,6 +69,20 @@ TEST(ReposeScene, BadGeometryIsRefusedWithFileLineAndKey) {
 }  // namespace
 
 namespace {
+TEST(ReposeScene, TheSaucerIsSmoothUnlessGluedAndAnUnknownSurfaceIsRefused) {
+  Scene s;
+  std::string error;
+  ASSERT_TRUE(parse_scene(kBase + "[repose]\n", "pile.toml", s, error)) << error;
+  EXPECT_EQ(s.repose.saucer_surface, SaucerSurface::smooth);
+  ASSERT_TRUE(parse_scene(kBase + "[repose]\nsaucer_surface = \"glued\"\n", "pile.toml", s, error)) << error;
+  EXPECT_EQ(s.repose.saucer_surface, SaucerSurface::glued);
+  std::string e = refused("saucer_surface = \"rough\"\n");
+  EXPECT_NE(e.find("pile.toml:9: repose.saucer_surface"), std::string::npos) << e;
+  EXPECT_NE(e.find("smooth, glued"), std::string::npos) << e;
+  e = refused("saucer_surface = 1\n");
+  EXPECT_NE(e.find("pile.toml:9: repose.saucer_surface"), std::string::npos) << e;
+}
+
 TEST(ReposeScene, TheSaucersFrictionIsTheWallsUnlessGiven) {
   Scene s;
   std::string error;
