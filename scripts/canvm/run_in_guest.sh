@@ -23,6 +23,8 @@
 #   CANVM_KEEP       the per-run work dir (console log, raw results) is kept
 #                    when the run fails; CANVM_KEEP=1 keeps it always, =0 never
 #   CANVM_VERBOSE=1  same as --verbose
+#   CANVM_MEMORY     guest RAM (default 768M): the initramfs is unpacked into
+#                    it, and a sanitizer build's programs are ~90 MB each
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -283,7 +285,7 @@ guest_timeout=$((timeout_s - margin))
 log "booting $kernel (guest script limit ${guest_timeout}s, VM limit ${timeout_s}s)"
 qemu_rc=0
 timeout --kill-after=5 "$timeout_s" \
-  qemu-system-x86_64 -accel tcg -machine q35 -m 256M -smp 1 \
+  qemu-system-x86_64 -accel tcg -machine q35 -m "${CANVM_MEMORY:-768M}" -smp 1 \
     -nodefaults -nographic -no-reboot -net none \
     -kernel "$kernel" -initrd "$initrd" \
     -append "console=ttyS0 panic=-1 quiet canvm_timeout=$guest_timeout ${CANVM_APPEND:-}" \
@@ -313,6 +315,11 @@ if [[ $qemu_rc == 124 || $qemu_rc == 137 ]]; then
   fail "$RC_TIMEOUT" "timeout: the VM did not power off within ${timeout_s}s (guest hung, or boot too slow for --timeout)"
 elif [[ $qemu_rc != 0 ]]; then
   fail "$RC_HARNESS" "qemu failed with exit code $qemu_rc"
+fi
+# The kernel goes on without the payload when it cannot unpack it; the guest
+# script then fails for want of its programs, which would hide the cause.
+if grep -q "Initramfs unpacking failed" "$work/console.log" 2> /dev/null; then
+  fail "$RC_HARNESS" "the guest could not unpack its initramfs ($(du -h "$initrd" | cut -f1) compressed): give it more RAM than ${CANVM_MEMORY:-768M} (CANVM_MEMORY)"
 fi
 [[ $verbose == 1 ]] && show_console
 
