@@ -185,9 +185,11 @@ if(TARGET malt_sim AND TARGET malt_sim_study)
     add_dependencies(test_study_runs malt_cli)
   endif()
 endif()
-# `malt identify`'s inputs: candump and DEM LCM logs of known answer, bad lines named.
-malt_test(test_identify_input LABEL unit SOURCES estimator/test_identify_input.cpp LIBS malt_identify)
-target_include_directories(test_identify_input PRIVATE ${PROJECT_SOURCE_DIR}/tests/firmware)
+if(TARGET malt_identify)  # not in the firmware-only cross builds
+  # `malt identify`'s inputs: candump and DEM LCM logs of known answer, bad lines named.
+  malt_test(test_identify_input LABEL unit SOURCES estimator/test_identify_input.cpp LIBS malt_identify)
+  target_include_directories(test_identify_input PRIVATE ${PROJECT_SOURCE_DIR}/tests/firmware)
+endif()
 
 if(TARGET malt_cli)  # `malt identify` on a CSV of known answer, bad rows named
   add_test(NAME identify_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/estimator/identify_cli.sh $<TARGET_FILE:malt_cli>
