@@ -2,11 +2,19 @@
 """Table 1 from the sand piles under DIR (scripts/run_repose_table.sh):
 phi per type, mean +- sample std over seeds, against the paper's."""
 import json
+import re
 import pathlib
 import statistics
 import sys
 
-PAPER = {"A": 17.3, "B": 25.0, "C": 35.6, "D": 38.6}  # Table 1 [deg]
+
+
+def paper_phi():
+    """Table 1's phi per type [deg], from scripts/paper_table1.sh."""
+    text = (pathlib.Path(__file__).parent / "paper_table1.sh").read_text()
+    line = re.search(r"declare -A phi=\((.*)\)", text).group(1)
+    return {t: float(v) for t, v in re.findall(r"\[(\w)\]=([0-9.]+)", line)}
+
 
 
 def cpu_seconds(time_file):
@@ -23,6 +31,7 @@ def cpu_seconds(time_file):
 
 def main(root):
     root = pathlib.Path(root)
+    paper = paper_phi()
     rows = {}
     for result in sorted(root.glob("*/result.json")):
         r = json.loads(result.read_text())
@@ -40,9 +49,9 @@ def main(root):
         kept = ", ".join(str(r["grains_on_saucer"]) for r, _ in runs)
         cpus = [c for _, c in runs if c]
         cpu = f"{statistics.mean(cpus):.0f}" if cpus else "–"
-        d = mean - PAPER[t]
+        d = mean - paper[t]
         ok = "yes" if abs(d) <= 2 and len(phis) >= 3 else ("no" if len(phis) >= 3 else f"({len(phis)} seed)")
-        print(f"| {t} | {PAPER[t]} | {per_seed} | {mean:.1f} ± {std:.1f} | {d:+.1f} | {ok} | {rms:.2f} | {kept} | {cpu} |")
+        print(f"| {t} | {paper[t]} | {per_seed} | {mean:.1f} ± {std:.1f} | {d:+.1f} | {ok} | {rms:.2f} | {kept} | {cpu} |")
 
 
 if __name__ == "__main__":

@@ -29,9 +29,7 @@ sim=build/ci/sim/malt-sim
 [ -x "$sim" ] || scripts/build.sh ci
 mkdir -p "$out/scenes"
 
-# Table 1 of the paper: mu_gg, chi, phi per type; C = 1000 Pa x mu_gg when cohesive.
-declare -A mu=([A]=0.1 [B]=0.2 [C]=0.8 [D]=1.0) chi=([A]=0.05 [B]=0.2 [C]=0.6 [D]=1.0)
-declare -A phi=([A]=17.3 [B]=25.0 [C]=35.6 [D]=38.6)
+source scripts/paper_table1.sh   # mu, chi, phi per type; C = 1000 Pa x mu_gg when cohesive
 
 scene() {  # type cohesion seed -> scene text
   local t=$1 c=$2 seed=$3

@@ -24,8 +24,7 @@ sim=build/ci/sim/malt-sim
 [ -x "$sim" ] || scripts/build.sh ci
 mkdir -p "$out/scenes"
 
-# Table 1 of the paper: mu_gg and chi per type.
-declare -A mu=([A]=0.1 [B]=0.2 [C]=0.8 [D]=1.0) chi=([A]=0.05 [B]=0.2 [C]=0.6 [D]=1.0)
+source scripts/paper_table1.sh   # mu, chi, phi per type
 
 scene() {  # type seed dir -> scene text, from repose_B.toml
   /usr/bin/python3 - "$1" "$2" "$3" "${mu[$1]}" "${chi[$1]}" "$surface" "$modulus" "$radius" <<'PY'
