@@ -50,7 +50,7 @@ def main(root):
         cpus = [c for _, c in runs if c]
         cpu = f"{statistics.mean(cpus):.0f}" if cpus else "–"
         d = mean - paper[t]
-        ok = "yes" if abs(d) <= 2 and len(phis) >= 3 else ("no" if len(phis) >= 3 else f"({len(phis)} seed)")
+        ok = "yes" if abs(d) <= 2 and len(phis) >= 3 else ("no" if len(phis) >= 3 else f"({len(phis)} seed{'s' if len(phis) > 1 else ''})")
         print(f"| {t} | {paper[t]} | {per_seed} | {mean:.1f} ± {std:.1f} | {d:+.1f} | {ok} | {rms:.2f} | {kept} | {cpu} |")
 
 

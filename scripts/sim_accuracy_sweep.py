@@ -153,6 +153,20 @@ def load_json(path, default):
         return default
 
 
+def process_cost(timing, exit_code):
+    """Wall, CPU and peak memory of one process from /usr/bin/time -v's file."""
+    t = open(timing).read() if os.path.exists(timing) else ""
+    wall = re.search(r"Elapsed \(wall clock\) time.*: (?:(\d+):)?(\d+):([\d.]+)", t)
+    rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", t)
+    user = re.search(r"User time \(seconds\): ([\d.]+)", t)
+    signal = re.search(r"Command terminated by signal (\d+)", t)
+    if exit_code is None:
+        exit_code = -int(signal.group(1)) if signal else None
+    wall_s = (int(wall.group(1) or 0) * 3600 + int(wall.group(2)) * 60 + float(wall.group(3))) if wall else None
+    return dict(exit=exit_code, wall_s=wall_s, user_s=float(user.group(1)) if user else None,
+                max_rss_kib=int(rss.group(1)) if rss else None)
+
+
 def run_point(name, p):
     d = os.path.join(OUT, name)
     if os.path.exists(os.path.join(d, "done.json")):
@@ -165,18 +179,19 @@ def run_point(name, p):
     args = ["run", "--resume", ckpt] if os.path.exists(ckpt) else ["run", scene]
     print(f"== {name} ({time.strftime('%H:%M:%S')}, {geometry(p)['particles']} grains)", flush=True)
     timing = os.path.join(OUT, name + ".time")
+    os.makedirs(d, exist_ok=True)
+    cost_path = os.path.join(d, "cost.json")
+    cost = load_json(cost_path, {"processes": []})
+    if os.path.exists(timing):  # a process whose sweep died before it could record it
+        cost["processes"].append(process_cost(timing, None))
+        write_atomic(cost_path, json.dumps(cost, indent=1))
+        os.remove(timing)
     cmd = ["nice", "-n", "19", "/usr/bin/time", "-v", "-o", timing, SIM] + args + ["--threads", "1", "--quiet"]
     proc = subprocess.run(cmd, capture_output=True, text=True)
-    os.makedirs(d, exist_ok=True)
-    cost = load_json(os.path.join(d, "cost.json"), {"processes": []})
-    t = open(timing).read() if os.path.exists(timing) else ""
-    wall = re.search(r"Elapsed \(wall clock\) time.*: (?:(\d+):)?(\d+):([\d.]+)", t)
-    rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", t)
-    user = re.search(r"User time \(seconds\): ([\d.]+)", t)
-    wall_s = (int(wall.group(1) or 0) * 3600 + int(wall.group(2)) * 60 + float(wall.group(3))) if wall else None
-    cost["processes"].append(dict(exit=proc.returncode, wall_s=wall_s, user_s=float(user.group(1)) if user else None,
-                                  max_rss_kib=int(rss.group(1)) if rss else None))
-    write_atomic(os.path.join(d, "cost.json"), json.dumps(cost, indent=1))
+    cost["processes"].append(process_cost(timing, proc.returncode))
+    write_atomic(cost_path, json.dumps(cost, indent=1))
+    if os.path.exists(timing):
+        os.remove(timing)
     if proc.returncode != 0:
         print(f"   {name} exited {proc.returncode}:\n{proc.stderr[-2000:]}", flush=True)
         return False
@@ -194,12 +209,19 @@ def run_point(name, p):
     done = dict(point=name, params=p, geometry=geometry(p), grains=int(m.group(1)), packing=float(m.group(2)),
                 settled=m.group(3) == "settled", steps=int(m.group(7)), k=k,
                 wall_s=sum(x["wall_s"] or 0 for x in cost["processes"]),
+                cpu_s=sum(x["user_s"] or 0 for x in cost["processes"]),
                 max_rss_kib=max(x["max_rss_kib"] or 0 for x in cost["processes"]))
     done["particle_steps"] = done["grains"] * done["steps"]
     write_atomic(os.path.join(d, "done.json"), json.dumps(done, indent=1))
     print(f"   {name}: {done['grains']} grains, packing {done['packing']:.3f}, {done['steps']} steps, "
           f"{done['wall_s']:.0f} s, k {k['modified']['k']:.3f}", flush=True)
     return True
+
+
+def point_cost(name):
+    """Wall and CPU (user) seconds over every process of a point, resumes included."""
+    cost = load_json(os.path.join(OUT, name, "cost.json"), {"processes": []})["processes"]
+    return dict(wall_s=sum(x["wall_s"] or 0 for x in cost), cpu_s=sum(x["user_s"] or 0 for x in cost))
 
 
 def samples(name):
@@ -257,7 +279,7 @@ def summary():
         ref = RESOLVED[axis](members, key=lambda m: m[1][key])
         for n, p, d in sorted(members, key=lambda m: m[1][key]):
             rows.append(dict(axis=axis, value=p[key], point=n, reference=ref[0], grains=d["grains"],
-                             steps=d["steps"], particle_steps=d["particle_steps"], wall_s=d["wall_s"],
+                             steps=d["steps"], particle_steps=d["particle_steps"], **point_cost(n),
                              max_rss_mib=d["max_rss_kib"] / 1024, packing=d["packing"], settled=d["settled"],
                              k=d["k"]["modified"]["k"], r2=d["k"]["modified"]["r_squared"],
                              k_unmodified=d["k"]["unmodified"]["k"],
@@ -268,12 +290,12 @@ def summary():
         w.writeheader()
         w.writerows(rows)
     os.replace(os.path.join(OUT, "summary.csv.tmp"), os.path.join(OUT, "summary.csv"))
-    lines = ["| axis | value | grains | steps | particle-steps | wall [s] | peak RSS [MiB] | packing | k (modified) | R² | RMS error vs most resolved | Δk vs most resolved |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| axis | value | grains | steps | particle-steps | wall [s] | CPU [s] | peak RSS [MiB] | packing | k (modified) | R² | RMS error vs most resolved | Δk vs most resolved |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         ref_mark = " (ref)" if r["point"] == r["reference"] else ""
         lines.append(f"| {r['axis']} | {r['value']:g}{ref_mark} | {r['grains']} | {r['steps']} | {r['particle_steps']:.3g} | "
-                     f"{r['wall_s']:.0f} | {r['max_rss_mib']:.0f} | {r['packing']:.3f}{'' if r['settled'] else ' NOT settled'} | "
+                     f"{r['wall_s']:.0f} | {r['cpu_s']:.0f} | {r['max_rss_mib']:.0f} | {r['packing']:.3f}{'' if r['settled'] else ' NOT settled'} | "
                      f"{r['k']:.3f} | {r['r2']:.3f} | {100 * r['rms']:.1f} % | {r['dk']:+.3f} |")
     seeds = (f"Base scale over {len(ks)} seeds: k (modified) = {mean_k:.3f} ± {std_k:.3f} (sample std); "
              f"F_p(z) RMS difference of seeds 2.. from seed 1: "
