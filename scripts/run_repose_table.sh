@@ -8,7 +8,9 @@
 # Environment: MODULUS (Young's modulus [Pa], default 1e7; the time step
 # scales as its -1/2 power), RADIUS (cylinder radius [m], default 0.02:
 # 20 mean grains across; its height is twice that), THREADS (per pile,
-# default 1), OUT (default out/repose_table).
+# default 1), OUT (default out/repose_table), SIM (the malt-sim binary,
+# default build/ci/sim/malt-sim; a copy lets a long table run while the
+# tree is rebuilt).
 # Every other setting is sim/scenes/repose_B.toml's (docs/simulator.md,
 # "Sand piles").
 set -euo pipefail
@@ -20,7 +22,7 @@ modulus=${MODULUS:-1e7}
 radius=${RADIUS:-0.02}
 threads=${THREADS:-1}
 out=${OUT:-out/repose_table}
-sim=build/ci/sim/malt-sim
+sim=${SIM:-build/ci/sim/malt-sim}
 [ -x "$sim" ] || scripts/build.sh ci
 mkdir -p "$out/scenes"
 
