@@ -217,8 +217,8 @@ typedef struct malt_soil_estimate {
   uint16_t flags;                              /* MALT_ID_FLAG_* */
 } malt_soil_estimate;
 
-typedef struct malt_identifier { double opaque_[160]; } malt_identifier;
-typedef struct malt_identifierf { double opaque_[80]; } malt_identifierf;
+typedef struct malt_identifier { double opaque_[320]; } malt_identifier;
+typedef struct malt_identifierf { double opaque_[160]; } malt_identifierf;
 
 void malt_identifier_config_default(malt_identifier_config* cfg);
 /* On failure *id is left as it was; *bad_field names a model input or

@@ -31,6 +31,34 @@ bool finite_positive(T v) noexcept {
   return std::isfinite(v) && v > T(0);
 }
 
+/// Index of (i, j), i <= j, in the upper triangle of an n x n symmetric
+/// matrix stored row by row.
+constexpr int pair_index(int i, int j, int n) noexcept { return i * n - i * (i - 1) / 2 + (j - i); }
+
+/// Inverse of a symmetric 3 x 3 matrix (upper triangle a00 a01 a02 a11 a12
+/// a22 in, the same out) by cofactors; false if singular to rounding.
+template <typename T>
+bool invert_symmetric3(const T a[6], T inv[6]) noexcept {
+  const T c00 = a[3] * a[5] - a[4] * a[4];
+  const T c01 = a[2] * a[4] - a[1] * a[5];
+  const T c02 = a[1] * a[4] - a[2] * a[3];
+  const T c11 = a[0] * a[5] - a[2] * a[2];
+  const T c12 = a[1] * a[2] - a[0] * a[4];
+  const T c22 = a[0] * a[3] - a[1] * a[1];
+  const T det = a[0] * c00 + a[1] * c01 + a[2] * c02;
+  const T scale = a[0] * a[3] * a[5];
+  if (!(a[0] > T(0)) || !(a[3] > T(0)) || !(a[5] > T(0)) ||
+      !(det > scale * T(64) * std::numeric_limits<T>::epsilon()))
+    return false;
+  inv[0] = c00 / det;
+  inv[1] = c01 / det;
+  inv[2] = c02 / det;
+  inv[3] = c11 / det;
+  inv[4] = c12 / det;
+  inv[5] = c22 / det;
+  return true;
+}
+
 }  // namespace
 
 /// The 2-parameter fit at one f: regressors u = f V_tip + V_body and S.
@@ -40,6 +68,19 @@ struct Identifier<T>::Fit {
   T rss{};               // residual sum of squares [N²]
   T n11{}, n12{}, n22{};  // information matrix
   T det{};
+  bool ok{false};
+};
+
+/// The 3-parameter fit at one grid point z_k and one f: F ≈ c u + b S +
+/// δ (∂F/∂z0) at z0 = z_k + δ ℓ, linearised at z_k (Gauss-Newton). u = f
+/// V_tip + V_body and S as in Fit; ∂F/∂z0 = -(c (f tip_rate + body_rate) +
+/// b area_slope), its c and b from the previous pass (two passes).
+template <typename T>
+struct Identifier<T>::OffsetFit {
+  T c{}, b{};   // scaled gains [N]
+  T dz{};       // z0 - z_k in units of ℓ [-]
+  T rss{};      // residual sum of squares [N²]
+  T cov[6]{};   // (N³)⁻¹ of (c, b, δ), upper triangle: the covariance over σ²
   bool ok{false};
 };
 
@@ -184,10 +225,12 @@ void Identifier<T>::accumulate(int k, T z, T force) noexcept {
   const T lambda = config_.forgetting_factor;
   const Section<T> g = geometry_.at(z - offset_at(k));
   const T l = scale_;
-  const T x[3] = {g.tip_volume / (l * l * l), g.body_volume / (l * l * l), g.area / (l * l)};
+  const T l2 = l * l, l3 = l2 * l;
+  const T x[kRegressors] = {g.tip_volume / l3, g.body_volume / l3, g.area / l2,
+                            g.tip_rate / l2,   g.body_rate / l2,   g.area_slope / l};
   int at = 0;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = i; j < 3; ++j, ++at) s.m[at] = lambda * s.m[at] + x[i] * x[j];
+  for (int i = 0; i < kRegressors; ++i) {
+    for (int j = i; j < kRegressors; ++j, ++at) s.m[at] = lambda * s.m[at] + x[i] * x[j];
     s.y[i] = lambda * s.y[i] + x[i] * force;
   }
   s.yy = lambda * s.yy + force * force;
@@ -202,8 +245,8 @@ typename Identifier<T>::Stats Identifier<T>::interpolated(int mid, T t) const no
   const Stats& b = stats_[mid];
   const Stats& c = stats_[mid + 1];
   Stats s;
-  for (int i = 0; i < 6; ++i) s.m[i] = w[0] * a.m[i] + w[1] * b.m[i] + w[2] * c.m[i];
-  for (int i = 0; i < 3; ++i) s.y[i] = w[0] * a.y[i] + w[1] * b.y[i] + w[2] * c.y[i];
+  for (int i = 0; i < kPairs; ++i) s.m[i] = w[0] * a.m[i] + w[1] * b.m[i] + w[2] * c.m[i];
+  for (int i = 0; i < kRegressors; ++i) s.y[i] = w[0] * a.y[i] + w[1] * b.y[i] + w[2] * c.y[i];
   s.yy = w[0] * a.yy + w[1] * b.yy + w[2] * c.yy;
   return s;
 }
@@ -212,9 +255,10 @@ template <typename T>
 typename Identifier<T>::Fit Identifier<T>::fit_at(const Stats& s, T f) const noexcept {
   // x = (f, 1, 0) c + (0, 0, 1) b: project M and y on those two columns.
   Fit r;
-  r.n11 = f * f * s.m[0] + T(2) * f * s.m[1] + s.m[3];
-  r.n12 = f * s.m[2] + s.m[4];
-  r.n22 = s.m[5];
+  constexpr int n = kRegressors;
+  r.n11 = f * f * s.m[pair_index(0, 0, n)] + T(2) * f * s.m[pair_index(0, 1, n)] + s.m[pair_index(1, 1, n)];
+  r.n12 = f * s.m[pair_index(0, 2, n)] + s.m[pair_index(1, 2, n)];
+  r.n22 = s.m[pair_index(2, 2, n)];
   const T y1 = f * s.y[0] + s.y[1];
   const T y2 = s.y[2];
   r.det = r.n11 * r.n22 - r.n12 * r.n12;
@@ -227,6 +271,52 @@ typename Identifier<T>::Fit Identifier<T>::fit_at(const Stats& s, T f) const noe
   r.b = (r.n11 * y2 - r.n12 * y1) / r.det;
   r.rss = std::fmax(s.yy - (r.c * y1 + r.b * y2), T(0));
   r.ok = std::isfinite(r.c) && std::isfinite(r.b);
+  return r;
+}
+
+template <typename T>
+typename Identifier<T>::OffsetFit Identifier<T>::offset_fit_at(const Stats& s, T f) const noexcept {
+  OffsetFit r;
+  const Fit two = fit_at(s, f);
+  if (!two.ok) return r;
+  constexpr int n = kRegressors;
+  T c = two.c, b = two.b;
+  for (int pass = 0; pass < 2; ++pass) {
+    // The three columns as combinations of the six regressors.
+    const T w[3][n] = {{f, T(1), T(0), T(0), T(0), T(0)},
+                       {T(0), T(0), T(1), T(0), T(0), T(0)},
+                       {T(0), T(0), T(0), -c * f, -c, -b}};
+    T mw[n][3];  // M W
+    for (int i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a) {
+        T sum = T(0);
+        for (int j = 0; j < n; ++j) sum += s.m[i <= j ? pair_index(i, j, n) : pair_index(j, i, n)] * w[a][j];
+        mw[i][a] = sum;
+      }
+    T normal[6], g[3];
+    int at = 0;
+    for (int a = 0; a < 3; ++a) {
+      for (int c2 = a; c2 < 3; ++c2, ++at) {
+        T sum = T(0);
+        for (int i = 0; i < n; ++i) sum += w[a][i] * mw[i][c2];
+        normal[at] = sum;
+      }
+      T sum = T(0);
+      for (int i = 0; i < n; ++i) sum += w[a][i] * s.y[i];
+      g[a] = sum;
+    }
+    if (!invert_symmetric3(normal, r.cov)) return OffsetFit{};
+    const T* v = r.cov;
+    const T theta[3] = {v[0] * g[0] + v[1] * g[1] + v[2] * g[2], v[1] * g[0] + v[3] * g[1] + v[4] * g[2],
+                        v[2] * g[0] + v[4] * g[1] + v[5] * g[2]};
+    c = theta[0];
+    b = theta[1];
+    r.dz = theta[2];
+    r.rss = std::fmax(s.yy - (theta[0] * g[0] + theta[1] * g[1] + theta[2] * g[2]), T(0));
+  }
+  r.c = c;
+  r.b = b;
+  r.ok = std::isfinite(r.c) && std::isfinite(r.b) && std::isfinite(r.dz);
   return r;
 }
 
@@ -247,14 +337,31 @@ T Identifier<T>::cohesion_factor(FailureMode mode, T phi) const noexcept {
 }
 
 template <typename T>
-SoilCandidate<T> Identifier<T>::invert(const Stats& s, FailureMode mode, T sigma2, bool& ok) const noexcept {
+SoilCandidate<T> Identifier<T>::invert(const Stats& s, FailureMode mode, T sigma2, bool with_offset,
+                                       bool& ok) const noexcept {
   SoilCandidate<T> out;
   ok = false;
+  // The fitted gains at one φ and their covariance over σ²: from the
+  // 2-parameter fit (z0 fixed at this grid point), or from the 3-parameter
+  // one (z0 fitted too; its correlation with c and b is in the c, b block).
+  struct Gain {
+    T c, b, var_c, var_b, cov_cb;
+    bool ok;
+  };
+  auto gain_at = [&](T phi) noexcept {
+    const T f = tip_correction(gains_.theta, phi);
+    if (with_offset) {
+      const OffsetFit o = offset_fit_at(s, f);
+      return Gain{o.c, o.b, o.cov[0], o.cov[3], o.cov[1], o.ok};
+    }
+    const Fit two = fit_at(s, f);
+    return Gain{two.c, two.b, two.n22 / two.det, two.n11 / two.det, -two.n12 / two.det, two.ok};
+  };
   // r(φ) = c_model(φ) - c_fit(φ): c_model grows with φ (K_φ does), c_fit
   // depends on φ only through f(Θ, φ) on the tip's volume.
   auto residual = [&](T phi) noexcept {
-    const Fit f = fit_at(s, tip_correction(gains_.theta, phi));
-    return f.ok ? model_gain(mode, phi) - f.c : std::numeric_limits<T>::quiet_NaN();
+    const Gain g = gain_at(phi);
+    return g.ok ? model_gain(mode, phi) - g.c : std::numeric_limits<T>::quiet_NaN();
   };
   const T lo = T(0), hi = phi_max<T>;
   const T r_lo = residual(lo), r_hi = residual(hi);
@@ -270,7 +377,7 @@ SoilCandidate<T> Identifier<T>::invert(const Stats& s, FailureMode mode, T sigma
     phi = detail::bracketed_root(residual, lo, hi, r_lo, r_hi, phi_tolerance<T>(), 80).x;
   }
   const T f = tip_correction(gains_.theta, phi);
-  const Fit fit = fit_at(s, f);
+  const Gain fit = gain_at(phi);
   if (!fit.ok) return out;
   ok = true;
   const T g = cohesion_factor(mode, phi);
@@ -280,19 +387,19 @@ SoilCandidate<T> Identifier<T>::invert(const Stats& s, FailureMode mode, T sigma
   const T h = phi_step<T>();
   const T p0 = std::fmax(phi - h, lo), p1 = std::fmin(phi + h, hi);
   const T dr = (residual(p1) - residual(p0)) / (p1 - p0);
-  auto cohesion_at = [&](T p) noexcept { return fit_at(s, tip_correction(gains_.theta, p)).b / cohesion_factor(mode, p); };
+  auto cohesion_at = [&](T p) noexcept { return gain_at(p).b / cohesion_factor(mode, p); };
   const T dcoh = (cohesion_at(p1) - cohesion_at(p0)) / (p1 - p0);
-  // Covariance of the scaled (c, b): σ² N⁻¹.
-  const T var_c = sigma2 * fit.n22 / fit.det;
-  const T var_b = sigma2 * fit.n11 / fit.det;
-  const T cov_cb = -sigma2 * fit.n12 / fit.det;
+  // Covariance of the scaled (c, b): σ² N⁻¹ (the (c, b) block of it with z0 fitted).
+  const T var_c = sigma2 * fit.var_c;
+  const T var_b = sigma2 * fit.var_b;
+  const T cov_cb = sigma2 * fit.cov_cb;
   const T dphi_dc = (dr != T(0) && std::isfinite(dr)) ? T(1) / dr : T(0);
   const T j_c = dcoh * dphi_dc, j_b = T(1) / g;
   const T var_coh = j_c * j_c * var_c + T(2) * j_c * j_b * cov_cb + j_b * j_b * var_b;
   const T l = scale_;
   out.friction_angle = phi;
   out.friction_angle_sigma = std::sqrt(std::fmax(dphi_dc * dphi_dc * var_c, T(0)));
-  if (out.outside_model && dr != T(0)) out.friction_angle_sigma = std::sqrt(var_c) / std::fabs(dr);
+  if (out.outside_model && dr != T(0)) out.friction_angle_sigma = std::sqrt(std::fmax(var_c, T(0))) / std::fabs(dr);
   const T coh_sigma = std::sqrt(std::fmax(var_coh, T(0)));
   // 1 Pa below -3σ: a fit of noise-free dry data lands a rounding below 0.
   if (cohesion < -T(3) * coh_sigma - T(1) || cohesion > T(limits::cohesion_max)) out.outside_model = true;
@@ -320,14 +427,19 @@ SoilEstimate<T> Identifier<T>::estimate() noexcept {
   if (accepted_ < config_.min_samples || e.depth_range < config_.min_depth_range) e.flags |= id_flag_depth_range;
   if (!configured_) return e;
 
-  // z0: the grid point of least residual at the current f, refined by a
-  // parabola through it and its neighbours; the statistics are
-  // interpolated at the refined z0 with the same (Lagrange) weights.
+  // z0: the grid point of least residual at the current f; from there
+  // Gauss-Newton steps in z0 (each from the grid point nearest the last
+  // solution) make z0 a third fitted parameter. Where that fails (no
+  // solution inside the range, or σ(z0) above half of it) z0 is the grid
+  // point and its share of σ is added below as uncorrelated, the offset
+  // being anywhere in the range as far as the data tell (a uniform σ).
   const T f_guess = pred_f_ >= T(1) ? pred_f_ : tip_correction(gains_.theta, config_.mode_boundary);
   const int n = config_.offset_count;
+  const T w = config_.offset_half_range;
   Stats s = stats_[0];
   T z0 = T(0), z0_sigma = T(0), z0_t = T(0), z0_dt = T(0);
   int z0_mid = 0;
+  bool with_offset = false;
   const T dof = std::fmax(weight_ - T(n > 1 ? 3 : 2), T(1));
   if (n > 1) {
     T rss[kMaxOffsetCandidates];
@@ -339,50 +451,99 @@ SoilEstimate<T> Identifier<T>::estimate() noexcept {
     }
     if (best < 0) return e;
     const T step = offset_at(1) - offset_at(0);
-    const int mid = best == 0 ? 1 : (best == n - 1 ? n - 2 : best);
-    const T r0 = rss[mid - 1], r1 = rss[mid], r2 = rss[mid + 1];
-    const T curvature = r0 - T(2) * r1 + r2;
-    T t = T(0);  // refined offset, in steps from the middle point
-    bool separable = best != 0 && best != n - 1 && std::isfinite(curvature) && curvature > T(0);
-    if (separable) {
-      t = std::fmin(std::fmax(T(0.5) * (r0 - r2) / curvature, T(-1)), T(1));
-      const T sigma2 = r1 / dof;
-      z0_sigma = step * std::sqrt(T(2) * sigma2 / curvature);
-      if (!(z0_sigma <= T(0.5) * config_.offset_half_range)) separable = false;
-    } else {
-      // No interior minimum: z0 is anywhere in the range as far as the data
-      // tell (a uniform σ), and that share of φ's and C"s σ is added below.
-      t = static_cast<T>(best - mid);
-      z0_sigma = config_.offset_half_range / std::sqrt(T(3));
+    int k = best;
+    OffsetFit o;
+    T z = offset_at(k);
+    for (int pass = 0; pass < n; ++pass) {
+      o = offset_fit_at(stats_[k], f_guess);
+      if (!o.ok) break;
+      z = offset_at(k) + o.dz * scale_;
+      const T at = std::round((z - offset_at(0)) / step);
+      const int nearest = at < T(0) ? 0 : (at > static_cast<T>(n - 1) ? n - 1 : static_cast<int>(at));
+      if (nearest == k) break;
+      k = nearest;
     }
-    if (!separable) e.flags |= id_flag_offset_not_separable;
-    z0 = offset_at(mid) + t * step;
-    s = interpolated(mid, t);
-    z0_mid = mid;
-    z0_t = t;
-    z0_dt = z0_sigma / step;
+    // One more step from the statistics interpolated (Lagrange, as the
+    // parabola's path does) at that z0, and the inversion from those: the
+    // grid point's linearisation misses the second-order term, which moved
+    // φ by about 1σ where the surface lies between grid points.
+    const int mid = k == 0 ? 1 : (k == n - 1 ? n - 2 : k);
+    T t_at = T(0);
+    if (o.ok) {
+      t_at = (z - offset_at(mid)) / step;
+      if (std::fabs(t_at) <= T(1)) {
+        const OffsetFit again = offset_fit_at(interpolated(mid, t_at), f_guess);
+        if (again.ok) {
+          o = again;
+          z = offset_at(mid) + t_at * step + o.dz * scale_;
+        }
+      }
+    }
+    const T sigma = o.ok ? scale_ * std::sqrt(std::fmax(o.rss / dof * o.cov[5], T(0))) : T(0);
+    // A dry bed's surface shift is to first order a cohesion term: z0 is
+    // fitted only where the cohesion gain is significant.
+    const bool cohesive = o.ok && std::fabs(o.b) > T(6) * std::sqrt(std::fmax(o.rss / dof * o.cov[3], T(0)));
+    if (cohesive && std::fabs(z) <= w && sigma <= std::fmin(T(0.5) * w, step) && std::fabs(t_at) <= T(1)) {
+      with_offset = true;
+      z0_mid = mid;
+      z0_t = t_at;
+      s = interpolated(mid, t_at);
+      z0 = z;
+      z0_sigma = sigma;
+    } else {
+      // The parabola through the residuals of the best grid point and its
+      // neighbours; the statistics interpolated at its minimum.
+      const int centre = best == 0 ? 1 : (best == n - 1 ? n - 2 : best);
+      const T r0 = rss[centre - 1], r1 = rss[centre], r2 = rss[centre + 1];
+      const T curvature = r0 - T(2) * r1 + r2;
+      T t = T(0);  // refined offset, in steps from the middle point
+      bool separable = best != 0 && best != n - 1 && std::isfinite(curvature) && curvature > T(0);
+      if (separable) {
+        t = std::fmin(std::fmax(T(0.5) * (r0 - r2) / curvature, T(-1)), T(1));
+        z0_sigma = step * std::sqrt(T(2) * (r1 / dof) / curvature);
+        if (!(z0_sigma <= T(0.5) * w)) separable = false;
+      } else {
+        // No interior minimum: z0 is anywhere in the range as far as the data
+        // tell (a uniform σ), and that share of φ's and C"s σ is added below.
+        t = static_cast<T>(best - centre);
+        z0_sigma = w / std::sqrt(T(3));
+      }
+      if (!separable) e.flags |= id_flag_offset_not_separable;
+      z0 = offset_at(centre) + t * step;
+      s = interpolated(centre, t);
+      z0_mid = centre;
+      z0_t = t;
+      z0_dt = z0_sigma / step;
+    }
   }
 
   // The noise variance from the residual at the chosen z0 (first pass at f_guess).
-  const Fit guess = fit_at(s, f_guess);
-  if (!guess.ok) return e;
-  const T sigma2 = guess.rss / dof;
+  T sigma2;
+  if (with_offset) {
+    const OffsetFit guess = offset_fit_at(s, f_guess);
+    if (!guess.ok) return e;
+    sigma2 = guess.rss / dof;
+  } else {
+    const Fit guess = fit_at(s, f_guess);
+    if (!guess.ok) return e;
+    sigma2 = guess.rss / dof;
+  }
 
   bool ok[2] = {false, false};
   for (int m = 0; m < 2; ++m) {
-    e.candidates[m] = invert(s, static_cast<FailureMode>(m), sigma2, ok[m]);
+    e.candidates[m] = invert(s, static_cast<FailureMode>(m), sigma2, with_offset, ok[m]);
   }
   if (!ok[0] || !ok[1]) return e;
-  // z0's own uncertainty, through the secant of the inversion over z0 ± σ(z0),
-  // added in quadrature to the (a, b) part (the two are taken as uncorrelated).
+  // Where z0 was not fitted: its own uncertainty, through the secant of the
+  // inversion over z0 ± σ(z0), added in quadrature to the (a, b) part.
   if (z0_dt > T(0)) {
     const T dt = std::fmin(z0_dt, T(1));
     const Stats up = interpolated(z0_mid, std::fmin(z0_t + dt, T(1.5)));
     const Stats down = interpolated(z0_mid, std::fmax(z0_t - dt, T(-1.5)));
     for (int m = 0; m < 2; ++m) {
       bool ok_up = false, ok_down = false;
-      const SoilCandidate<T> cu = invert(up, static_cast<FailureMode>(m), sigma2, ok_up);
-      const SoilCandidate<T> cd = invert(down, static_cast<FailureMode>(m), sigma2, ok_down);
+      const SoilCandidate<T> cu = invert(up, static_cast<FailureMode>(m), sigma2, false, ok_up);
+      const SoilCandidate<T> cd = invert(down, static_cast<FailureMode>(m), sigma2, false, ok_down);
       if (!ok_up || !ok_down) continue;
       const T scale = z0_dt / (std::fmin(z0_t + dt, T(1.5)) - std::fmax(z0_t - dt, T(-1.5)));
       const T dphi = (cu.friction_angle - cd.friction_angle) * scale;
@@ -417,19 +578,30 @@ SoilEstimate<T> Identifier<T>::estimate() noexcept {
   e.bulk_cohesion = chosen.bulk_cohesion;
   e.bulk_cohesion_sigma = chosen.bulk_cohesion_sigma;
   if (chosen.outside_model) e.flags |= id_flag_outside_model;
-  e.surface_offset = z0;
-  e.surface_offset_sigma = z0_sigma;
   const T f = tip_correction(gains_.theta, chosen.friction_angle);
   const Fit fit = fit_at(s, f);
+  T c_fit = fit.c, b_fit = fit.b, rss_fit = fit.rss;
+  if (with_offset) {  // z0 and its σ at the chosen candidate's f
+    const OffsetFit o = offset_fit_at(s, f);
+    if (o.ok) {
+      z0 = offset_at(z0_mid) + z0_t * (offset_at(1) - offset_at(0)) + o.dz * scale_;
+      z0_sigma = scale_ * std::sqrt(std::fmax(sigma2 * o.cov[5], T(0)));
+      c_fit = o.c;
+      b_fit = o.b;
+      rss_fit = o.rss;
+    }
+  }
+  e.surface_offset = z0;
+  e.surface_offset_sigma = z0_sigma;
   const T corr = fit.n12 / std::sqrt(fit.n11 * fit.n22);
   const T ac = std::fmin(std::fabs(corr), T(1));
   e.condition = ac < T(1) ? (T(1) + ac) / (T(1) - ac) : std::numeric_limits<T>::infinity();
   if (!(e.condition <= config_.condition_limit)) e.flags |= id_flag_not_separable;
-  e.residual_rms = std::sqrt(fit.rss / std::fmax(weight_, T(1)));
+  e.residual_rms = std::sqrt(rss_fit / std::fmax(weight_, T(1)));
 
   // The gate predicts with this fit once it is trusted.
-  pred_c_ = fit.c;
-  pred_b_ = fit.b;
+  pred_c_ = c_fit;
+  pred_b_ = b_fit;
   pred_f_ = f;
   pred_z0_ = z0;
   pred_ok_ = (e.flags & (id_flag_depth_range | id_flag_not_separable)) == 0;

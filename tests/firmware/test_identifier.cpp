@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "identifier_synth.hpp"
@@ -132,6 +133,57 @@ TEST(Identifier, MonteCarloSigmaIsCalibrated) {
   // Unbiased within the scatter of the mean.
   EXPECT_LT(std::fabs(sum_phi / draws), 3 * rms_phi / std::sqrt(double(draws)) + 0.02 * kDeg);
   EXPECT_LT(std::fabs(sum_coh / draws), 3 * rms_coh / std::sqrt(double(draws)) + 0.01 * 800);
+}
+
+TEST(Identifier, SigmaCoversWithTheSurfaceSearched) {
+  // Type C 800 Pa cone, z0 searched over the default ±5 mm, a constant noise
+  // σ (0.3 % of the deepest force), 20 seeds: the RMS of error/σ of φ, C'
+  // and z0 lies near 1 (here 0.95, 0.96, 1.01 with the surface on a grid
+  // point, 1.12, 1.15, 1.19 between two). With z0 from a parabola through
+  // the grid and its share taken as uncorrelated (before z0 was fitted) it
+  // was 1.97, 2.08 and 2.72 on the grid point, failing the bound, and
+  // 0.84-0.88 between.
+  malt::Soil s;
+  s.cohesion = 800;
+  const malt::Intruder tool;
+  const malt::Options options = malt::Options::modified(malt::FailureMode::general);
+  malt::Modeld m;
+  ASSERT_TRUE(malt::Modeld::configure(s, tool, options, m).ok());
+  const double h = m.geometry().tip_height();
+  const double noise = 0.003 * m.force(1.5 * h).force;
+  malt::Soil known = s;  // what the identifier is told: not φ, not C
+  known.friction_angle = 0.5;
+  known.cohesion = 0;
+  for (double surface : {0.0, 0.0006}) {
+    double phi2 = 0, coh2 = 0, z2 = 0;
+    const int seeds = 20;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      malt::Identifierd id;
+      ASSERT_TRUE(malt::Identifierd::configure(known, tool, options, {}, id).ok());
+      std::mt19937 rng(static_cast<std::uint32_t>(seed));
+      std::normal_distribution<double> gauss(0, 1);
+      for (int i = 1; i <= 600; ++i) {
+        const double z = 1.5 * h * i / 600;
+        id.update(z, m.force(z - surface).force + noise * gauss(rng));
+        if (i % 10 == 0) id.estimate();
+      }
+      const auto e = id.estimate();
+      const auto& g = e.candidates[0];
+      ASSERT_TRUE(e.valid);
+      ASSERT_FALSE(g.outside_model);
+      ASSERT_EQ(e.flags & malt::id_flag_offset_not_separable, 0);
+      phi2 += std::pow((g.friction_angle - s.friction_angle) / g.friction_angle_sigma, 2) / seeds;
+      coh2 += std::pow((g.bulk_cohesion - m.coefficients().bulk_cohesion) / g.bulk_cohesion_sigma, 2) / seeds;
+      z2 += std::pow((e.surface_offset - surface) / e.surface_offset_sigma, 2) / seeds;
+    }
+    SCOPED_TRACE(surface);
+    EXPECT_GT(std::sqrt(phi2), 0.5);
+    EXPECT_LT(std::sqrt(phi2), 1.6);
+    EXPECT_GT(std::sqrt(coh2), 0.5);
+    EXPECT_LT(std::sqrt(coh2), 1.6);
+    EXPECT_GT(std::sqrt(z2), 0.5);
+    EXPECT_LT(std::sqrt(z2), 1.6);
+  }
 }
 
 TEST(Identifier, ForceFrameQuantumNoNoise) {

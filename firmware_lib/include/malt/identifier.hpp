@@ -19,7 +19,9 @@
 // coefficient path, and then C' = b_fit / (N K_c^μ(φ)). Both failure modes
 // are solved; the choice follows the paper's φ boundary (see ModeChoice).
 // z0: a bounded 1-D search over a fixed grid of offsets, each with its own
-// statistics, refined by a parabola through the residuals.
+// statistics (which include the regressors' depth derivatives), refined by
+// a Gauss-Newton step from the nearest grid point; z0 is then the third
+// fitted parameter and its correlation with (c, b) enters φ's and C"s σ.
 //
 // Fixed-size storage (plain arrays: firmware_lib depends on libm only, and
 // 3 x 3 symmetric sums need no matrix library), no heap, no exceptions.
@@ -190,12 +192,19 @@ class Identifier {
   const IdentifierConfigT<T>& config() const noexcept { return config_; }
 
  private:
-  struct Stats {  // information-form RLS of (V_tip, V_body, S) / scale
-    T m[6];       // M00 M01 M02 M11 M12 M22
-    T y[3];
+  // Information-form RLS of x = (V_tip/ℓ³, V_body/ℓ³, S/ℓ², and their
+  // depth derivatives tip_rate/ℓ², body_rate/ℓ², area_slope/ℓ). The last
+  // three make dF/dz0 = -(c (f tip_rate + body_rate) + b area_slope) a
+  // regressor, so z0 is fitted with (c, b) (Gauss-Newton, full covariance).
+  static constexpr int kRegressors = 6;
+  static constexpr int kPairs = kRegressors * (kRegressors + 1) / 2;
+  struct Stats {
+    T m[kPairs];  // upper triangle of Σ x xᵀ, row by row
+    T y[kRegressors];
     T yy;
   };
   struct Fit;
+  struct OffsetFit;
   struct Gains {  // what the inversion needs of the soil and the tool
     T theta, mu_og, tool_gain;  // tool_gain = N ρ_g ψ g ℓ³ [N]
     T cohesion_scale;           // N ℓ² [m²]
@@ -205,9 +214,11 @@ class Identifier {
   void accumulate(int k, T z, T force) noexcept;
   Stats interpolated(int mid, T t) const noexcept;  // at z0 = offset_at(mid) + t step
   Fit fit_at(const Stats& s, T f) const noexcept;
+  OffsetFit offset_fit_at(const Stats& s, T f) const noexcept;  // (c, b, z0 step) at one grid point
   T model_gain(FailureMode mode, T phi) const noexcept;       // c_model(φ), scaled [N]
   T cohesion_factor(FailureMode mode, T phi) const noexcept;  // N K_c^μ(φ) ℓ² [m²]
-  SoilCandidate<T> invert(const Stats& s, FailureMode mode, T sigma2, bool& ok) const noexcept;
+  // with_offset: the gains of offset_fit_at(s, f) (z0 fitted), else of fit_at(s, f).
+  SoilCandidate<T> invert(const Stats& s, FailureMode mode, T sigma2, bool with_offset, bool& ok) const noexcept;
   T offset_at(int k) const noexcept;
 
   IdentifierConfigT<T> config_{};
