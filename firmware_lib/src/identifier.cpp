@@ -228,9 +228,13 @@ void Identifier<T>::accumulate(int k, T z, T force) noexcept {
   const T l2 = l * l, l3 = l2 * l;
   const T x[kRegressors] = {g.tip_volume / l3, g.body_volume / l3, g.area / l2,
                             g.tip_rate / l2,   g.body_rate / l2,   g.area_slope / l};
-  int at = 0;
-  for (int i = 0; i < kRegressors; ++i) {
-    for (int j = i; j < kRegressors; ++j, ++at) s.m[at] = lambda * s.m[at] + x[i] * x[j];
+  // With the surface known z0 is not fitted: the derivatives' sums stay 0.
+  const int used = config_.offset_count > 1 ? kRegressors : 3;
+  for (int i = 0; i < used; ++i) {
+    for (int j = i; j < used; ++j) {
+      T& m = s.m[pair_index(i, j, kRegressors)];
+      m = lambda * m + x[i] * x[j];
+    }
     s.y[i] = lambda * s.y[i] + x[i] * force;
   }
   s.yy = lambda * s.yy + force * force;
@@ -441,97 +445,114 @@ SoilEstimate<T> Identifier<T>::estimate() noexcept {
   int z0_mid = 0;
   bool with_offset = false;
   const T dof = std::fmax(weight_ - T(n > 1 ? 3 : 2), T(1));
-  if (n > 1) {
-    T rss[kMaxOffsetCandidates];
-    int best = -1;
-    for (int k = 0; k < n; ++k) {
-      const Fit f = fit_at(stats_[k], f_guess);
-      rss[k] = f.ok ? f.rss : std::numeric_limits<T>::infinity();
-      if (f.ok && (best < 0 || rss[k] < rss[best])) best = k;
-    }
-    if (best < 0) return e;
-    const T step = offset_at(1) - offset_at(0);
-    int k = best;
-    OffsetFit o;
-    T z = offset_at(k);
-    for (int pass = 0; pass < n; ++pass) {
-      o = offset_fit_at(stats_[k], f_guess);
-      if (!o.ok) break;
-      z = offset_at(k) + o.dz * scale_;
-      const T at = std::round((z - offset_at(0)) / step);
-      const int nearest = at < T(0) ? 0 : (at > static_cast<T>(n - 1) ? n - 1 : static_cast<int>(at));
-      if (nearest == k) break;
-      k = nearest;
-    }
-    // One more step from the statistics interpolated (Lagrange, as the
-    // parabola's path does) at that z0, and the inversion from those: the
-    // grid point's linearisation misses the second-order term, which moved
-    // φ by about 1σ where the surface lies between grid points.
-    const int mid = k == 0 ? 1 : (k == n - 1 ? n - 2 : k);
-    T t_at = T(0);
-    if (o.ok) {
-      t_at = (z - offset_at(mid)) / step;
-      if (std::fabs(t_at) <= T(1)) {
-        const OffsetFit again = offset_fit_at(interpolated(mid, t_at), f_guess);
-        if (again.ok) {
-          o = again;
-          z = offset_at(mid) + t_at * step + o.dz * scale_;
+  bool ok[2] = {false, false};
+  T sigma2 = T(0);
+  const std::uint16_t flags_in = e.flags;
+  // Two attempts: with z0 fitted where it may be, and, should that fit or
+  // its inversion fail, with the parabola's z0.
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const bool may_fit = attempt == 0;
+    e.flags = flags_in;
+    s = stats_[0];
+    z0 = z0_sigma = z0_t = z0_dt = T(0);
+    z0_mid = 0;
+    with_offset = false;
+    if (n > 1) {
+      T rss[kMaxOffsetCandidates];
+      int best = -1;
+      for (int k = 0; k < n; ++k) {
+        const Fit f = fit_at(stats_[k], f_guess);
+        rss[k] = f.ok ? f.rss : std::numeric_limits<T>::infinity();
+        if (f.ok && (best < 0 || rss[k] < rss[best])) best = k;
+      }
+      if (best < 0) return e;
+      const T step = offset_at(1) - offset_at(0);
+      int k = best;
+      OffsetFit o;
+      T z = offset_at(k);
+      for (int pass = 0; pass < n; ++pass) {
+        o = offset_fit_at(stats_[k], f_guess);
+        if (!o.ok) break;
+        z = offset_at(k) + o.dz * scale_;
+        const T at = std::round((z - offset_at(0)) / step);
+        const int nearest = at < T(0) ? 0 : (at > static_cast<T>(n - 1) ? n - 1 : static_cast<int>(at));
+        if (nearest == k) break;
+        k = nearest;
+      }
+      // One more step from the statistics interpolated (Lagrange, as the
+      // parabola's path does) at that z0, and the inversion from those: the
+      // grid point's linearisation misses the second-order term, which moved
+      // φ by about 1σ where the surface lies between grid points.
+      const int mid = k == 0 ? 1 : (k == n - 1 ? n - 2 : k);
+      T t_at = T(0);
+      if (o.ok) {
+        t_at = (z - offset_at(mid)) / step;
+        if (std::fabs(t_at) <= T(1)) {
+          const OffsetFit again = offset_fit_at(interpolated(mid, t_at), f_guess);
+          if (again.ok) {
+            o = again;
+            z = offset_at(mid) + t_at * step + o.dz * scale_;
+          }
         }
       }
-    }
-    const T sigma = o.ok ? scale_ * std::sqrt(std::fmax(o.rss / dof * o.cov[5], T(0))) : T(0);
-    // A dry bed's surface shift is to first order a cohesion term: z0 is
-    // fitted only where the cohesion gain is significant.
-    const bool cohesive = o.ok && std::fabs(o.b) > T(6) * std::sqrt(std::fmax(o.rss / dof * o.cov[3], T(0)));
-    if (cohesive && std::fabs(z) <= w && sigma <= std::fmin(T(0.5) * w, step) && std::fabs(t_at) <= T(1)) {
-      with_offset = true;
-      z0_mid = mid;
-      z0_t = t_at;
-      s = interpolated(mid, t_at);
-      z0 = z;
-      z0_sigma = sigma;
-    } else {
-      // The parabola through the residuals of the best grid point and its
-      // neighbours; the statistics interpolated at its minimum.
-      const int centre = best == 0 ? 1 : (best == n - 1 ? n - 2 : best);
-      const T r0 = rss[centre - 1], r1 = rss[centre], r2 = rss[centre + 1];
-      const T curvature = r0 - T(2) * r1 + r2;
-      T t = T(0);  // refined offset, in steps from the middle point
-      bool separable = best != 0 && best != n - 1 && std::isfinite(curvature) && curvature > T(0);
-      if (separable) {
-        t = std::fmin(std::fmax(T(0.5) * (r0 - r2) / curvature, T(-1)), T(1));
-        z0_sigma = step * std::sqrt(T(2) * (r1 / dof) / curvature);
-        if (!(z0_sigma <= T(0.5) * w)) separable = false;
+      const T sigma = o.ok ? scale_ * std::sqrt(std::fmax(o.rss / dof * o.cov[5], T(0))) : T(0);
+      // A dry bed's surface shift is to first order a cohesion term: z0 is
+      // fitted only where the cohesion gain is significant.
+      const bool cohesive = o.ok && std::fabs(o.b) > T(6) * std::sqrt(std::fmax(o.rss / dof * o.cov[3], T(0)));
+      // Within the tip z0 and b part only through b's own term (b dS/dz),
+      // which a fit of a dry bed can make up: z0 is fitted once the tip is
+      // buried wherever in the range the surface lies.
+      const bool past_tip = z_max_ - w > geometry_.tip_height();
+      if (may_fit && cohesive && past_tip && std::fabs(z) <= w && sigma <= std::fmin(T(0.5) * w, step) && std::fabs(t_at) <= T(1)) {
+        with_offset = true;
+        z0_mid = mid;
+        z0_t = t_at;
+        s = interpolated(mid, t_at);
+        z0 = z;
+        z0_sigma = sigma;
       } else {
-        // No interior minimum: z0 is anywhere in the range as far as the data
-        // tell (a uniform σ), and that share of φ's and C"s σ is added below.
-        t = static_cast<T>(best - centre);
-        z0_sigma = w / std::sqrt(T(3));
+        // The parabola through the residuals of the best grid point and its
+        // neighbours; the statistics interpolated at its minimum.
+        const int centre = best == 0 ? 1 : (best == n - 1 ? n - 2 : best);
+        const T r0 = rss[centre - 1], r1 = rss[centre], r2 = rss[centre + 1];
+        const T curvature = r0 - T(2) * r1 + r2;
+        T t = T(0);  // refined offset, in steps from the middle point
+        bool separable = best != 0 && best != n - 1 && std::isfinite(curvature) && curvature > T(0);
+        if (separable) {
+          t = std::fmin(std::fmax(T(0.5) * (r0 - r2) / curvature, T(-1)), T(1));
+          z0_sigma = step * std::sqrt(T(2) * (r1 / dof) / curvature);
+          if (!(z0_sigma <= T(0.5) * w)) separable = false;
+        } else {
+          // No interior minimum: z0 is anywhere in the range as far as the data
+          // tell (a uniform σ), and that share of φ's and C"s σ is added below.
+          t = static_cast<T>(best - centre);
+          z0_sigma = w / std::sqrt(T(3));
+        }
+        if (!separable) e.flags |= id_flag_offset_not_separable;
+        z0 = offset_at(centre) + t * step;
+        s = interpolated(centre, t);
+        z0_mid = centre;
+        z0_t = t;
+        z0_dt = z0_sigma / step;
       }
-      if (!separable) e.flags |= id_flag_offset_not_separable;
-      z0 = offset_at(centre) + t * step;
-      s = interpolated(centre, t);
-      z0_mid = centre;
-      z0_t = t;
-      z0_dt = z0_sigma / step;
     }
-  }
 
-  // The noise variance from the residual at the chosen z0 (first pass at f_guess).
-  T sigma2;
-  if (with_offset) {
-    const OffsetFit guess = offset_fit_at(s, f_guess);
-    if (!guess.ok) return e;
-    sigma2 = guess.rss / dof;
-  } else {
-    const Fit guess = fit_at(s, f_guess);
-    if (!guess.ok) return e;
-    sigma2 = guess.rss / dof;
-  }
+    // The noise variance from the residual at the chosen z0 (first pass at f_guess).
+    if (with_offset) {
+      const OffsetFit guess = offset_fit_at(s, f_guess);
+      if (!guess.ok) continue;
+      sigma2 = guess.rss / dof;
+    } else {
+      const Fit guess = fit_at(s, f_guess);
+      if (!guess.ok) return e;
+      sigma2 = guess.rss / dof;
+    }
 
-  bool ok[2] = {false, false};
-  for (int m = 0; m < 2; ++m) {
-    e.candidates[m] = invert(s, static_cast<FailureMode>(m), sigma2, with_offset, ok[m]);
+    for (int m = 0; m < 2; ++m) {
+      e.candidates[m] = invert(s, static_cast<FailureMode>(m), sigma2, with_offset, ok[m]);
+    }
+    if (ok[0] && ok[1]) break;
+    if (!with_offset) return e;
   }
   if (!ok[0] || !ok[1]) return e;
   // Where z0 was not fitted: its own uncertainty, through the secant of the
