@@ -93,7 +93,8 @@ int main(int argc, char** argv) {
   const unsigned seeds = argc > 1 ? static_cast<unsigned>(std::strtoul(argv[1], nullptr, 10)) : 40U;
   const Soil soils[] = {{"C = 1 MPa", 1e6}, {"type C, 800 Pa", 800}};
   const Search searches[] = {{"z0 ±5 mm, 9 points", 0.005, 9}, {"z0 ±1 mm, 9 points", 0.001, 9}, {"known", 0, 1}};
-  std::printf("| soil | surface | true z0 | noise | φ clamped | mean error/σ | RMS error/σ | median σ(φ) [°] | RMS C' error/σ | RMS z0 error/σ(z0) |\n");
+  std::printf("| soil | surface | true z0 | noise | φ clamped | mean error/σ | RMS error/σ | median σ(φ) [°] |"
+              " RMS C' error/σ | RMS z0 error/σ(z0) |\n");
   std::printf("|---|---|---:|---|---:|---:|---:|---:|---:|---:|\n");
   for (const Soil& soil : soils)
     for (const Search& search : searches)

@@ -433,10 +433,11 @@ SoilEstimate<T> Identifier<T>::estimate() noexcept {
 
   // z0: the grid point of least residual at the current f; from there
   // Gauss-Newton steps in z0 (each from the grid point nearest the last
-  // solution) make z0 a third fitted parameter. Where that fails (no
-  // solution inside the range, or σ(z0) above half of it) z0 is the grid
-  // point and its share of σ is added below as uncorrelated, the offset
-  // being anywhere in the range as far as the data tell (a uniform σ).
+  // solution) make z0 a third fitted parameter. Where it is not fitted
+  // (within the tip, a dry bed, no solution inside the range, σ(z0) above
+  // min(w/2, step), or a failed inversion) z0 comes from a parabola
+  // through the grid's residuals and its share of σ is added below as
+  // uncorrelated (docs/identifier.md, "Where z0 is not fitted").
   const T f_guess = pred_f_ >= T(1) ? pred_f_ : tip_correction(gains_.theta, config_.mode_boundary);
   const int n = config_.offset_count;
   const T w = config_.offset_half_range;
@@ -503,7 +504,8 @@ SoilEstimate<T> Identifier<T>::estimate() noexcept {
       // which a fit of a dry bed can make up: z0 is fitted once the tip is
       // buried wherever in the range the surface lies.
       const bool past_tip = z_max_ - w > geometry_.tip_height();
-      if (may_fit && cohesive && past_tip && std::fabs(z) <= w && sigma <= std::fmin(T(0.5) * w, step) && std::fabs(t_at) <= T(1)) {
+      const bool inside = std::fabs(z) <= w && std::fabs(t_at) <= T(1);
+      if (may_fit && cohesive && past_tip && inside && sigma <= std::fmin(T(0.5) * w, step)) {
         with_offset = true;
         z0_mid = mid;
         z0_t = t_at;

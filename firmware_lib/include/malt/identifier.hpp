@@ -54,8 +54,9 @@ enum IdentifierFlag : std::uint16_t {
   /// The (a, b) information matrix has a condition number (of its
   /// correlation form, (1 + |r|)/(1 - |r|)) above condition_limit.
   id_flag_not_separable = 1U << 1,
-  /// z0 cannot be told apart from a and b: the residual has no interior
-  /// minimum in the search range, or σ(z0) exceeds half of that range.
+  /// z0 cannot be told apart from a and b: z0 was not fitted with (a, b)
+  /// (docs/identifier.md) and the residual has no interior minimum in the
+  /// search range, or σ(z0) exceeds half of that range.
   /// For a dry bed this is the rule, not the exception: V(ζ + δ) ≈ V(ζ) +
   /// δ S(ζ), so a shift of the surface looks like cohesion to first order.
   id_flag_offset_not_separable = 1U << 2,
