@@ -299,9 +299,9 @@ TEST(IdentifierHard, VeryCohesiveSmallFrictionTerm) {
   // a << b: C = 1 MPa, the friction term a thousandth of the cohesion term
   // at full burial. The cohesion gain b = K_c C' is well known; splitting it
   // into K_c(φ) and C' needs φ, which rests on the tiny friction term: the
-  // estimate stays finite and reports a σ of φ of degrees. (Here the delta
-  // method under-covers: the φ error is about 4.6 σ with z0 free; with the
-  // surface known it is 1.6 σ. docs/identifier.md, "Limits".)
+  // estimate stays finite and reports a σ of φ of degrees. (Here σ
+  // under-covers: the φ error is about 2.3 σ with z0 fitted, 4.6 σ before
+  // it was; with the surface known it is 1.6 σ. docs/identifier.md, "Limits".)
   malt::Soil s;
   s.cohesion = 1e6;
   malt::Modeld m;
