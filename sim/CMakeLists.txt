@@ -38,7 +38,7 @@ malt_warnings(malt_sim_scene)
 # the run's event log (msgs/: shared with the estimator, which sim does not link).
 add_library(malt_sim_run protocols/bed_analysis.cpp protocols/penetration_run.cpp protocols/bed_reuse.cpp
   protocols/strain_rate_probe.cpp protocols/repose_run.cpp io/checkpoint.cpp io/saved_run.cpp io/prepared_bed.cpp
-  io/run_messages.cpp io/run_log.cpp io/strain_rate_output.cpp io/repose_checkpoint.cpp io/repose_result.cpp)
+  io/run_messages.cpp io/run_log.cpp io/live_stream.cpp io/liggghts_result.cpp io/strain_rate_output.cpp io/repose_checkpoint.cpp io/repose_result.cpp)
 target_include_directories(malt_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(malt_sim_run PUBLIC malt_sim_scene malt_sim_analysis malt_sim_io malt_msgs malt_lcmlog
@@ -55,7 +55,7 @@ malt_warnings(malt_sim_study)
 # The command-line program.
 find_package(CLI11 REQUIRED)
 add_executable(malt_sim cli/main.cpp cli/sim_runner.cpp cli/import_liggghts.cpp cli/repose_runner.cpp
-  cli/calibrate.cpp cli/run_folder.cpp cli/study_runner.cpp)
+  cli/calibrate.cpp cli/run_folder.cpp cli/study_runner.cpp cli/child_process.cpp cli/liggghts_runner.cpp)
 set_target_properties(malt_sim PROPERTIES OUTPUT_NAME malt-sim)
 target_link_libraries(malt_sim PRIVATE malt_sim_run malt_sim_io malt_sim_study CLI11::CLI11 tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json)
@@ -63,7 +63,8 @@ malt_warnings(malt_sim)
 
 # Output meshes and snapshots (STL, legacy VTK) and the LIGGGHTS deck of a
 # scene. Uses the Scene struct only (no TOML parsing): the engine suffices.
-add_library(malt_sim_io geometry/intruder_mesh.cpp io/vtk_writer.cpp liggghts/deck_writer.cpp)
+add_library(malt_sim_io geometry/intruder_mesh.cpp io/vtk_writer.cpp liggghts/deck_writer.cpp
+  liggghts/liggghts_log.cpp)
 target_include_directories(malt_sim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_sim_io PUBLIC malt_sim_engine malt_files)
 malt_warnings(malt_sim_io)

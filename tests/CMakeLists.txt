@@ -210,6 +210,7 @@ endif()
 if(TARGET malt_sim_io)
   malt_test(test_sim_io LABEL unit
     SOURCES sim/test_intruder_mesh.cpp sim/test_vtk_writer.cpp sim/test_liggghts_deck.cpp
+            sim/test_liggghts_engine.cpp
     LIBS malt_sim_io)
   # The deck of a tiny scene through the real LIGGGHTS, one rank, a few
   # hundred steps. Exit 77 = skipped (no liggghts binary).
@@ -219,6 +220,21 @@ if(TARGET malt_sim_io)
                      ${CMAKE_CURRENT_SOURCE_DIR}/sim/liggghts_tiny_scene.toml $<TARGET_FILE:malt_sim>
                      $<TARGET_FILE:malt_cli>)
     set_tests_properties(liggghts_deck_runs PROPERTIES LABELS liggghts TIMEOUT 300 SKIP_RETURN_CODE 77)
+  endif()
+  if(TARGET malt_sim AND TARGET malt_cli AND NOT CMAKE_CROSSCOMPILING)
+    # malt-sim run --engine liggghts against a fake mpirun: refusal, install
+    # hints, a short force file, LIGGGHTS's errors, SIGTERM (no LIGGGHTS needed).
+    add_test(NAME liggghts_engine_cli
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/liggghts_engine_cli.sh $<TARGET_FILE:malt_sim>
+                     $<TARGET_FILE:malt_cli> ${CMAKE_CURRENT_SOURCE_DIR}/sim/liggghts_tiny_scene.toml)
+    set_tests_properties(liggghts_engine_cli PROPERTIES LABELS unit TIMEOUT 120)
+    # The tiny scene end to end through the real LIGGGHTS on 2 ranks: run.lcm,
+    # samples.csv and the live stream, read by malt validate. Exit 77 = skipped.
+    add_test(NAME liggghts_engine_runs
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/liggghts_engine_runs.sh $<TARGET_FILE:malt_sim>
+                     $<TARGET_FILE:malt_cli> ${CMAKE_CURRENT_SOURCE_DIR}/sim/liggghts_tiny_scene.toml)
+    set_tests_properties(liggghts_engine_runs PROPERTIES LABELS liggghts PROCESSORS 2 TIMEOUT 300
+                         SKIP_RETURN_CODE 77)
   endif()
 endif()
 

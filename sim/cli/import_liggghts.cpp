@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "output_directory.hpp"
+#include "io/liggghts_result.hpp"
 #include "io/run_log.hpp"
 #include "io/run_messages.hpp"
 #include "liggghts/deck_writer.hpp"
@@ -31,16 +32,10 @@ ExitCode import_liggghts(const ImportOptions& o) {
   PenetrationRun run(scene);  // no grains: a carrier for the header and the samples
   RunState& st = run.state();
   st.phase = Phase::done;
-  st.settled = true;
-  st.bed.packing_fraction = o.packing;
-  st.bed.surface_height = o.surface;
-  for (const auto& [depth, fz] : depth_force) {
-    Sample s;
-    s.depth = depth;
-    s.time = (depth + scene.penetration.start_gap) / scene.penetration.velocity;
-    s.force = Vec3(0, 0, fz);
-    st.samples.push_back(s);
-  }
+  set_liggghts_bed(st, o.packing, o.surface);
+  for (const auto& [depth, fz] : depth_force) st.samples.push_back(liggghts_sample(scene, depth, fz));
+  // A force file that stops before the target depth is never a complete run.
+  const std::string shortfall = liggghts_shortfall(scene, st.samples);
   if (o.out_given && o.out_dir.empty()) {
     std::fprintf(stderr, "malt-sim import-liggghts: --out: an empty output directory name\n");
     return ExitCode::bad_input;
@@ -52,13 +47,20 @@ ExitCode import_liggghts(const ImportOptions& o) {
     return directory.in_use() ? ExitCode::in_use : ExitCode::failed;
   }
   const std::string& dir = directory.path();
-  if (!write_results(run, dir, run_end_status::complete, 0.0, "imported from LIGGGHTS: " + o.forces_path, error,
-                     "liggghts")) {
+  const int status = shortfall.empty() ? run_end_status::complete : run_end_status::failed;
+  const std::string message =
+      "imported from LIGGGHTS: " + o.forces_path + (shortfall.empty() ? "" : "; " + shortfall);
+  if (!write_results(run, dir, status, 0.0, message, error, "liggghts")) {
     std::fprintf(stderr, "malt-sim import-liggghts: %s\n", error.c_str());
     return ExitCode::failed;
   }
   std::printf("imported %zu LIGGGHTS samples into %s/run.lcm and %s/samples.csv\n", depth_force.size(), dir.c_str(),
               dir.c_str());
+  if (!shortfall.empty()) {
+    std::fprintf(stderr, "malt-sim import-liggghts: %s: %s; the run is marked failed, not complete\n",
+                 o.forces_path.c_str(), shortfall.c_str());
+    return ExitCode::failed;
+  }
   return ExitCode::done;
 }
 

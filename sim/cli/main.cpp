@@ -1,6 +1,8 @@
 // malt-sim: the DEM simulator of the paper's penetration experiments.
 //   malt-sim run SCENE.toml [--out DIR] [--lcm-url URL] [--threads N] [--force]
 //   malt-sim run --resume DIR/checkpoint.bin     (writes into DIR again unless --out)
+//   malt-sim run SCENE.toml --engine liggghts --ranks N [--hostfile F] [--mpirun-arg=ARG]... [--allow-substitutes]
+//       the scene's deck under mpirun, the same outputs (docs/simulator.md, "LIGGGHTS")
 //   malt-sim prepare SCENE.toml --out DIR        (then: malt-sim run OTHER.toml --bed DIR/bed.bin)
 //   malt-sim repose SCENE.toml [--out DIR] | --resume DIR/checkpoint.bin   (a sand pile: φ)
 //   malt-sim calibrate --target-phi DEG SCENE.toml [--seeds 1,2,3]       (χ for a target φ)
@@ -14,6 +16,7 @@
 
 #include "cli/exit_codes.hpp"
 #include "cli/import_liggghts.hpp"
+#include "cli/liggghts_runner.hpp"
 #include "cli/repose_runner.hpp"
 #include "cli/sim_runner.hpp"
 #include "cli/study_runner.hpp"
@@ -36,11 +39,33 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet", opt.quiet, "No progress line");
   run->add_flag("--force", opt.force, "Write the VTK snapshots the scene asks for even beyond the bound on their number");
   run->add_option("--stop-after-steps", opt.stop_after_steps, "Act as if interrupted after N steps (tests)");
+  std::string engine = "malt-sim";
+  malt::sim::LiggghtsRunOptions lig;
+  run->add_option("--engine", engine, "malt-sim (ours, default) or liggghts (the scene's deck under mpirun)")
+      ->check(CLI::IsMember({"malt-sim", "liggghts"}));
+  run->add_option("--ranks", lig.ranks, "liggghts: MPI ranks (mpirun -np, default 1)");
+  run->add_option("--hostfile", lig.hostfile, "liggghts: mpirun's --hostfile");
+  run->add_option("--mpirun-arg", lig.mpirun_args,
+                  "liggghts: one more argument for mpirun, repeatable (--mpirun-arg=--oversubscribe)")
+      ->allow_extra_args(false);
+  run->add_flag("--allow-substitutes", lig.allow_substitutes,
+                "liggghts: run Eq. 2/3 effects on LIGGGHTS's substitutes (epsd2, sjkr, no twisting), named in the "
+                "run header and run.json");
   ExitCode rc = ExitCode::done;
   run->callback([&] {
     opt.out_given = run_out->count() > 0;
     if (opt.scene_path.empty() == opt.resume_path.empty()) {
       std::fprintf(stderr, "malt-sim run: give a scene file or --resume CHECKPOINT (one of them)\n");
+      rc = ExitCode::bad_input;
+      return;
+    }
+    if (engine == "liggghts") {
+      rc = malt::sim::run_liggghts(opt, lig);
+      return;
+    }
+    if (lig.ranks != 1 || !lig.hostfile.empty() || !lig.mpirun_args.empty() || lig.allow_substitutes) {
+      std::fprintf(stderr, "malt-sim run: --ranks, --hostfile, --mpirun-arg and --allow-substitutes are for "
+                           "--engine liggghts\n");
       rc = ExitCode::bad_input;
       return;
     }

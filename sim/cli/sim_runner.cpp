@@ -9,16 +9,13 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <string>
 #include <system_error>
 
-#include <lcm/lcm-cpp.hpp>
-
 #include "atomic_file.hpp"
-#include "channels.hpp"
 #include "output_directory.hpp"
 #include "io/checkpoint.hpp"
+#include "io/live_stream.hpp"
 #include "io/prepared_bed.hpp"
 #include "io/run_log.hpp"
 #include "io/run_messages.hpp"
@@ -144,10 +141,8 @@ bool fits_this_machine(const SceneOfRun& s) {
   const double need = kPeakBytesPerGrain * static_cast<double>(s.scene.bed.particles);
   if (!(ram > 0 && need > kMaxMemoryShare * ram)) return true;
   std::fprintf(stderr, "malt-sim: %ld grains need about %.1f GB, more than %.0f%% of this machine's %.1f GB: run "
-               "this scene with LIGGGHTS instead:\n  malt-sim-deck %s DECK && cd DECK && mpirun -np N liggghts "
-               "-in in.penetration\n  then: malt-sim import-liggghts %s DECK/force.dat --packing P --surface H\n",
-               s.scene.bed.particles, need / 1e9, kMaxMemoryShare * 100.0, ram / 1e9, s.source.c_str(),
-               s.source.c_str());
+               "this scene with LIGGGHTS instead:\n  malt-sim run %s --engine liggghts --ranks N [--hostfile F]\n",
+               s.scene.bed.particles, need / 1e9, kMaxMemoryShare * 100.0, ram / 1e9, s.source.c_str());
   return false;
 }
 
@@ -189,45 +184,6 @@ std::string fmt_widths(double x) {
   std::snprintf(buf, sizeof buf, "%.2f", x);
   return buf;
 }
-
-/// The live LCM stream (output.lcm_url): the header once, before the first
-/// sample or the run end, whichever comes first. Without a URL it sends nothing.
-class LiveStream {
- public:
-  bool open(const std::string& url) {
-    if (url.empty()) return true;
-    bus_ = std::make_unique<lcm::LCM>(url);
-    return bus_->good();
-  }
-  void sample(const PenetrationRun& run, const Sample& s) {
-    if (!bus_) return;
-    header(run);
-    const auto m = run_sample(run, s, static_cast<int>(run.state().samples.size()) - 1);
-    bus_->publish(channels::dem_sample, &m);
-  }
-  void strain_rate(const PenetrationRun& run, const StrainRateWindow& w) {
-    if (!bus_) return;
-    header(run);
-    const auto m = strain_rate_message(run, w);
-    bus_->publish(channels::dem_strain_rate, &m);
-  }
-  void end(const PenetrationRun& run, int status, double wall, const std::string& message) {
-    if (!bus_) return;
-    header(run);
-    const auto e = run_end(run, status, wall, message);
-    bus_->publish(channels::dem_end, &e);
-  }
-
- private:
-  void header(const PenetrationRun& run) {
-    if (header_sent_) return;
-    const auto h = run_header(run);
-    bus_->publish(channels::dem_header, &h);
-    header_sent_ = true;
-  }
-  std::unique_ptr<lcm::LCM> bus_;
-  bool header_sent_{false};
-};
 
 /// The last good state, in memory: a checkpoint's bytes at every progress
 /// call (every 1000 steps), written out if the engine fails (blow-up or

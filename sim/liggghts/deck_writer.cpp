@@ -303,7 +303,8 @@ void write_bed_measures(std::ostream& o, const Scene& s, const Sizes& z) {
     << "variable zsurf equal c_vtot/((v_psi+(v_psi<=0.05)*(0.6-v_psi))*" << num(area) << ")\n"
     << "# The measures are in thermo so that they are current at the end of every run.\n"
        "thermo_style custom step atoms ke c_vmax c_vtot c_vslab\n"
-       "thermo 1000\nthermo_modify lost ignore norm no\n\n";
+       "# flush: malt-sim run --engine liggghts reads the log as it grows (progress, errors).\n"
+       "thermo 1000\nthermo_modify lost ignore norm no flush yes\n\n";
 }
 
 // Phase settle: run in chunks until the fastest grain is slow enough.
@@ -367,7 +368,7 @@ void write_penetration(std::ostream& o, const Scene& s, const Sizes& z, const De
        "fix out all print ${sample_every} \"${nstep} ${depth} ${fx} ${fy} ${fz} ${zref}\" file force.dat screen no"
        " title \"# step depth_m fx_N fy_N fz_N ztip_reported_m\"\n"
        "thermo_style custom step atoms ke c_vmax f_cad[3]\n"
-       "thermo_modify lost ignore norm no\n"
+       "thermo_modify lost ignore norm no flush yes\n"
        "run ${pen_steps}\n"
        "print \"MALT done\"\n";
 }
@@ -420,6 +421,49 @@ bool write_liggghts_deck(const Scene& s, const std::string& dir, LiggghtsDeckPla
       error);
 }
 
+std::vector<LiggghtsSubstitute> liggghts_substitutes(const Scene& s) {
+  std::vector<LiggghtsSubstitute> out;
+  if (s.bed.diameters.empty() || s.bed.diameters.size() != s.bed.number_ratio.size()) return out;
+  const DeckLaw l = law_of(s, sizes_of(s));
+  const Scene::EffectKeyLines& at = s.effect_lines;
+  if (l.rolling)
+    out.push_back({"effects.rolling", at.rolling, "Eq. 2 rolling resistance", "epsd2",
+                   "rolling_friction epsd2 between grains, mu_r = " + num(l.roll_mu) +
+                       " (same cap, other stiffness, no viscous term); none at the floor and the intruder"});
+  if (l.twisting)
+    out.push_back({"effects.twisting", at.twisting, "Eq. 2 twisting resistance", "none",
+                   "none: LIGGGHTS 3.8 PUBLIC has no twisting model"});
+  if (l.cohesion)
+    out.push_back({"effects.cohesion", at.cohesion, "Eq. 3 cohesion", "sjkr",
+                   "cohesion sjkr, k = " + num(l.k_cohesion) + " J/m^3 (matches Eq. 3 for two mean grains; no tail)"});
+  return out;
+}
+
+bool parse_liggghts_force_line(const std::string& line, const std::string& path, long number, bool& is_sample,
+                               std::array<double, 2>& depth_force, std::string& error) {
+  is_sample = false;
+  const std::size_t first = line.find_first_not_of(" \t\r");
+  if (first == std::string::npos || line[first] == '#') return true;
+  std::istringstream words(line);
+  double v[6];
+  int n = 0;
+  while (n < 6 && words >> v[n]) ++n;
+  std::string rest;
+  const bool trailing = n == 6 && (words >> rest);
+  if (n < 6 || trailing || !words.eof()) {
+    error = path + ":" + std::to_string(number) + ": expected 6 numbers (step depth fx fy fz ztip), got \"" + line +
+            "\"";
+    return false;
+  }
+  if (!std::isfinite(v[1]) || !std::isfinite(v[4])) {
+    error = path + ":" + std::to_string(number) + ": depth or force is not finite: \"" + line + "\"";
+    return false;
+  }
+  depth_force = {v[1], v[4]};
+  is_sample = true;
+  return true;
+}
+
 bool read_liggghts_forces(const std::string& path, std::vector<std::array<double, 2>>& depth_force,
                           std::string& error) {
   // Read once, line by line: a FIFO will do.
@@ -433,25 +477,10 @@ bool read_liggghts_forces(const std::string& path, std::vector<std::array<double
   std::string line;
   long number = 0;
   while (std::getline(in, line)) {
-    ++number;
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::istringstream words(line);
-    double v[6];
-    int n = 0;
-    while (n < 6 && words >> v[n]) ++n;
-    std::string rest;
-    const bool trailing = n == 6 && (words >> rest);
-    if (n < 6 || trailing || !words.eof()) {
-      error = path + ":" + std::to_string(number) +
-              ": expected 6 numbers (step depth fx fy fz ztip), got \"" + line + "\"";
-      return false;
-    }
-    if (!std::isfinite(v[1]) || !std::isfinite(v[4])) {
-      error = path + ":" + std::to_string(number) + ": depth or force is not finite: \"" + line + "\"";
-      return false;
-    }
-    out.push_back({v[1], v[4]});
+    bool is_sample = false;
+    std::array<double, 2> df{};
+    if (!parse_liggghts_force_line(line, path, ++number, is_sample, df, error)) return false;
+    if (is_sample) out.push_back(df);
   }
   depth_force = std::move(out);
   return true;

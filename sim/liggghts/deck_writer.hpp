@@ -31,6 +31,28 @@ struct LiggghtsDeckPlan {
   double box_top{0};           ///< [m]
 };
 
+/// One place where the deck does something else than the paper's model: the
+/// scene key that asks for it, and what LIGGGHTS 3.8 PUBLIC does instead.
+/// `malt-sim run --engine liggghts` refuses a scene with any of these unless
+/// --allow-substitutes, and then names each in the run header and run.json.
+struct LiggghtsSubstitute {
+  std::string key;         ///< "effects.rolling", "effects.twisting", "effects.cohesion"
+  std::string where;       ///< "file:line: " of the key ("file: " when left at its default)
+  std::string paper;       ///< what the scene asks for ("Eq. 2 rolling resistance")
+  std::string model;       ///< LIGGGHTS's model in a word: "epsd2", "sjkr", "none"
+  std::string substitute;  ///< what the deck does ("rolling_friction epsd2, mu_r = 0.105")
+};
+
+/// The substitutes the scene's deck makes, in the order of the keys above;
+/// empty for a dry Hertz + history scene (what LIGGGHTS does as ours).
+std::vector<LiggghtsSubstitute> liggghts_substitutes(const Scene& s);
+
+/// Parses one line of force.dat ("step depth fx fy fz ztip"): false with
+/// `error` = "path:line: why" for a bad line; comments and blank lines give
+/// true with `is_sample` false.
+bool parse_liggghts_force_line(const std::string& line, const std::string& path, long number, bool& is_sample,
+                               std::array<double, 2>& depth_force, std::string& error);
+
 /// Writes in.penetration and intruder.stl into `dir`. Fails (with a reason)
 /// for scenes LIGGGHTS cannot represent, e.g. an intruder wider than the box.
 bool write_liggghts_deck(const Scene& s, const std::string& dir, std::string& error);

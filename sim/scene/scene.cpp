@@ -381,6 +381,8 @@ bool parse_scene(const std::string& toml_text, const std::string& source, Scene&
     return false;
   }
   w.domain = Domain{s.bed.size_x, s.bed.size_y};
+  s.effect_lines = {r.where(r.at("effects.rolling")), r.where(r.at("effects.twisting")),
+                    r.where(r.at("effects.cohesion"))};
   w.effects = (damping ? kDamping : 0U) | (tangential ? kTangential : 0U) | (rolling ? kRolling : 0U) |
               (twisting ? kTwisting : 0U) | (cohesion ? kCohesion : 0U);
   double r_min = 1e300;

@@ -131,6 +131,11 @@ struct Scene {
   OutputSpec output;
   ReposeSpec repose;
   int threads{0};                  ///< OpenMP threads (0: all cores)
+  /// "file:line: " of the [effects] keys LIGGGHTS cannot do as the paper
+  /// ("file: " for one left at its default), for the liggghts engine's refusal.
+  struct EffectKeyLines {
+    std::string rolling, twisting, cohesion;
+  } effect_lines;
 };
 
 /// A run writes at most this many VTK files (two per snapshot: grains and

@@ -1,0 +1,359 @@
+#include "cli/liggghts_runner.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "atomic_file.hpp"
+#include "cli/child_process.hpp"
+#include "io/liggghts_result.hpp"
+#include "io/live_stream.hpp"
+#include "io/run_log.hpp"
+#include "io/run_messages.hpp"
+#include "liggghts/deck_writer.hpp"
+#include "liggghts/liggghts_log.hpp"
+#include "output_directory.hpp"
+#include "protocols/penetration_run.hpp"
+
+namespace malt::sim {
+namespace {
+
+constexpr const char* kDeck = "in.penetration";
+constexpr const char* kLog = "log.liggghts";
+constexpr const char* kScreen = "screen.txt";
+constexpr const char* kForces = "force.dat";
+// The progress line at most once per this wall time [s] (as our engine's).
+constexpr double kProgressEverySeconds = 2.0;
+// How long mpirun gets to take its ranks down after SIGTERM [s].
+constexpr double kStopGraceSeconds = 10.0;
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_liggghts_signal(int) { g_stop.store(true); }
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+void report(const std::string& message) { std::fprintf(stderr, "malt-sim: %s\n", message.c_str()); }
+
+// Each substitute refused by its key, with what the deck would do instead.
+bool substitutes_allowed(const std::vector<LiggghtsSubstitute>& subs, bool allowed) {
+  if (subs.empty() || allowed) return true;
+  for (const LiggghtsSubstitute& s : subs)
+    std::fprintf(stderr, "malt-sim: %s%s: %s has no LIGGGHTS 3.8 model; the deck would use %s. Give "
+                 "--allow-substitutes to run with it, or set %s = false\n", s.where.c_str(), s.key.c_str(),
+                 s.paper.c_str(), s.substitute.c_str(), s.key.c_str());
+  return false;
+}
+
+// The programs, each with the Debian package that has it.
+bool find_programs(std::string& mpirun, std::string& liggghts) {
+  mpirun = find_in_path("mpirun");
+  liggghts = find_in_path("liggghts");
+  if (mpirun.empty())
+    report("mpirun is not in PATH: install Open MPI (Debian: apt-get install openmpi-bin)");
+  if (liggghts.empty())
+    report("liggghts is not in PATH: install LIGGGHTS 3.8 (Debian: apt-get install liggghts)");
+  return !mpirun.empty() && !liggghts.empty();
+}
+
+// "liggghts (LIGGGHTS-PUBLIC 3.8.0, 2 MPI ranks; substitutes: effects.rolling=epsd2)": the
+// header's engine field, so that every reader of run.lcm sees what ran.
+std::string engine_label(const std::string& version, int ranks, const std::vector<LiggghtsSubstitute>& subs) {
+  std::string label = "liggghts (" + (version.empty() ? std::string("version unknown") : version) + ", " +
+                      std::to_string(ranks) + " MPI rank" + (ranks == 1 ? "" : "s");
+  if (!subs.empty()) {
+    label += "; substitutes:";
+    for (std::size_t i = 0; i < subs.size(); ++i) label += (i ? ", " : " ") + subs[i].key + "=" + subs[i].model;
+  }
+  return label + ")";
+}
+
+/// The run's files and what it learned from LIGGGHTS while it ran.
+struct Watch {
+  const Scene& scene;
+  const LiggghtsDeckPlan& plan;
+  PenetrationRun& run;
+  LiveStream& stream;
+  GrowingFile log;
+  GrowingFile forces;
+  LiggghtsLog seen;
+  std::vector<Sample> pending;  ///< force samples waiting for the bed's measures (the header needs them)
+  std::string error;            ///< a force file or log that cannot be read: the run stops
+  long forces_line{0};
+};
+
+// New log lines and force samples; samples are published once the bed is known.
+void read_new_output(Watch& w) {
+  std::vector<std::string> lines;
+  std::string e;
+  if (!w.log.new_lines(lines, e)) {
+    if (w.error.empty()) w.error = e;
+    return;
+  }
+  for (const std::string& l : lines) w.seen.feed(l);
+  if (!w.forces.new_lines(lines, e)) {
+    if (w.error.empty()) w.error = e;
+    return;
+  }
+  for (const std::string& l : lines) {
+    bool is_sample = false;
+    std::array<double, 2> df{};
+    if (!parse_liggghts_force_line(l, w.forces.path(), ++w.forces_line, is_sample, df, e)) {
+      if (w.error.empty()) w.error = e;
+      return;
+    }
+    if (is_sample) w.pending.push_back(liggghts_sample(w.scene, df[0], df[1]));
+  }
+  if (!w.seen.bed_measured) return;
+  RunState& st = w.run.state();
+  set_liggghts_bed(st, w.seen.packing, w.seen.surface);
+  for (const Sample& s : w.pending) {
+    st.samples.push_back(s);
+    w.stream.sample(w.run, st.samples.back());
+  }
+  w.pending.clear();
+}
+
+/// The progress line: LIGGGHTS's phase and step, its speed and, while
+/// penetrating, the depth and an ETA from the deck's step count.
+class Progress {
+ public:
+  explicit Progress(const LiggghtsDeckPlan& plan, const Scene& scene) : plan_(plan), scene_(scene) {}
+  void print_if_due(const Watch& w) {
+    if (seconds_since(last_) < kProgressEverySeconds) return;
+    const double dt = seconds_since(last_);
+    last_ = Clock::now();
+    const LiggghtsLog& s = w.seen;
+    if (s.step < 0) return;
+    if (s.phase != phase_) {  // penetrate counts steps from 0: a new phase starts the speed again
+      phase_ = s.phase;
+      step_ = s.step;
+      return;
+    }
+    const double rate = s.step > step_ ? static_cast<double>(s.step - step_) / dt : rate_;
+    step_ = s.step;
+    rate_ = rate;
+    char eta[96] = "";
+    if (phase_ == "penetrate" && rate > 0) {
+      const double depth = w.run.state().samples.empty() ? -scene_.penetration.start_gap
+                                                           : w.run.state().samples.back().depth;
+      std::snprintf(eta, sizeof eta, ", depth %.2f/%.2f mm, ETA %.0f s", depth * 1e3,
+                    scene_.penetration.target_depth * 1e3,
+                    static_cast<double>(plan_.penetration_steps - s.step) / rate);
+    }
+    std::fprintf(stderr, "[%s] liggghts step %ld, %ld grains, %.0f steps/s%s\n", phase_.c_str(), s.step, s.atoms,
+                 rate, eta);
+  }
+
+ private:
+  const LiggghtsDeckPlan& plan_;
+  const Scene& scene_;
+  Clock::time_point last_{Clock::now()};
+  std::string phase_;
+  long step_{0};
+  double rate_{0};
+};
+
+// run.json: what ran, with which substitutes, and how it ended.
+bool write_run_json(const std::string& dir, const std::vector<std::string>& argv, const LiggghtsRunOptions& lo,
+                    const std::vector<LiggghtsSubstitute>& subs, const Watch& w, const std::string& status,
+                    const std::string& message, double wall, std::string& error) {
+  nlohmann::json j;
+  j["engine"] = "liggghts";
+  j["version"] = w.seen.version;
+  j["ranks"] = lo.ranks;
+  j["hostfile"] = lo.hostfile;
+  j["command"] = argv;
+  j["deck"] = dir + "/" + kDeck;
+  j["substitutes"] = nlohmann::json::array();
+  for (const LiggghtsSubstitute& s : subs)
+    j["substitutes"].push_back({{"key", s.key}, {"paper", s.paper}, {"model", s.model}, {"substitute", s.substitute}});
+  j["status"] = status;
+  j["message"] = message;
+  j["samples"] = w.run.state().samples.size();
+  j["grains"] = w.seen.atoms;
+  j["packing_fraction"] = w.seen.bed_measured ? nlohmann::json(w.seen.packing) : nlohmann::json();
+  j["surface_height_m"] = w.seen.bed_measured ? nlohmann::json(w.seen.surface) : nlohmann::json();
+  j["wall_time_s"] = wall;
+  return write_file_atomically(dir + "/run.json", j.dump(2) + "\n", error);
+}
+
+// What LIGGGHTS said when it failed: its ERROR lines, else the end of its screen output.
+void show_failure(const Watch& w, const std::string& dir) {
+  if (!w.seen.errors.empty()) {
+    for (const std::string& e : w.seen.errors) std::fprintf(stderr, "  %s\n", e.c_str());
+  } else {
+    GrowingFile screen(dir + "/" + kScreen);
+    std::vector<std::string> lines;
+    std::string e;
+    screen.new_lines(lines, e);
+    const std::size_t from = lines.size() > 20 ? lines.size() - 20 : 0;
+    std::fprintf(stderr, "  (no ERROR line in %s/%s; the end of %s/%s:)\n", dir.c_str(), kLog, dir.c_str(), kScreen);
+    for (std::size_t i = from; i < lines.size(); ++i) std::fprintf(stderr, "  %s\n", lines[i].c_str());
+  }
+  std::fprintf(stderr, "  deck: %s/%s, log: %s/%s\n", dir.c_str(), kDeck, dir.c_str(), kLog);
+}
+
+}  // namespace
+
+ExitCode run_liggghts(const RunnerOptions& opt, const LiggghtsRunOptions& lo) {
+  if (!opt.resume_path.empty() || !opt.bed_path.empty() || opt.prepare_only) {
+    report("--engine liggghts runs a scene file from its start (no --resume, --bed or prepare yet)");
+    return ExitCode::bad_input;
+  }
+  if (opt.out_given && opt.out_dir.empty()) {
+    report("--out: an empty output directory name (\".\" is the working directory)");
+    return ExitCode::bad_input;
+  }
+  if (lo.ranks < 1) {
+    report("--ranks must be at least 1");
+    return ExitCode::bad_input;
+  }
+  std::error_code ec;
+  if (!lo.hostfile.empty() && !std::filesystem::is_regular_file(lo.hostfile, ec)) {
+    report("--hostfile " + lo.hostfile + ": no such file");
+    return ExitCode::bad_input;
+  }
+  Scene scene;
+  std::string error;
+  if (!load_scene(opt.scene_path, scene, error)) {
+    report(error);
+    return ExitCode::bad_input;
+  }
+  if (scene.repose.present) {
+    report(opt.scene_path + ": has a [repose] section: it is a sand pile, which the LIGGGHTS engine does not run");
+    return ExitCode::bad_input;
+  }
+  if (opt.out_given) scene.output.directory = opt.out_dir;
+  if (!opt.lcm_url.empty()) scene.output.lcm_url = opt.lcm_url;
+  const std::vector<LiggghtsSubstitute> subs = liggghts_substitutes(scene);
+  if (!substitutes_allowed(subs, lo.allow_substitutes)) return ExitCode::bad_input;
+  std::string mpirun, liggghts;
+  if (!find_programs(mpirun, liggghts)) return ExitCode::failed;
+
+  OutputDirectory directory;  // created and locked before anything is written into it; held to the end
+  if (!directory.open(scene.output.directory, "malt-sim run --engine liggghts", error)) {
+    report(error);
+    return directory.in_use() ? ExitCode::in_use : ExitCode::failed;
+  }
+  const std::string dir = directory.path();
+  // An earlier run's output in the folder would be read as this run's.
+  for (const char* name : {kLog, kScreen, kForces, "run.json"}) std::filesystem::remove(directory.file(name), ec);
+  LiggghtsDeckPlan plan;
+  if (!write_liggghts_deck(scene, dir, plan, error)) {
+    report(error);
+    return ExitCode::bad_input;
+  }
+  LiveStream stream;
+  if (!stream.open(scene.output.lcm_url, engine_label("", lo.ranks, subs))) {
+    report("cannot open LCM URL '" + scene.output.lcm_url + "'");
+    return ExitCode::bad_input;
+  }
+
+  std::vector<std::string> argv{mpirun, "-np", std::to_string(lo.ranks)};
+  if (!lo.hostfile.empty()) {
+    argv.push_back("--hostfile");
+    argv.push_back(std::filesystem::absolute(lo.hostfile, ec).string());
+  }
+  for (const std::string& a : lo.mpirun_args) argv.push_back(a);
+  argv.push_back(liggghts);
+  // Not -screen none: LIGGGHTS 3.8's insertion writes to the screen unchecked
+  // and crashes without one; the screen goes to screen.txt.
+  for (const char* a : {"-in", kDeck, "-log", kLog, "-echo", "none"}) argv.push_back(a);
+  if (!opt.quiet) {
+    std::string line;
+    for (const std::string& a : argv) line += " " + a;
+    std::fprintf(stderr, "malt-sim: %s: running in %s:%s\n", scene.name.c_str(), dir.c_str(), line.c_str());
+  }
+
+  PenetrationRun run(scene);  // no grains: a carrier for the header and the samples
+  Watch w{scene, plan, run, stream, GrowingFile(directory.file(kLog)), GrowingFile(directory.file(kForces)), {}, {},
+          {}, 0};
+  g_stop.store(false);
+  std::signal(SIGINT, on_liggghts_signal);
+  std::signal(SIGTERM, on_liggghts_signal);
+  const auto wall0 = Clock::now();
+  ChildProcess child;
+  if (!child.start(argv, dir, directory.file(kScreen), error)) {
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    report("cannot start mpirun: " + error);
+    return ExitCode::failed;
+  }
+  Progress progress(plan, scene);
+  bool interrupted = false;
+  while (!child.ended()) {
+    if (g_stop.load() || !w.error.empty()) {
+      interrupted = g_stop.load();
+      child.stop(kStopGraceSeconds);
+      break;
+    }
+    read_new_output(w);
+    stream.set_engine(engine_label(w.seen.version, lo.ranks, subs));
+    if (!opt.quiet) progress.print_if_due(w);
+    std::this_thread::sleep_for(std::chrono::duration<double>(lo.poll_s));
+  }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  read_new_output(w);  // what it wrote before it ended
+  if (!w.seen.bed_measured && !w.pending.empty() && w.error.empty())
+    w.error = dir + "/" + kLog + ": force samples but no \"MALT bed: psi = ..., surface = ... m\" line";
+  const std::string engine = engine_label(w.seen.version, lo.ranks, subs);
+  stream.set_engine(engine);
+  const double wall = seconds_since(wall0);
+  run.state().phase = Phase::done;
+
+  int status = run_end_status::complete;
+  std::string state = "complete", message;
+  ExitCode rc = ExitCode::done;
+  if (interrupted) {
+    status = run_end_status::interrupted;
+    state = "interrupted";
+    message = "interrupted: LIGGGHTS stopped (" + child.status() + "); no resume for this engine yet";
+    rc = ExitCode::interrupted;
+  } else if (!w.error.empty()) {
+    status = run_end_status::failed;
+    state = "failed";
+    message = w.error;
+    rc = ExitCode::failed;
+  } else if (!child.succeeded() || !w.seen.errors.empty()) {
+    status = run_end_status::failed;
+    state = "failed";
+    message = "LIGGGHTS failed (mpirun " + child.status() + ")" +
+              (w.seen.errors.empty() ? "" : ": " + w.seen.errors.front());
+    rc = ExitCode::failed;
+  } else if (const std::string short_of = liggghts_shortfall(scene, run.state().samples); !short_of.empty()) {
+    status = run_end_status::failed;
+    state = "incomplete";
+    message = short_of;
+    rc = ExitCode::failed;
+  }
+  if (!write_results(run, dir, status, wall, message, error, engine) ||
+      !write_run_json(dir, argv, lo, subs, w, state, message, wall, error)) {
+    report(error);
+    return ExitCode::failed;
+  }
+  stream.end(run, status, wall, message);
+  const RunState& st = run.state();
+  if (rc == ExitCode::done) {
+    std::printf("run %s on %s: %ld grains, packing %.3f, surface at %.2f mm, %zu samples to %.1f mm in %.1f s "
+                "wall\nwrote %s/run.lcm and %s/samples.csv\n", run_id_of(scene).c_str(), engine.c_str(),
+                w.seen.atoms, st.bed.packing_fraction, st.bed.surface_height * 1e3, st.samples.size(),
+                scene.penetration.target_depth * 1e3, wall, dir.c_str(), dir.c_str());
+  } else if (rc == ExitCode::interrupted) {
+    report(message + "; wrote " + dir + "/run.lcm (marked interrupted)");
+  } else {
+    report(message);
+    if (state == "failed") show_failure(w, dir);
+    std::fprintf(stderr, "  wrote %s/run.lcm (marked %s, not complete)\n", dir.c_str(), state.c_str());
+  }
+  return rc;
+}
+
+}  // namespace malt::sim

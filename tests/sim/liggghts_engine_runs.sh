@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# The tiny scene through the real LIGGGHTS with malt-sim run --engine
+# liggghts on 2 ranks: the run completes, run.lcm and samples.csv are
+# written, the same run is published live (an LCM log file URL), and malt
+# validate reads both. Exit 77 (skipped) when liggghts or mpirun is missing.
+#   liggghts_engine_runs.sh PATH/TO/malt-sim PATH/TO/malt SCENE.toml
+set -euo pipefail
+SIM=$(realpath "$1")
+MALT=$(realpath "$2")
+SCENE=$(realpath "$3")
+for p in liggghts mpirun; do
+  command -v "$p" >/dev/null 2>&1 || { echo "$p not installed (apt-get install liggghts): skipped"; exit 77; }
+done
+T=$(mktemp -d "${TMPDIR:-/tmp}/malt-liggghts-run.XXXXXX")
+trap 'rm -rf "$T"' EXIT
+cd "$T"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+# Open MPI refuses root without this; --oversubscribe: 2 ranks on a 1-core runner.
+mpi_args=(--mpirun-arg=--oversubscribe)
+[ "$(id -u)" != 0 ] || mpi_args+=(--mpirun-arg=--allow-run-as-root)
+
+rc=0
+nice -n 10 "$SIM" run "$SCENE" --engine liggghts --ranks 2 "${mpi_args[@]}" --allow-substitutes --out run \
+  --lcm-url "file://$T/live.lcm?mode=w" > run.out 2> run.err || rc=$?
+cat run.out
+[ "$rc" = 0 ] || { cat run.err; tail -30 run/log.liggghts 2>/dev/null; fail "malt-sim run --engine liggghts: exit $rc"; }
+for f in in.penetration intruder.stl log.liggghts force.dat run.lcm samples.csv run.json; do
+  [ -s "run/$f" ] || fail "run/$f missing"
+done
+grep -q '"status": "complete"' run/run.json || fail "run.json does not say complete"
+grep -q '"ranks": 2' run/run.json || fail "run.json does not name 2 ranks"
+grep -a -q "liggghts (LIGGGHTS-PUBLIC 3.8.0, 2 MPI ranks; substitutes: effects.rolling=epsd2)" run/run.lcm ||
+  fail "run.lcm's header does not name engine, version, ranks and substitutes"
+samples=$(($(wc -l < run/samples.csv) - 1))
+# (start_gap 1 mm + target 3 mm) / sample_dz 0.5 mm = 8 samples.
+[ "$samples" -ge 7 ] || fail "expected about 8 samples, got $samples"
+# Exit 3 is validate's "no runs" (no k to fit from a few samples); the run must still be read.
+for log in run/run.lcm live.lcm; do
+  rc=0
+  "$MALT" validate --log "$log" --out "val_$(basename "$log" .lcm)" > validate.txt 2>&1 || rc=$?
+  [ "$rc" = 0 ] || [ "$rc" = 3 ] || { cat validate.txt; fail "malt validate --log $log: exit $rc"; }
+  grep -q "modified" validate.txt || { cat validate.txt; fail "the validator did not report $log"; }
+  ! grep -q "status" validate.txt || { cat validate.txt; fail "$log is not a complete run"; }
+done
+echo "ok: $samples samples, validated"

@@ -1,0 +1,109 @@
+// What `malt-sim run --engine liggghts` reads and decides without running
+// LIGGGHTS: the substitutes a scene's deck makes (and the keys that ask for
+// them), LIGGGHTS's log as it grows, a file read while it is written.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "liggghts/deck_writer.hpp"
+#include "liggghts/liggghts_log.hpp"
+
+namespace {
+using namespace malt::sim;
+
+Scene dry_scene() {
+  Scene s;
+  s.name = "engine-test";
+  s.world.effects = kDamping | kTangential;
+  s.world.grains.friction = 0.5;
+  s.bed.size_x = s.bed.size_y = 0.024;
+  s.bed.particles = 300;
+  s.penetration.intruder.base_half_width = 0.005;
+  return s;
+}
+
+TEST(LiggghtsSubstitutes, DryHertzAndHistoryNeedNone) { EXPECT_TRUE(liggghts_substitutes(dry_scene()).empty()); }
+
+TEST(LiggghtsSubstitutes, EachEq2And3EffectIsNamedByItsKey) {
+  Scene s = dry_scene();
+  s.world.effects |= kRolling | kTwisting | kCohesion;
+  s.world.grains.cohesion = 100;
+  s.world.grains.rolling_shape = 0.2;
+  s.effect_lines = {"scene.toml:14: ", "scene.toml:15: ", "scene.toml:16: "};
+  const std::vector<LiggghtsSubstitute> subs = liggghts_substitutes(s);
+  ASSERT_EQ(subs.size(), 3U);
+  EXPECT_EQ(subs[0].key, "effects.rolling");
+  EXPECT_EQ(subs[0].model, "epsd2");
+  EXPECT_EQ(subs[0].where, "scene.toml:14: ");
+  EXPECT_NE(subs[0].substitute.find("mu_r = 0.105"), std::string::npos) << subs[0].substitute;  // 0.525 chi
+  EXPECT_EQ(subs[1].key, "effects.twisting");
+  EXPECT_EQ(subs[1].model, "none");
+  EXPECT_EQ(subs[2].key, "effects.cohesion");
+  EXPECT_EQ(subs[2].model, "sjkr");
+}
+
+TEST(LiggghtsSubstitutes, CohesionOnWithoutAForceNeedsNoSubstitute) {
+  Scene s = dry_scene();
+  s.world.effects |= kCohesion;  // grains.cohesion = 0: Eq. 3 gives nothing, the deck has no sjkr
+  EXPECT_TRUE(liggghts_substitutes(s).empty());
+}
+
+TEST(LiggghtsLogReader, ReadsVersionPhasesBedStepsAndErrors) {
+  LiggghtsLog log;
+  for (const char* line : {"LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0, compiled 2022-01-26-19:42:32 by buildd, git)",
+                           "MALT phase settle", "Step Atoms KinEng c_vmax c_vtot c_vslab", "    1000      300   1e-05 0.1 2 3",
+                           "MALT phase penetrate", "MALT bed: psi = 0.5731, surface = 0.00412 m, tip starts at 0.005 m",
+                           "      200      298   1e-06 0.01 -0.1", "Loop time of 0.1 on 1 procs for 200 steps",
+                           "ERROR: Lost atoms: original 300 current 298 (./src/thermo.cpp:123)"})
+    log.feed(line);
+  EXPECT_EQ(log.version, "LIGGGHTS-PUBLIC 3.8.0");
+  EXPECT_EQ(log.phase, "penetrate");
+  EXPECT_EQ(log.step, 200);
+  EXPECT_EQ(log.atoms, 298);
+  ASSERT_TRUE(log.bed_measured);
+  EXPECT_DOUBLE_EQ(log.packing, 0.5731);
+  EXPECT_DOUBLE_EQ(log.surface, 0.00412);
+  EXPECT_FALSE(log.done);
+  ASSERT_EQ(log.errors.size(), 1U);
+  EXPECT_NE(log.errors[0].find("Lost atoms"), std::string::npos);
+  log.feed("MALT done");
+  EXPECT_TRUE(log.done);
+}
+
+TEST(GrowingFileReader, GivesCompleteLinesOnceAndHoldsBackAPartialOne) {
+  const std::string path = ::testing::TempDir() + "growing.txt";
+  std::remove(path.c_str());
+  GrowingFile f(path);
+  std::vector<std::string> lines;
+  std::string error;
+  ASSERT_TRUE(f.new_lines(lines, error)) << error;  // not there yet: nothing
+  EXPECT_TRUE(lines.empty());
+  { std::ofstream(path) << "one\ntw"; }
+  ASSERT_TRUE(f.new_lines(lines, error)) << error;
+  EXPECT_EQ(lines, std::vector<std::string>{"one"});
+  { std::ofstream(path, std::ios::app) << "o\nthree\n"; }
+  ASSERT_TRUE(f.new_lines(lines, error)) << error;
+  EXPECT_EQ(lines, (std::vector<std::string>{"two", "three"}));
+  ASSERT_TRUE(f.new_lines(lines, error)) << error;
+  EXPECT_TRUE(lines.empty());
+}
+
+TEST(LiggghtsForces, OneLineParsesAsTheFileReaderDoes) {
+  bool is_sample = false;
+  std::array<double, 2> df{};
+  std::string error;
+  ASSERT_TRUE(parse_liggghts_force_line("# step depth", "f.dat", 1, is_sample, df, error));
+  EXPECT_FALSE(is_sample);
+  ASSERT_TRUE(parse_liggghts_force_line("100 0.0005 0 0 1.25 0.004", "f.dat", 2, is_sample, df, error));
+  EXPECT_TRUE(is_sample);
+  EXPECT_DOUBLE_EQ(df[0], 0.0005);
+  EXPECT_DOUBLE_EQ(df[1], 1.25);
+  EXPECT_FALSE(parse_liggghts_force_line("100 0.0005 0 0", "f.dat", 3, is_sample, df, error));
+  EXPECT_NE(error.find("f.dat:3:"), std::string::npos) << error;
+}
+
+}  // namespace
