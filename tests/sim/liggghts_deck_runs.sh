@@ -31,19 +31,27 @@ if [ "$samples" -lt 3 ]; then
 fi
 echo "ok: $samples samples"
 
-# The LIGGGHTS run as our run log: import it and let the validator read it.
+# The LIGGGHTS run as our run log (the manual path): import it and let the
+# validator read it.
 sim=${3:-}
 malt=${4:-}
 if [ -n "$sim" ] && [ -n "$malt" ]; then
   psi=$(sed -n 's/.*MALT bed: psi = \([0-9.eE+-]*\).*/\1/p' log.liggghts | tail -1)
   surface=$(sed -n 's/.*surface = \([0-9.eE+-]*\) m.*/\1/p' log.liggghts | tail -1)
   [ -n "$psi" ] && [ -n "$surface" ] || { echo "no 'MALT bed: psi = ..., surface = ...' line in log.liggghts"; exit 1; }
-  "$sim" import-liggghts "$scene" force.dat --packing "$psi" --surface "$surface" --out imported
-  # Exit 3 is validate's "no runs": the tiny deck's few samples may all lie
-  # above the surface, so there is no k to fit; the run must still be read.
+  # The penetration was cut to 400 steps, short of the target depth: the
+  # import writes the run but marks it failed ("incomplete"), exit 1.
+  rc=0
+  "$sim" import-liggghts "$scene" force.dat --packing "$psi" --surface "$surface" --out imported 2> import.err || rc=$?
+  [ "$rc" = 1 ] || { cat import.err; echo "import of a force file cut short: exit $rc, expected 1"; exit 1; }
+  grep -q "incomplete: the force file ends at depth" import.err || { cat import.err; echo "not called incomplete"; exit 1; }
+  # Exit 3 is validate's "no runs": the tiny deck's few samples all lie
+  # above the surface, so there is no k to fit; the run must still be read,
+  # and as an incomplete one.
   rc=0
   "$malt" validate --log imported/run.lcm --out imported/validation > validate.txt || rc=$?
   [ "$rc" = 0 ] || [ "$rc" = 3 ] || { cat validate.txt; echo "malt validate failed (exit $rc)"; exit 1; }
   grep -q "modified" validate.txt || { cat validate.txt; echo "validator did not report the imported run"; exit 1; }
+  grep -q "run ended with status 2" validate.txt || { cat validate.txt; echo "the short run is not incomplete"; exit 1; }
   echo "ok: imported and validated"
 fi
