@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <system_error>
 #include <thread>
 
@@ -12,8 +13,10 @@
 
 #include "atomic_file.hpp"
 #include "cli/child_process.hpp"
+#include "io/checkpoint.hpp"
 #include "io/liggghts_result.hpp"
 #include "io/live_stream.hpp"
+#include "io/prepared_bed.hpp"
 #include "io/run_log.hpp"
 #include "io/run_messages.hpp"
 #include "liggghts/deck_writer.hpp"
@@ -162,7 +165,8 @@ class Progress {
 
 // run.json: what ran, with which substitutes, and how it ended.
 bool write_run_json(const std::string& dir, const std::vector<std::string>& argv, const LiggghtsRunOptions& lo,
-                    const std::vector<LiggghtsSubstitute>& subs, const Watch& w, const std::string& status,
+                    const std::vector<LiggghtsSubstitute>& subs, const std::string& bed, const Watch& w,
+                    const std::string& status,
                     const std::string& message, double wall, std::string& error) {
   nlohmann::json j;
   j["engine"] = "liggghts";
@@ -171,6 +175,7 @@ bool write_run_json(const std::string& dir, const std::vector<std::string>& argv
   j["hostfile"] = lo.hostfile;
   j["command"] = argv;
   j["deck"] = dir + "/" + kDeck;
+  j["bed"] = bed;  // "": LIGGGHTS rained and settled its own
   j["substitutes"] = nlohmann::json::array();
   for (const LiggghtsSubstitute& s : subs)
     j["substitutes"].push_back({{"key", s.key}, {"paper", s.paper}, {"model", s.model}, {"substitute", s.substitute}});
@@ -203,8 +208,8 @@ void show_failure(const Watch& w, const std::string& dir) {
 }  // namespace
 
 ExitCode run_liggghts(const RunnerOptions& opt, const LiggghtsRunOptions& lo) {
-  if (!opt.resume_path.empty() || !opt.bed_path.empty() || opt.prepare_only) {
-    report("--engine liggghts runs a scene file from its start (no --resume, --bed or prepare yet)");
+  if (!opt.resume_path.empty() || opt.prepare_only) {
+    report("--engine liggghts runs a scene file from its start or on a --bed (no --resume or prepare yet)");
     return ExitCode::bad_input;
   }
   if (opt.out_given && opt.out_dir.empty()) {
@@ -244,9 +249,24 @@ ExitCode run_liggghts(const RunnerOptions& opt, const LiggghtsRunOptions& lo) {
   }
   const std::string dir = directory.path();
   // An earlier run's output in the folder would be read as this run's.
-  for (const char* name : {kLog, kScreen, kForces, "run.json"}) std::filesystem::remove(directory.file(name), ec);
+  for (const char* name : {kLog, kScreen, kForces, "run.json", "bed.data", "bed_as_read.txt"})
+    std::filesystem::remove(directory.file(name), ec);
+  // --bed: our prepared bed, checked against the scene as for our engine, becomes bed.data.
+  std::unique_ptr<PenetrationRun> bed_run;
+  LiggghtsBed bed;
+  if (!opt.bed_path.empty()) {
+    std::string bytes;
+    bed_run = std::make_unique<PenetrationRun>(scene);
+    if (!read_checkpoint_file(opt.bed_path, bytes, error) ||
+        !open_prepared_bed(bytes, opt.bed_path, scene, *bed_run, error)) {
+      report("bed " + opt.bed_path + " cannot be used for " + scene.name + ": " + error);
+      return ExitCode::bad_input;
+    }
+    bed = {&bed_run->world().particles(), bed_run->state().bed.packing_fraction,
+           bed_run->state().bed.surface_height};
+  }
   LiggghtsDeckPlan plan;
-  if (!write_liggghts_deck(scene, dir, plan, error)) {
+  if (!write_liggghts_deck(scene, dir, plan, error, bed_run ? &bed : nullptr)) {
     report(error);
     return ExitCode::bad_input;
   }
@@ -335,7 +355,7 @@ ExitCode run_liggghts(const RunnerOptions& opt, const LiggghtsRunOptions& lo) {
     rc = ExitCode::failed;
   }
   if (!write_results(run, dir, status, wall, message, error, engine) ||
-      !write_run_json(dir, argv, lo, subs, w, state, message, wall, error)) {
+      !write_run_json(dir, argv, lo, subs, opt.bed_path, w, state, message, wall, error)) {
     report(error);
     return ExitCode::failed;
   }

@@ -19,6 +19,8 @@ struct LiggghtsRunOptions {
   double poll_s{0.2};                    ///< how often the log and the force file are read [s]
 };
 
+/// options.bed_path: our prepared bed, exported as bed.data for the deck to
+/// read (liggghts/deck_writer.hpp, LiggghtsBed) instead of its own rain.
 /// The run folder holds the deck (in.penetration, intruder.stl), LIGGGHTS's
 /// log.liggghts and screen.txt, force.dat, run.lcm, samples.csv and
 /// run.json. bad_input for a bad scene or command line and for Eq. 2/3

@@ -2,6 +2,7 @@
 //   malt-sim run SCENE.toml [--out DIR] [--lcm-url URL] [--threads N] [--force]
 //   malt-sim run --resume DIR/checkpoint.bin     (writes into DIR again unless --out)
 //   malt-sim run SCENE.toml --engine liggghts --ranks N [--hostfile F] [--mpirun-arg=ARG]... [--allow-substitutes]
+//                           [--bed DIR/bed.bin]   (our settled bed, read by LIGGGHTS)
 //       the scene's deck under mpirun, the same outputs (docs/simulator.md, "LIGGGHTS")
 //   malt-sim prepare SCENE.toml --out DIR        (then: malt-sim run OTHER.toml --bed DIR/bed.bin)
 //   malt-sim repose SCENE.toml [--out DIR] | --resume DIR/checkpoint.bin   (a sand pile: φ)

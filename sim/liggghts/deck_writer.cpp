@@ -217,7 +217,7 @@ void write_step_counts(std::ostream& o, const Scene& s, const LiggghtsDeckPlan& 
 }
 
 // Units, the periodic box and the neighbour skin.
-void write_box(std::ostream& o, const Scene& s, const Sizes& z) {
+void write_box(std::ostream& o, const Scene& s, const Sizes& z, bool bed) {
   const WorldSettings& w = s.world;
   const Material& mat = w.material;
   o << "atom_style granular\natom_modify map array\nboundary p p f\nnewton off\ncommunicate single vel yes\n"
@@ -225,12 +225,19 @@ void write_box(std::ostream& o, const Scene& s, const Sizes& z) {
   if (mat.youngs_modulus > 1e9) o << "hard_particles yes   # LIGGGHTS refuses E > 1e9 Pa otherwise\n";
   if (mat.youngs_modulus < 5e6) o << "soft_particles yes   # LIGGGHTS refuses E < 5e6 Pa otherwise\n";
   o << "# Split the box in x and y only: the empty space above the bed would leave ranks idle.\n"
-       "processors * * 1\n"
-    << "region box block 0 " << num(s.bed.size_x) << " 0 " << num(s.bed.size_y) << " " << num(-z.r_max) << " "
-    << num(z.box_top) << " units box\n"
-    << "create_box 2 box   # type 1: grains and floor, type 2: intruder\n"
-    << "neighbor " << num(w.skin_fraction * 2.0 * z.r_max) << " bin   # skin_fraction x largest diameter\n"
-    << "neigh_modify delay 0\n\n";
+       "processors * * 1\n";
+  if (bed)
+    o << "# Our settled bed (malt-sim prepare); the file sets the box.\n"
+         "read_data bed.data\n";
+  else
+    o << "region box block 0 " << num(s.bed.size_x) << " 0 " << num(s.bed.size_y) << " " << num(-z.r_max) << " "
+      << num(z.box_top) << " units box\n"
+      << "create_box 2 box   # type 1: grains and floor, type 2: intruder\n";
+  o << "neighbor " << num(w.skin_fraction * 2.0 * z.r_max) << " bin   # skin_fraction x largest diameter\n"
+    << "neigh_modify delay 0\n";
+  if (bed) o << "# The grains as LIGGGHTS read them (the tests compare them with bed.data).\n"
+                "write_dump all custom bed_as_read.txt id radius x y z modify format \"%d %.10g %.10g %.10g %.10g\"\n";
+  o << "\n";
 }
 
 // The materials with the rain's values, the pair style, gravity and the floor.
@@ -283,7 +290,7 @@ void write_rain(std::ostream& o, const Scene& s, const Sizes& z) {
 }
 
 // The bed's packing and surface height, and the fastest grain, as thermo output.
-void write_bed_measures(std::ostream& o, const Scene& s, const Sizes& z) {
+void write_bed_measures(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsBed* bed) {
   const double density = s.world.material.density;
   const double area = s.bed.size_x * s.bed.size_y;
   const double hi = 0.7 * z.nominal_height, lo = 3.0 * z.r_max;
@@ -297,10 +304,16 @@ void write_bed_measures(std::ostream& o, const Scene& s, const Sizes& z) {
     << "compute vtot all reduce sum v_vgrain\n"
     << "compute vslab all reduce sum v_vslab\n"
     << "compute vmax all reduce max v_speed\n"
-    << "variable vmax equal c_vmax\n"
-    << "variable psi equal c_vslab/" << num(area * std::max(hi - lo, 1e-300)) << "\n"
-    << "# Below psi = 0.05 (a bed still falling, or too thin for the slab) the nominal psi = 0.6, as ours at 0.\n"
-    << "variable zsurf equal c_vtot/((v_psi+(v_psi<=0.05)*(0.6-v_psi))*" << num(area) << ")\n"
+    << "variable vmax equal c_vmax\n";
+  if (bed)
+    o << "# Our bed's measures (sim/protocols/bed_analysis.cpp), as malt-sim prepare left them.\n"
+      << "variable psi equal " << num(bed->packing) << "\n"
+      << "variable zsurf equal " << num(bed->surface) << "\n";
+  else
+    o << "variable psi equal c_vslab/" << num(area * std::max(hi - lo, 1e-300)) << "\n"
+      << "# Below psi = 0.05 (a bed still falling, or too thin for the slab) the nominal psi = 0.6, as ours at 0.\n"
+      << "variable zsurf equal c_vtot/((v_psi+(v_psi<=0.05)*(0.6-v_psi))*" << num(area) << ")\n";
+  o
     << "# The measures are in thermo so that they are current at the end of every run.\n"
        "thermo_style custom step atoms ke c_vmax c_vtot c_vslab\n"
        "# flush: malt-sim run --engine liggghts reads the log as it grows (progress, errors).\n"
@@ -373,17 +386,53 @@ void write_penetration(std::ostream& o, const Scene& s, const Sizes& z, const De
        "print \"MALT done\"\n";
 }
 
-void write_deck(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsDeckPlan& p) {
+void write_deck(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsDeckPlan& p, const LiggghtsBed* bed) {
   const DeckLaw l = law_of(s, z);
   write_header(o, s, l);
+  if (bed)
+    o << "# THE BED IS OURS: bed.data (malt-sim prepare), read with read_data; no rain, settling or\n"
+         "# relaxation here, and its contacts start without tangential history.\n\n";
   write_step_counts(o, s, p);
-  write_box(o, s, z);
+  write_box(o, s, z, bed != nullptr);
   write_contact_model(o, s, l);
-  write_rain(o, s, z);
-  write_bed_measures(o, s, z);
-  write_settle(o);
+  if (bed)
+    o << "fix integr all nve/sphere\n\n";
+  else
+    write_rain(o, s, z);
+  write_bed_measures(o, s, z, bed);
+  if (!bed) write_settle(o);
   write_relax(o, s, l);
   write_penetration(o, s, z, l);
+}
+
+// bed.data: LIGGGHTS's data file for atom_style granular (diameter and
+// density per grain), x and y wrapped into the periodic box as LIGGGHTS
+// wants them, the box's z as the deck's own.
+bool write_bed_data(const Scene& s, const Sizes& z, const LiggghtsBed& bed, const std::string& path,
+                    std::string& error) {
+  const Particles& p = *bed.grains;
+  return write_file_atomically(
+      path,
+      [&](std::ostream& o, std::string&) {
+        o << "LIGGGHTS data file: the settled bed of MALT-RT scene " << s.name << " (malt-sim prepare)\n\n"
+          << p.size() << " atoms\n2 atom types\n\n"
+          << "0 " << num(s.bed.size_x) << " xlo xhi\n0 " << num(s.bed.size_y) << " ylo yhi\n"
+          << num(-z.r_max) << " " << num(z.box_top) << " zlo zhi\n\nAtoms\n\n";
+        const double density = s.world.material.density;
+        auto wrap = [](double x, double l) {
+          const double w = std::fmod(x, l);
+          return w < 0 ? w + l : w;
+        };
+        for (std::size_t i = 0; i < p.size(); ++i)
+          o << i + 1 << " 1 " << num(2.0 * p.r[i]) << " " << num(density) << " " << num(wrap(p.x[i].x(), s.bed.size_x))
+            << " " << num(wrap(p.x[i].y(), s.bed.size_y)) << " " << num(p.x[i].z()) << "\n";
+        o << "\nVelocities\n\n";
+        for (std::size_t i = 0; i < p.size(); ++i)
+          o << i + 1 << " " << num(p.v[i].x()) << " " << num(p.v[i].y()) << " " << num(p.v[i].z()) << " "
+            << num(p.w[i].x()) << " " << num(p.w[i].y()) << " " << num(p.w[i].z()) << "\n";
+        return static_cast<bool>(o);
+      },
+      error);
 }
 
 }  // namespace
@@ -393,7 +442,8 @@ bool write_liggghts_deck(const Scene& s, const std::string& dir, std::string& er
   return write_liggghts_deck(s, dir, plan, error);
 }
 
-bool write_liggghts_deck(const Scene& s, const std::string& dir, LiggghtsDeckPlan& plan, std::string& error) {
+bool write_liggghts_deck(const Scene& s, const std::string& dir, LiggghtsDeckPlan& plan, std::string& error,
+                         const LiggghtsBed* bed) {
   const IntruderGeometry& g = s.penetration.intruder;
   const IntruderSurface surface(g);
   const Vec3 half = surface.half_extent();
@@ -407,15 +457,24 @@ bool write_liggghts_deck(const Scene& s, const std::string& dir, LiggghtsDeckPla
     error = s.name + ": bed.diameters and bed.number_ratio must have one entry each per size class";
     return false;
   }
-  const Sizes z = sizes_of(s);
+  Sizes z = sizes_of(s);
+  if (bed) {
+    // The box holds the bed's highest grain and the intruder lifted above its surface.
+    double top = 0;
+    for (const Vec3& x : bed->grains->x) top = std::max(top, x.z());
+    z.box_top = std::max({z.box_top, top + 4.0 * z.r_max,
+                          bed->surface + s.penetration.start_gap + g.height() + 4.0 * z.r_max});
+  }
   plan = plan_of(s, z);
+  if (bed) plan.relax_steps = 0;  // our bed was relaxed before it was saved
   if (!ensure_directory(dir, error)) return false;  // usually new, and so may its parent be
   const std::string base = dir.empty() || dir.back() == '/' ? dir : dir + "/";
   if (!write_stl_ascii(intruder_mesh(g, 64), Vec3(z.cx, z.cy, 0.0), base + "intruder.stl", error)) return false;
+  if (bed && !write_bed_data(s, z, *bed, base + "bed.data", error)) return false;
   return write_file_atomically(
       base + "in.penetration",
       [&](std::ostream& out, std::string&) {
-        write_deck(out, s, z, plan);
+        write_deck(out, s, z, plan, bed);
         return true;
       },
       error);

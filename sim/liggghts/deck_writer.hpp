@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/particles.hpp"
 #include "scene/scene.hpp"
 
 namespace malt::sim {
@@ -53,10 +54,23 @@ std::vector<LiggghtsSubstitute> liggghts_substitutes(const Scene& s);
 bool parse_liggghts_force_line(const std::string& line, const std::string& path, long number, bool& is_sample,
                                std::array<double, 2>& depth_force, std::string& error);
 
+/// A settled bed of ours (malt-sim prepare's bed.bin) for the deck to read
+/// instead of raining its own: written as bed.data (a LIGGGHTS data file,
+/// atom_style granular: diameter, density, position, velocity, angular
+/// velocity of every grain), read with read_data; the deck then skips the
+/// rain, the settling and the relaxation, and takes the bed's packing and
+/// surface as ours measured them. Contacts start without tangential history.
+struct LiggghtsBed {
+  const Particles* grains{nullptr};
+  double packing{0};  ///< ψ of the bed [-]
+  double surface{0};  ///< its surface height [m]
+};
+
 /// Writes in.penetration and intruder.stl into `dir`. Fails (with a reason)
 /// for scenes LIGGGHTS cannot represent, e.g. an intruder wider than the box.
 bool write_liggghts_deck(const Scene& s, const std::string& dir, std::string& error);
-bool write_liggghts_deck(const Scene& s, const std::string& dir, LiggghtsDeckPlan& plan, std::string& error);
+bool write_liggghts_deck(const Scene& s, const std::string& dir, LiggghtsDeckPlan& plan, std::string& error,
+                         const LiggghtsBed* bed = nullptr);
 
 /// Reads the force.dat the deck writes: per line "step depth fx fy fz ztip",
 /// '#' lines are comments. Gives (depth [m], F_z [N]) pairs, F_z the mean

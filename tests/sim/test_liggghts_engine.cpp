@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -104,6 +105,56 @@ TEST(LiggghtsForces, OneLineParsesAsTheFileReaderDoes) {
   EXPECT_DOUBLE_EQ(df[1], 1.25);
   EXPECT_FALSE(parse_liggghts_force_line("100 0.0005 0 0", "f.dat", 3, is_sample, df, error));
   EXPECT_NE(error.find("f.dat:3:"), std::string::npos) << error;
+}
+
+}  // namespace
+
+namespace {
+using namespace malt::sim;
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(LiggghtsBedExport, TheDeckReadsOurBedInsteadOfRainingItsOwn) {
+  Scene s = dry_scene();
+  Particles p;
+  p.add(Vec3(0.001, 0.002, 0.0011), 0.001, 2500);
+  p.add(Vec3(-0.001, 0.025, 0.0031), 0.0008, 2500);  // outside the periodic box: wrapped
+  p.v[0] = Vec3(0.1, 0.2, -0.3);
+  p.w[1] = Vec3(4, 5, 6);
+  const LiggghtsBed bed{&p, 0.59, 0.0042};
+  const std::string dir = ::testing::TempDir() + "malt_deck_bed";
+  LiggghtsDeckPlan plan;
+  std::string error;
+  ASSERT_TRUE(write_liggghts_deck(s, dir, plan, error, &bed)) << error;
+  const std::string deck = read_all(dir + "/in.penetration");
+  EXPECT_NE(deck.find("read_data bed.data\n"), std::string::npos);
+  EXPECT_EQ(deck.find("create_box"), std::string::npos);
+  EXPECT_EQ(deck.find("fix ins all insert/pack"), std::string::npos);  // no rain
+  EXPECT_EQ(deck.find("MALT phase settle"), std::string::npos);
+  EXPECT_NE(deck.find("variable psi equal 0.59\n"), std::string::npos);
+  EXPECT_NE(deck.find("variable zsurf equal 0.0042\n"), std::string::npos);
+  EXPECT_NE(deck.find("fix integr all nve/sphere"), std::string::npos);
+  EXPECT_EQ(plan.relax_steps, 0);
+  const std::string data = read_all(dir + "/bed.data");
+  EXPECT_NE(data.find("\n2 atoms\n"), std::string::npos) << data;
+  EXPECT_NE(data.find("\n1 1 0.002 2500 0.001 0.002 0.0011\n"), std::string::npos) << data;
+  EXPECT_NE(data.find("\n2 1 0.0016 2500 0.023 0.001 0.0031\n"), std::string::npos) << data;  // wrapped into 0.024
+  EXPECT_NE(data.find("\n1 0.1 0.2 -0.3 0 0 0\n"), std::string::npos) << data;
+  EXPECT_NE(data.find("\n2 0 0 0 4 5 6\n"), std::string::npos) << data;
+}
+
+TEST(LiggghtsBedExport, WithoutABedTheDeckRainsAsBefore) {
+  const std::string dir = ::testing::TempDir() + "malt_deck_nobed";
+  std::string error;
+  ASSERT_TRUE(write_liggghts_deck(dry_scene(), dir, error)) << error;
+  const std::string deck = read_all(dir + "/in.penetration");
+  EXPECT_EQ(deck.find("read_data"), std::string::npos);
+  EXPECT_NE(deck.find("fix ins all insert/pack"), std::string::npos);
 }
 
 }  // namespace
