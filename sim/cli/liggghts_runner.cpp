@@ -80,7 +80,6 @@ std::string engine_label(const std::string& version, int ranks, const std::vecto
 /// The run's files and what it learned from LIGGGHTS while it ran.
 struct Watch {
   const Scene& scene;
-  const LiggghtsDeckPlan& plan;
   PenetrationRun& run;
   LiveStream& stream;
   GrowingFile log;
@@ -293,7 +292,7 @@ ExitCode run_liggghts(const RunnerOptions& opt, const LiggghtsRunOptions& lo) {
   }
 
   PenetrationRun run(scene);  // no grains: a carrier for the header and the samples
-  Watch w{scene, plan, run, stream, GrowingFile(directory.file(kLog)), GrowingFile(directory.file(kForces)), {}, {},
+  Watch w{scene, run, stream, GrowingFile(directory.file(kLog)), GrowingFile(directory.file(kForces)), {}, {},
           {}, 0};
   g_stop.store(false);
   std::signal(SIGINT, on_liggghts_signal);

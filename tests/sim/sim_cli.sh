@@ -69,7 +69,7 @@ if [ "$ram_kb" -lt 90000000 ]; then
   "$SIM" run huge.toml --out huge --quiet > huge.out 2> huge.err || rc=$?
   [ "$rc" = 2 ] || fail "a bed of 50 million grains was not refused (rc $rc)"
   grep -q "run this scene with LIGGGHTS instead" huge.err || { cat huge.err; fail "the refusal does not name LIGGGHTS"; }
-  grep -q "malt-sim-deck" huge.err || fail "the refusal does not give the deck command"
+  grep -q "malt-sim run huge.toml --engine liggghts" huge.err || fail "the refusal does not give the LIGGGHTS command"
   echo "ok: a bed too big for this machine is handed to LIGGGHTS"
 else
   echo "note: this machine has more than 90 GB: the too-big check is not exercised"
