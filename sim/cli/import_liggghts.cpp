@@ -20,7 +20,7 @@ ExitCode import_liggghts(const ImportOptions& o) {
     std::fprintf(stderr, "malt-sim import-liggghts: %s\n", error.c_str());
     return ExitCode::bad_input;
   }
-  std::vector<std::array<double, 2>> depth_force;
+  std::vector<LiggghtsForce> depth_force;
   if (!read_liggghts_forces(o.forces_path, depth_force, error)) {
     std::fprintf(stderr, "malt-sim import-liggghts: %s\n", error.c_str());
     return ExitCode::bad_input;
@@ -33,7 +33,7 @@ ExitCode import_liggghts(const ImportOptions& o) {
   RunState& st = run.state();
   st.phase = Phase::done;
   set_liggghts_bed(st, o.packing, o.surface);
-  for (const auto& [depth, fz] : depth_force) st.samples.push_back(liggghts_sample(scene, depth, fz));
+  for (const LiggghtsForce& f : depth_force) st.samples.push_back(liggghts_sample(scene, f));
   // A force file that stops before the target depth is never a complete run.
   const std::string shortfall = liggghts_shortfall(scene, st.samples);
   if (o.out_given && o.out_dir.empty()) {

@@ -105,12 +105,12 @@ void read_new_output(Watch& w) {
   }
   for (const std::string& l : lines) {
     bool is_sample = false;
-    std::array<double, 2> df{};
-    if (!parse_liggghts_force_line(l, w.forces.path(), ++w.forces_line, is_sample, df, e)) {
+    LiggghtsForce f;
+    if (!parse_liggghts_force_line(l, w.forces.path(), ++w.forces_line, is_sample, f, e)) {
       if (w.error.empty()) w.error = e;
       return;
     }
-    if (is_sample) w.pending.push_back(liggghts_sample(w.scene, df[0], df[1]));
+    if (is_sample) w.pending.push_back(liggghts_sample(w.scene, f));
   }
   if (!w.seen.bed_measured) return;
   RunState& st = w.run.state();

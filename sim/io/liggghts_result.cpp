@@ -10,11 +10,11 @@ void set_liggghts_bed(RunState& st, double packing, double surface) {
   st.bed.surface_height = surface;
 }
 
-Sample liggghts_sample(const Scene& s, double depth, double force_z) {
+Sample liggghts_sample(const Scene& s, const LiggghtsForce& f) {
   Sample out;
-  out.depth = depth;
-  out.time = (depth + s.penetration.start_gap) / s.penetration.velocity;
-  out.force = Vec3(0, 0, force_z);
+  out.depth = f.depth;
+  out.time = (f.depth + s.penetration.start_gap) / s.penetration.velocity;
+  out.force = Vec3(f.fx, f.fy, f.fz);
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "liggghts/deck_writer.hpp"
 #include "protocols/penetration_run.hpp"
 
 namespace malt::sim {
@@ -15,8 +16,8 @@ namespace malt::sim {
 void set_liggghts_bed(RunState& st, double packing, double surface);
 
 /// One force.dat sample as ours: the time from the depth (the deck's drive
-/// is exact: depth = -start_gap + v t), F_z the grains' push on the intruder.
-Sample liggghts_sample(const Scene& s, double depth, double force_z);
+/// is exact: depth = -start_gap + v t), the grains' force on the intruder.
+Sample liggghts_sample(const Scene& s, const LiggghtsForce& f);
 
 /// "" when the last sample is within one sample_dz of the target depth (the
 /// deck's last sample window may end short of it by less), else why the

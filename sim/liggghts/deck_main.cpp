@@ -24,12 +24,12 @@ int main(int argc, char** argv) {
   }
   std::string error;
   if (std::string(argv[1]) == "--forces") {
-    std::vector<std::array<double, 2>> df;
+    std::vector<malt::sim::LiggghtsForce> df;
     if (!malt::sim::read_liggghts_forces(argv[2], df, error)) {
       std::fprintf(stderr, "malt-sim-deck: %s\n", error.c_str());
       return exit_status(ExitCode::failed);
     }
-    for (const auto& s : df) std::printf("%.9g %.9g\n", s[0], s[1]);
+    for (const auto& s : df) std::printf("%.9g %.9g\n", s.depth, s.fz);
     std::fprintf(stderr, "malt-sim-deck: %zu samples\n", df.size());
     return exit_status(ExitCode::done);
   }

@@ -499,7 +499,7 @@ std::vector<LiggghtsSubstitute> liggghts_substitutes(const Scene& s) {
 }
 
 bool parse_liggghts_force_line(const std::string& line, const std::string& path, long number, bool& is_sample,
-                               std::array<double, 2>& depth_force, std::string& error) {
+                               LiggghtsForce& sample, std::string& error) {
   is_sample = false;
   const std::size_t first = line.find_first_not_of(" \t\r");
   if (first == std::string::npos || line[first] == '#') return true;
@@ -518,13 +518,12 @@ bool parse_liggghts_force_line(const std::string& line, const std::string& path,
     error = path + ":" + std::to_string(number) + ": depth or force is not finite: \"" + line + "\"";
     return false;
   }
-  depth_force = {v[1], v[4]};
+  sample = {v[1], v[2], v[3], v[4]};
   is_sample = true;
   return true;
 }
 
-bool read_liggghts_forces(const std::string& path, std::vector<std::array<double, 2>>& depth_force,
-                          std::string& error) {
+bool read_liggghts_forces(const std::string& path, std::vector<LiggghtsForce>& samples, std::string& error) {
   // Read once, line by line: a FIFO will do.
   if (!check_input_file(path, "LIGGGHTS force file", InputKind::file_or_fifo, error)) return false;
   std::ifstream in(path);
@@ -532,16 +531,16 @@ bool read_liggghts_forces(const std::string& path, std::vector<std::array<double
     error = path + ": cannot open the LIGGGHTS force file";
     return false;
   }
-  std::vector<std::array<double, 2>> out;
+  std::vector<LiggghtsForce> out;
   std::string line;
   long number = 0;
   while (std::getline(in, line)) {
     bool is_sample = false;
-    std::array<double, 2> df{};
-    if (!parse_liggghts_force_line(line, path, ++number, is_sample, df, error)) return false;
-    if (is_sample) out.push_back(df);
+    LiggghtsForce f;
+    if (!parse_liggghts_force_line(line, path, ++number, is_sample, f, error)) return false;
+    if (is_sample) out.push_back(f);
   }
-  depth_force = std::move(out);
+  samples = std::move(out);
   return true;
 }
 

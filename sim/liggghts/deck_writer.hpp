@@ -48,11 +48,18 @@ struct LiggghtsSubstitute {
 /// empty for a dry Hertz + history scene (what LIGGGHTS does as ours).
 std::vector<LiggghtsSubstitute> liggghts_substitutes(const Scene& s);
 
+/// One sample of force.dat: the mean force of the grains on the intruder
+/// over the sample window (F_z positive: pushing it up) at a tip depth.
+struct LiggghtsForce {
+  double depth{0};          ///< [m]
+  double fx{0}, fy{0}, fz{0};  ///< [N]
+};
+
 /// Parses one line of force.dat ("step depth fx fy fz ztip"): false with
 /// `error` = "path:line: why" for a bad line; comments and blank lines give
 /// true with `is_sample` false.
 bool parse_liggghts_force_line(const std::string& line, const std::string& path, long number, bool& is_sample,
-                               std::array<double, 2>& depth_force, std::string& error);
+                               LiggghtsForce& sample, std::string& error);
 
 /// A settled bed of ours (malt-sim prepare's bed.bin) for the deck to read
 /// instead of raining its own: written as bed.data (a LIGGGHTS data file,
@@ -73,10 +80,8 @@ bool write_liggghts_deck(const Scene& s, const std::string& dir, LiggghtsDeckPla
                          const LiggghtsBed* bed = nullptr);
 
 /// Reads the force.dat the deck writes: per line "step depth fx fy fz ztip",
-/// '#' lines are comments. Gives (depth [m], F_z [N]) pairs, F_z the mean
-/// vertical force of the grains on the intruder over the sample window
-/// (positive: pushing it up). Errors name the file and line.
-bool read_liggghts_forces(const std::string& log_or_dat_path, std::vector<std::array<double, 2>>& depth_force,
+/// '#' lines are comments. Errors name the file and line.
+bool read_liggghts_forces(const std::string& log_or_dat_path, std::vector<LiggghtsForce>& samples,
                           std::string& error);
 
 }  // namespace malt::sim

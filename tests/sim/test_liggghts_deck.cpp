@@ -134,12 +134,14 @@ TEST(LiggghtsForces, ReadsDepthAndVerticalForce) {
                                       "100 -0.0015 0.01 -0.02 0 0.05\n"
                                       "\n"
                                       "200 -0.001 0.0 0.0 1.5e-3 0.0495\n");
-  std::vector<std::array<double, 2>> df;
+  std::vector<LiggghtsForce> df;
   std::string error;
   ASSERT_TRUE(read_liggghts_forces(path, df, error)) << error;
   ASSERT_EQ(df.size(), 2U);
-  EXPECT_DOUBLE_EQ(df[1][0], -0.001);
-  EXPECT_DOUBLE_EQ(df[1][1], 1.5e-3);
+  EXPECT_DOUBLE_EQ(df[1].depth, -0.001);
+  EXPECT_DOUBLE_EQ(df[1].fz, 1.5e-3);
+  EXPECT_DOUBLE_EQ(df[0].fx, 0.01);
+  EXPECT_DOUBLE_EQ(df[0].fy, -0.02);
 }
 
 TEST(LiggghtsForces, MalformedLineIsReportedWithFileAndLine) {
@@ -147,7 +149,7 @@ TEST(LiggghtsForces, MalformedLineIsReportedWithFileAndLine) {
                                       "# step depth_m fx_N fy_N fz_N ztip_reported_m\n"
                                       "100 -0.0015 0.01 -0.02 0 0.05\n"
                                       "200 -0.001 0.0 oops 1.5e-3 0.0495\n");
-  std::vector<std::array<double, 2>> df;
+  std::vector<LiggghtsForce> df;
   std::string error;
   EXPECT_FALSE(read_liggghts_forces(path, df, error));
   EXPECT_NE(error.find(path + ":3:"), std::string::npos) << error;

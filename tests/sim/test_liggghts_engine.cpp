@@ -95,14 +95,16 @@ TEST(GrowingFileReader, GivesCompleteLinesOnceAndHoldsBackAPartialOne) {
 
 TEST(LiggghtsForces, OneLineParsesAsTheFileReaderDoes) {
   bool is_sample = false;
-  std::array<double, 2> df{};
+  LiggghtsForce df;
   std::string error;
   ASSERT_TRUE(parse_liggghts_force_line("# step depth", "f.dat", 1, is_sample, df, error));
   EXPECT_FALSE(is_sample);
-  ASSERT_TRUE(parse_liggghts_force_line("100 0.0005 0 0 1.25 0.004", "f.dat", 2, is_sample, df, error));
+  ASSERT_TRUE(parse_liggghts_force_line("100 0.0005 0.25 -0.5 1.25 0.004", "f.dat", 2, is_sample, df, error));
   EXPECT_TRUE(is_sample);
-  EXPECT_DOUBLE_EQ(df[0], 0.0005);
-  EXPECT_DOUBLE_EQ(df[1], 1.25);
+  EXPECT_DOUBLE_EQ(df.depth, 0.0005);
+  EXPECT_DOUBLE_EQ(df.fx, 0.25);  // the sideways force is ours too (samples.csv, run.lcm)
+  EXPECT_DOUBLE_EQ(df.fy, -0.5);
+  EXPECT_DOUBLE_EQ(df.fz, 1.25);
   EXPECT_FALSE(parse_liggghts_force_line("100 0.0005 0 0", "f.dat", 3, is_sample, df, error));
   EXPECT_NE(error.find("f.dat:3:"), std::string::npos) << error;
 }
