@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/particles.hpp"
 #include "scene/scene.hpp"
 
 namespace malt::sim {
@@ -31,16 +32,56 @@ struct LiggghtsDeckPlan {
   double box_top{0};           ///< [m]
 };
 
+/// One place where the deck does something else than the paper's model: the
+/// scene key that asks for it, and what LIGGGHTS 3.8 PUBLIC does instead.
+/// `malt-sim run --engine liggghts` refuses a scene with any of these unless
+/// --allow-substitutes, and then names each in the run header and run.json.
+struct LiggghtsSubstitute {
+  std::string key;         ///< "effects.rolling", "effects.twisting", "effects.cohesion"
+  std::string where;       ///< "file:line: " of the key ("file: " when left at its default)
+  std::string paper;       ///< what the scene asks for ("Eq. 2 rolling resistance")
+  std::string model;       ///< LIGGGHTS's model in a word: "epsd2", "sjkr", "none"
+  std::string substitute;  ///< what the deck does ("rolling_friction epsd2, mu_r = 0.105")
+};
+
+/// The substitutes the scene's deck makes, in the order of the keys above;
+/// empty for a dry Hertz + history scene (what LIGGGHTS does as ours).
+std::vector<LiggghtsSubstitute> liggghts_substitutes(const Scene& s);
+
+/// One sample of force.dat: the mean force of the grains on the intruder
+/// over the sample window (F_z positive: pushing it up) at a tip depth.
+struct LiggghtsForce {
+  double depth{0};          ///< [m]
+  double fx{0}, fy{0}, fz{0};  ///< [N]
+};
+
+/// Parses one line of force.dat ("step depth fx fy fz ztip"): false with
+/// `error` = "path:line: why" for a bad line; comments and blank lines give
+/// true with `is_sample` false.
+bool parse_liggghts_force_line(const std::string& line, const std::string& path, long number, bool& is_sample,
+                               LiggghtsForce& sample, std::string& error);
+
+/// A settled bed of ours (malt-sim prepare's bed.bin) for the deck to read
+/// instead of raining its own: written as bed.data (a LIGGGHTS data file,
+/// atom_style granular: diameter, density, position, velocity, angular
+/// velocity of every grain), read with read_data; the deck then skips the
+/// rain, the settling and the relaxation, and takes the bed's packing and
+/// surface as ours measured them. Contacts start without tangential history.
+struct LiggghtsBed {
+  const Particles* grains{nullptr};
+  double packing{0};  ///< ψ of the bed [-]
+  double surface{0};  ///< its surface height [m]
+};
+
 /// Writes in.penetration and intruder.stl into `dir`. Fails (with a reason)
 /// for scenes LIGGGHTS cannot represent, e.g. an intruder wider than the box.
 bool write_liggghts_deck(const Scene& s, const std::string& dir, std::string& error);
-bool write_liggghts_deck(const Scene& s, const std::string& dir, LiggghtsDeckPlan& plan, std::string& error);
+bool write_liggghts_deck(const Scene& s, const std::string& dir, LiggghtsDeckPlan& plan, std::string& error,
+                         const LiggghtsBed* bed = nullptr);
 
 /// Reads the force.dat the deck writes: per line "step depth fx fy fz ztip",
-/// '#' lines are comments. Gives (depth [m], F_z [N]) pairs, F_z the mean
-/// vertical force of the grains on the intruder over the sample window
-/// (positive: pushing it up). Errors name the file and line.
-bool read_liggghts_forces(const std::string& log_or_dat_path, std::vector<std::array<double, 2>>& depth_force,
+/// '#' lines are comments. Errors name the file and line.
+bool read_liggghts_forces(const std::string& log_or_dat_path, std::vector<LiggghtsForce>& samples,
                           std::string& error);
 
 }  // namespace malt::sim
