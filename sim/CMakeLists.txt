@@ -55,7 +55,8 @@ malt_warnings(malt_sim_study)
 # The command-line program.
 find_package(CLI11 REQUIRED)
 add_executable(malt_sim cli/main.cpp cli/sim_runner.cpp cli/import_liggghts.cpp cli/repose_runner.cpp
-  cli/calibrate.cpp cli/run_folder.cpp cli/study_runner.cpp cli/child_process.cpp cli/liggghts_runner.cpp)
+  cli/calibrate.cpp cli/run_folder.cpp cli/study_runner.cpp cli/study_batch.cpp cli/child_process.cpp
+  cli/liggghts_runner.cpp)
 set_target_properties(malt_sim PROPERTIES OUTPUT_NAME malt-sim)
 target_link_libraries(malt_sim PRIVATE malt_sim_run malt_sim_io malt_sim_study CLI11::CLI11 tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json)

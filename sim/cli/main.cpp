@@ -10,9 +10,13 @@
 //   malt-sim import-liggghts SCENE.toml force.dat --packing P --surface H   (a LIGGGHTS run, same outputs)
 //   malt-sim study STUDY.toml [--out DIR] [--jobs N] [--threads-per-job N] [--select key=v1,v2]...
 //                             [--lcm-url URL] [--dry-run] [--quiet]
+//                             [--engine liggghts | --liggghts-select key=v1,v2...] [--ranks N] [--hostfile F]
+//                             [--mpirun-arg=ARG]... [--allow-substitutes]
+//                             [--batch slurm [--cpus-per-bed N] [--time-limit HH:MM:SS] [--partition P]]
 //       every selected condition of a study file (the paper's 280 by default) as its own process,
 //       one prepared bed per type, cohesion and seed; the same command resumes; OUT/study.lcm holds
-//       every finished run (docs/simulator.md, "Studies: malt-sim study")
+//       every finished run (docs/simulator.md, "Studies: malt-sim study"); on LIGGGHTS, or as a
+//       cluster's batch jobs (--batch): docs/study-cluster.md
 #include <CLI/CLI.hpp>
 
 #include "cli/exit_codes.hpp"
@@ -140,6 +144,24 @@ int main(int argc, char** argv) {
   study->add_flag("--quiet", st.quiet, "No progress line");
   study->add_option("--stop-one-after-steps", st.stop_one_after_steps,
                     "Tests: the first run started afresh acts as if interrupted after N steps");
+  study->add_option("--engine", st.engine, "malt-sim (ours, the default) or liggghts for every selected condition "
+                                          "(--batch: liggghts)")
+      ->check(CLI::IsMember({"malt-sim", "liggghts"}));
+  study->add_option("--liggghts-select", st.liggghts_selects,
+                    "key=v1,v2 (as --select): only the conditions this also keeps go to LIGGGHTS, the rest to ours");
+  study->add_option("--ranks", st.ranks, "LIGGGHTS: each condition's MPI ranks (--batch: each array task's --ntasks)");
+  study->add_option("--hostfile", st.hostfile, "LIGGGHTS: mpirun's --hostfile, for each condition");
+  study->add_option("--mpirun-arg", st.mpirun_args,
+                    "LIGGGHTS: one more argument for mpirun, repeatable (--mpirun-arg=--oversubscribe)")
+      ->allow_extra_args(false);
+  study->add_flag("--allow-substitutes", st.allow_substitutes,
+                  "LIGGGHTS: run Eq. 2/3 effects on LIGGGHTS's substitutes (malt-sim run --allow-substitutes)");
+  study->add_option("--batch", st.batch, "Write the scenes and a scheduler's batch scripts into OUT/batch/, run "
+                                         "nothing (docs/study-cluster.md)")
+      ->check(CLI::IsMember({"slurm"}));
+  study->add_option("--cpus-per-bed", st.cpus_per_bed, "--batch: each bed task's CPUs and threads (default 1)");
+  study->add_option("--time-limit", st.time_limit, "--batch: every job's --time, [D-]HH:MM:SS");
+  study->add_option("--partition", st.partition, "--batch: every job's --partition");
   study->callback([&] { rc = malt::sim::run_study(st); });
   CLI11_PARSE(app, argc, argv);  // a bad command line: CLI11's own status and message
   return malt::sim::exit_status(rc);

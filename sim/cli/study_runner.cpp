@@ -14,13 +14,19 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "atomic_file.hpp"
+#include "channels.hpp"
+#include "cli/child_process.hpp"
 #include "cli/run_folder.hpp"
+#include "cli/study_batch.hpp"
 #include "input_file.hpp"
+#include "lcmlog/event_log.hpp"
+#include "malt_rt/dem_run_header_t.hpp"
 #include "output_directory.hpp"
 #include "study/study_file.hpp"
 #include "study/study_log.hpp"
@@ -32,7 +38,10 @@ namespace {
 // The cost printed before anything runs: ns per particle-step per core with
 // all five effects on this 2-core AMD EPYC VM (docs/sim-performance.md,
 // "After the redesign": 333 ns). The ETA replaces it by the rate measured
-// once a task has finished.
+// once a task has finished. LIGGGHTS conditions are costed at the same
+// figure per particle-step (per rank): no LIGGGHTS speed of these scenes is
+// measured well enough to give them their own, and the measured rate takes
+// over once one has finished anyway.
 constexpr double kNsPerParticleStep = 333.0;
 constexpr double kProgressEverySeconds = 2.0;
 constexpr auto kPollInterval = std::chrono::milliseconds(100);
@@ -60,6 +69,7 @@ const char* state_name(TaskState s) {
 /// A bed to prepare or a condition to run: one child process at a time.
 struct Task {
   bool is_bed{false};
+  bool liggghts{false};  ///< a condition sent to LIGGGHTS (run --engine liggghts)
   std::size_t index{0};  ///< into plan.beds or plan.runs
   std::string dir;
   TaskState state{TaskState::pending};
@@ -72,10 +82,23 @@ struct Task {
 
 std::string log_of(const Task& t) { return t.dir + "/log.txt"; }
 
+const char* engine_name(bool liggghts) { return liggghts ? "liggghts" : "malt-sim"; }
+
 /// The child's command line: this binary, one `prepare` or `run`.
 std::vector<std::string> child_arguments(const Task& t, const StudyPlan& plan, const std::vector<Task>& beds,
                                          const StudyOptions& opt, bool stop_this_one, int threads) {
   std::vector<std::string> a = {"malt-sim"};
+  if (t.liggghts) {
+    // Always from the scene on the bed: this engine has no checkpoint to
+    // resume from, and no --stop-after-steps (a checkpoint.bin left by an
+    // earlier run on our engine is not its own).
+    a.insert(a.end(), {"run", t.dir + "/scene.toml", "--bed", beds[plan.runs[t.index].bed].dir + "/bed.bin",
+                       "--ranks", std::to_string(opt.ranks)});
+    const std::vector<std::string> rest = liggghts_run_arguments(opt);
+    a.insert(a.end(), rest.begin(), rest.end());
+    a.insert(a.end(), {"--out", t.dir, "--quiet"});
+    return a;
+  }
   if (t.is_bed) {
     a.insert(a.end(), {"prepare", t.dir + "/scene.toml"});
   } else {
@@ -134,6 +157,22 @@ long steps_from_log(const std::string& log) {
   std::size_t from = at;
   while (from > 0 && std::isdigit(static_cast<unsigned char>(text[from - 1]))) --from;
   return from == at ? -1 : std::stol(text.substr(from, at - from));
+}
+
+/// "liggghts" or "malt-sim": the first word of the engine a finished run's
+/// header names (a complete run is skipped whatever ran it, so the options
+/// of this invocation need not say), or `assigned` if the log has none.
+std::string engine_that_ran(const std::string& run_lcm, const std::string& assigned) {
+  lcmlog::EventLogReader log;
+  if (!log.open(run_lcm)) return assigned;
+  lcmlog::Event e;
+  while (log.next(e)) {
+    if (e.channel != channels::dem_header) continue;
+    malt_rt::dem_run_header_t h;
+    if (h.decode(e.data.data(), 0, static_cast<int>(e.data.size())) < 0) break;
+    return h.engine.rfind("liggghts", 0) == 0 ? "liggghts" : "malt-sim";
+  }
+  return assigned;
 }
 
 std::string fmt_seconds(double s) {
@@ -248,7 +287,7 @@ struct Study {
       while (!g_stop && running < static_cast<std::size_t>(jobs)) {
         Task* t = next_ready();
         if (t == nullptr) break;
-        const bool stop_this = !t->is_bed && opt.stop_one_after_steps > 0 && !stop_used &&
+        const bool stop_this = !t->is_bed && !t->liggghts && opt.stop_one_after_steps > 0 && !stop_used &&
                                checkpoint_to_resume(t->dir).empty();
         stop_used = stop_used || stop_this;
         // A bed that is the only task left to start and the only one running
@@ -294,7 +333,7 @@ struct Study {
 
   bool write_results(std::string& error) {
     nlohmann::json conditions = nlohmann::json::array(), bed_list = nlohmann::json::array();
-    std::string csv = "condition,seed,status,run_dir,wall_s,steps,particles,failure_mode,log\n";
+    std::string csv = "condition,seed,status,run_dir,wall_s,steps,particles,failure_mode,log,engine\n";
     std::vector<std::string> logs;
     for (const Task& t : beds) {
       const PlannedBed& b = plan.beds[t.index];
@@ -309,6 +348,8 @@ struct Study {
       if (complete) logs.push_back(t.dir + "/run.lcm");
       const long steps = complete ? steps_from_log(log_of(t)) : -1;
       const long particles = o.particles > 0 ? o.particles : plan.beds[r.bed].particles;
+      const std::string engine = complete ? engine_that_ran(t.dir + "/run.lcm", engine_name(t.liggghts))
+                                          : engine_name(t.liggghts);
       nlohmann::json j = {{"condition", r.label},
                           {"type", std::string(1, r.condition.type)},
                           {"cohesion", r.condition.cohesive ? "cohesive" : "dry"},
@@ -318,6 +359,7 @@ struct Study {
                           {"seed", r.condition.seed},
                           {"bed", plan.beds[r.bed].label},
                           {"status", state_name(t.state)},
+                          {"engine", engine},
                           {"run_dir", t.dir},
                           {"log", log_of(t)},
                           {"failure_mode", mode},
@@ -328,10 +370,11 @@ struct Study {
       if (o.found) j["wall_s"] = o.wall_time;
       if (steps >= 0) j["steps"] = steps;
       conditions.push_back(j);
-      char row[512];
-      std::snprintf(row, sizeof row, "%s,%u,%s,%s,%s,%s,%ld,%s,%s\n", r.label.c_str(), r.condition.seed,
+      char row[1024];
+      std::snprintf(row, sizeof row, "%s,%u,%s,%s,%s,%s,%ld,%s,%s,%s\n", r.label.c_str(), r.condition.seed,
                     state_name(t.state), t.dir.c_str(), o.found ? std::to_string(o.wall_time).c_str() : "",
-                    steps >= 0 ? std::to_string(steps).c_str() : "", particles, mode, log_of(t).c_str());
+                    steps >= 0 ? std::to_string(steps).c_str() : "", particles, mode, log_of(t).c_str(),
+                    engine.c_str());
       csv += row;
     }
     const nlohmann::json study = {{"study", spec.name},
@@ -379,7 +422,115 @@ bool load_plan(const StudyOptions& opt, StudySpec& spec, StudyPlan& plan, std::s
   return plan_study(spec, conditions, base_text, base_source, plan, error);
 }
 
+/// Whether these options send any condition to LIGGGHTS (--batch writes
+/// LIGGGHTS jobs, so it does unless told otherwise).
+bool wants_liggghts(const StudyOptions& opt) {
+  return opt.engine == "liggghts" || !opt.liggghts_selects.empty() || (opt.engine.empty() && !opt.batch.empty());
+}
+
+/// Options that contradict each other or are out of range; "" when none.
+std::string option_error(const StudyOptions& opt) {
+  if (opt.threads_per_job < 1 || opt.jobs < 0 || opt.stop_one_after_steps < 0)
+    return "--jobs must be >= 0 (0: one per core), --threads-per-job >= 1";
+  if (!opt.engine.empty() && opt.engine != "malt-sim" && opt.engine != "liggghts")
+    return "--engine must be malt-sim or liggghts (got " + opt.engine + ")";
+  if (opt.engine == "malt-sim" && !opt.liggghts_selects.empty())
+    return "--liggghts-select sends conditions to LIGGGHTS: not with --engine malt-sim";
+  if (!opt.batch.empty() && opt.engine == "malt-sim")
+    return "--batch writes LIGGGHTS jobs: not with --engine malt-sim (for our engine on a cluster node, run "
+           "malt-sim study itself in one job)";
+  if (!wants_liggghts(opt) && (opt.ranks != 1 || !opt.hostfile.empty() || !opt.mpirun_args.empty() ||
+                               opt.allow_substitutes))
+    return "--ranks, --hostfile, --mpirun-arg and --allow-substitutes are for conditions sent to LIGGGHTS "
+           "(--engine liggghts, --liggghts-select or --batch)";
+  if (opt.ranks < 1) return "--ranks must be at least 1";
+  std::error_code ec;
+  if (!opt.hostfile.empty() && !std::filesystem::is_regular_file(opt.hostfile, ec))
+    return "--hostfile " + opt.hostfile + ": no such file";
+  if (opt.batch.empty() && (opt.cpus_per_bed != 1 || !opt.time_limit.empty() || !opt.partition.empty()))
+    return "--cpus-per-bed, --time-limit and --partition are for --batch";
+  return opt.batch.empty() ? "" : batch_option_error(opt);
+}
+
+/// add_selection for one --liggghts-select: the same keys, values and
+/// checks, with its messages and the selection's `where` naming the option
+/// the user gave rather than --select.
+bool add_liggghts_selection(const std::string& option, StudySelection& select, std::string& error) {
+  if (!add_selection(option, select, error)) {
+    if (error.rfind("--select ", 0) == 0) error = "--liggghts-" + error.substr(2);
+    return false;
+  }
+  select.where[option.substr(0, option.find('='))] = "--liggghts-select " + option;
+  return true;
+}
+
+/// Which of plan.runs go to LIGGGHTS: all of them with --engine liggghts
+/// (or --batch) and no --liggghts-select; with --liggghts-select, those
+/// that the study's own matching keeps once the --liggghts-select options
+/// are added to its selection (a copy of the study, compared by label).
+/// A --liggghts-select that keeps none of the study's conditions, alone or
+/// with the others, is an error naming it.
+bool choose_engines(const StudyOptions& opt, const StudySpec& spec, const StudyPlan& plan,
+                    std::vector<bool>& on_liggghts, std::string& error) {
+  on_liggghts.assign(plan.runs.size(), wants_liggghts(opt));
+  if (opt.liggghts_selects.empty()) return true;
+  const auto mark = [&](const std::vector<std::string>& selects, std::vector<bool>& kept) {
+    StudySpec copy = spec;
+    for (const std::string& s : selects)
+      if (!add_liggghts_selection(s, copy.select, error)) return false;
+    std::vector<StudyCondition> conditions;
+    std::string none;  // an empty result is reported below, against the study's selection
+    std::set<std::string> labels;
+    if (select_conditions(copy, conditions, none))
+      for (const StudyCondition& c : conditions) labels.insert(condition_label(c));
+    bool any = false;
+    kept.assign(plan.runs.size(), false);
+    for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+      kept[i] = labels.count(plan.runs[i].label) > 0;
+      any = any || kept[i];
+    }
+    if (!any)
+      error = (selects.size() == 1 ? "--liggghts-select " + selects.front() + " keeps"
+                                   : std::string("the --liggghts-select options together keep")) +
+              " none of the study's " + std::to_string(plan.runs.size()) + " selected conditions";
+    return any;
+  };
+  std::vector<bool> alone;
+  for (const std::string& s : opt.liggghts_selects)
+    if (!mark({s}, alone)) return false;
+  return mark(opt.liggghts_selects, on_liggghts);
+}
+
+/// mpirun and liggghts in PATH when some condition is to run on LIGGGHTS
+/// here: else every such condition would fail the same way, one log each.
+bool liggghts_installed(const std::vector<Task>& runs) {
+  bool needed = false;
+  for (const Task& t : runs) needed = needed || (t.liggghts && t.state != TaskState::done);
+  if (!needed) return true;
+  bool ok = true;
+  if (find_in_path("mpirun").empty()) {
+    report("conditions go to LIGGGHTS, but mpirun is not in PATH (Debian: apt-get install openmpi-bin)");
+    ok = false;
+  }
+  if (find_in_path("liggghts").empty()) {
+    report("conditions go to LIGGGHTS, but liggghts is not in PATH (Debian: apt-get install liggghts)");
+    ok = false;
+  }
+  return ok;
+}
+
 }  // namespace
+
+std::vector<std::string> liggghts_run_arguments(const StudyOptions& opt) {
+  std::vector<std::string> a = {"--engine", "liggghts"};
+  if (!opt.hostfile.empty()) a.insert(a.end(), {"--hostfile", absolute_directory(opt.hostfile)});
+  // One word each, with "=": an argument that starts with a dash would be
+  // read as malt-sim's own option otherwise.
+  for (const std::string& m : opt.mpirun_args) a.push_back("--mpirun-arg=" + m);
+  if (opt.allow_substitutes) a.push_back("--allow-substitutes");
+  if (!opt.lcm_url.empty()) a.insert(a.end(), {"--lcm-url", opt.lcm_url});
+  return a;
+}
 
 ExitCode run_study(const StudyOptions& opt) {
   StudySpec spec;
@@ -389,10 +540,17 @@ ExitCode run_study(const StudyOptions& opt) {
     report(error);
     return ExitCode::bad_input;
   }
-  if (opt.threads_per_job < 1 || opt.jobs < 0 || (opt.stop_one_after_steps < 0)) {
-    report("--jobs must be >= 0 (0: one per core), --threads-per-job >= 1");
+  if (const std::string e = option_error(opt); !e.empty()) {
+    report(e);
     return ExitCode::bad_input;
   }
+  std::vector<bool> on_liggghts;
+  if (!choose_engines(opt, spec, plan, on_liggghts, error)) {
+    report(error);
+    return ExitCode::bad_input;
+  }
+  std::size_t liggghts_count = 0;
+  for (bool l : on_liggghts) liggghts_count += l ? 1 : 0;
   if (opt.lcm_url.rfind("file://", 0) == 0) {
     // Every child would open the same file for writing: the runs would
     // overwrite each other. The study's own log is the file to read.
@@ -402,7 +560,9 @@ ExitCode run_study(const StudyOptions& opt) {
   }
   const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
   Study s{opt, spec, plan, opt.out_dir.empty() ? "out/study/" + spec.name : opt.out_dir, {}, {}, 1, false};
-  s.jobs = opt.jobs > 0 ? opt.jobs : std::max(1, static_cast<int>(cores) / opt.threads_per_job);
+  // A LIGGGHTS condition keeps --ranks cores busy, ours --threads-per-job.
+  const int cores_per_job = std::max(opt.threads_per_job, liggghts_count > 0 ? opt.ranks : 1);
+  s.jobs = opt.jobs > 0 ? opt.jobs : std::max(1, static_cast<int>(cores) / cores_per_job);
 
   for (std::size_t b = 0; b < plan.beds.size(); ++b) {
     Task t;
@@ -417,6 +577,7 @@ ExitCode run_study(const StudyOptions& opt) {
   for (std::size_t r = 0; r < plan.runs.size(); ++r) {
     Task t;
     t.index = r;
+    t.liggghts = on_liggghts[r];
     t.dir = s.out + "/runs/" + plan.runs[r].label;
     t.cost = plan.runs[r].cost;
     if (read_run_outcome(t.dir + "/run.lcm").status == 0) t.state = TaskState::done;
@@ -438,18 +599,26 @@ ExitCode run_study(const StudyOptions& opt) {
               spec.name.c_str(), plan.runs.size(), plan.beds.size(), plan.runs.size() - to_run, to_run,
               spec.measured_failure_mode ? "measured ([strain_rate] on)" : "Table 7 (A, B punching; C, D general)",
               cost, bed_cost, kNsPerParticleStep, s.jobs, opt.threads_per_job, fmt_seconds(seconds).c_str());
+  if (liggghts_count > 0)
+    std::printf("engines: %zu condition(s) on LIGGGHTS (%d MPI rank(s) each, beds prepared by malt-sim), %zu on "
+                "malt-sim\n", liggghts_count, opt.ranks, plan.runs.size() - liggghts_count);
   if (opt.dry_run) {
     for (const PlannedBed& b : plan.beds)
       std::printf("  bed %s: box %.1f mm, height %.1f mm, %ld grains, %.3g particle-steps to prepare\n",
                   b.label.c_str(), b.box * 1e3, b.height * 1e3, b.particles, b.cost);
     // Every condition with its own estimate, so one that costs too much at
     // this scale is seen and left out by a selection, not dropped unseen.
-    for (const PlannedRun& r : plan.runs)
-      std::printf("  run %s: target depth %.1f mm, %.3g particle-steps, about %s on one core\n", r.label.c_str(),
-                  r.target_depth * 1e3, r.cost, fmt_seconds(r.cost * kNsPerParticleStep * 1e-9).c_str());
+    for (const Task& t : s.runs) {
+      const PlannedRun& r = plan.runs[t.index];
+      std::printf("  run %s on %s: target depth %.1f mm, %.3g particle-steps, about %s on one core\n",
+                  r.label.c_str(), engine_name(t.liggghts), r.target_depth * 1e3, r.cost,
+                  fmt_seconds(r.cost * kNsPerParticleStep * 1e-9).c_str());
+    }
     return ExitCode::done;
   }
 
+  // --batch runs nothing here: the cluster's nodes need them, this one need not.
+  if (opt.batch.empty() && !liggghts_installed(s.runs)) return ExitCode::failed;
   OutputDirectory directory;  // the study's own folder; each child locks its subfolder
   if (!directory.open(s.out, "malt-sim study", error)) {
     report(error);
@@ -471,6 +640,20 @@ ExitCode run_study(const StudyOptions& opt) {
       report(error);
       return ExitCode::failed;
     }
+  }
+  if (!opt.batch.empty()) {
+    // The scenes above are the ones a later malt-sim study on this folder
+    // checks against; the scripts only run them.
+    StudyBatch batch{spec.name, absolute_directory(s.out), {}, {}};
+    for (const PlannedBed& b : plan.beds) batch.beds.push_back(b.label);
+    for (const Task& t : s.runs)
+      batch.runs.push_back({plan.runs[t.index].label, plan.beds[plan.runs[t.index].bed].label, t.liggghts,
+                            t.state == TaskState::done});
+    if (!write_study_batch(opt, batch, error)) {
+      report(error);
+      return ExitCode::failed;
+    }
+    return ExitCode::done;
   }
 
   const bool launched_all = s.run_all();
