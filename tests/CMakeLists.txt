@@ -185,6 +185,15 @@ if(TARGET malt_sim AND TARGET malt_sim_study)
     add_dependencies(test_study_runs malt_cli)
   endif()
 endif()
+if(TARGET malt_sim AND NOT CMAKE_CROSSCOMPILING)
+  # malt-sim study --batch slurm: the scripts generated and checked, submit.sh
+  # against a fake sbatch; then (real LIGGGHTS) every array task run as plain
+  # bash, the merge, and --liggghts-select. ~20 s. Exit 77 = skipped (no liggghts).
+  add_test(NAME study_batch_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/study_batch_cli.sh $<TARGET_FILE:malt_sim>
+                   ${PROJECT_SOURCE_DIR}/sim/studies/ci_tiny.toml)
+  set_tests_properties(study_batch_cli PROPERTIES LABELS liggghts PROCESSORS 2 TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()
 if(TARGET malt_identify)  # not in the firmware-only cross builds
   # `malt identify`'s inputs: candump and DEM LCM logs of known answer, bad lines named.
   malt_test(test_identify_input LABEL unit SOURCES estimator/test_identify_input.cpp LIBS malt_identify)
@@ -235,6 +244,12 @@ if(TARGET malt_sim_io)
                      $<TARGET_FILE:malt_cli> ${CMAKE_CURRENT_SOURCE_DIR}/sim/liggghts_tiny_scene.toml)
     set_tests_properties(liggghts_engine_runs PROPERTIES LABELS liggghts PROCESSORS 2 TIMEOUT 300
                          SKIP_RETURN_CODE 77)
+    # Both engines on the same three tiny beds: the engines differ by no more
+    # than the seeds do (scripts/liggghts_cross_check.py --check). Exit 77 = skipped.
+    add_test(NAME liggghts_cross_check
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/liggghts_cross_check.sh $<TARGET_FILE:malt_sim>
+                     $<TARGET_FILE:malt_cli> ${CMAKE_CURRENT_SOURCE_DIR}/sim/liggghts_tiny_scene.toml)
+    set_tests_properties(liggghts_cross_check PROPERTIES LABELS liggghts TIMEOUT 300 SKIP_RETURN_CODE 77)
   endif()
 endif()
 
