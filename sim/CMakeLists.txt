@@ -65,7 +65,7 @@ malt_warnings(malt_sim)
 # Output meshes and snapshots (STL, legacy VTK) and the LIGGGHTS deck of a
 # scene. Uses the Scene struct only (no TOML parsing): the engine suffices.
 add_library(malt_sim_io geometry/intruder_mesh.cpp io/vtk_writer.cpp liggghts/deck_writer.cpp
-  liggghts/liggghts_log.cpp)
+  liggghts/liggghts_log.cpp liggghts/liggghts_resume.cpp)
 target_include_directories(malt_sim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(malt_sim_io PUBLIC malt_sim_engine malt_files)
 malt_warnings(malt_sim_io)

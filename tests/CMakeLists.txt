@@ -244,6 +244,11 @@ if(TARGET malt_sim_io)
                      $<TARGET_FILE:malt_cli> ${CMAKE_CURRENT_SOURCE_DIR}/sim/liggghts_tiny_scene.toml)
     set_tests_properties(liggghts_engine_runs PROPERTIES LABELS liggghts PROCESSORS 2 TIMEOUT 300
                          SKIP_RETURN_CODE 77)
+    # Interrupted with SIGTERM mid-penetration, then --resume from a restart file. Exit 77 = skipped.
+    add_test(NAME liggghts_engine_resume
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/liggghts_engine_resume.sh $<TARGET_FILE:malt_sim>
+                     $<TARGET_FILE:malt_cli> ${CMAKE_CURRENT_SOURCE_DIR}/sim/liggghts_tiny_scene.toml)
+    set_tests_properties(liggghts_engine_resume PROPERTIES LABELS liggghts TIMEOUT 300 SKIP_RETURN_CODE 77)
     # Both engines on the same three tiny beds: the engines differ by no more
     # than the seeds do (scripts/liggghts_cross_check.py --check). Exit 77 = skipped.
     add_test(NAME liggghts_cross_check

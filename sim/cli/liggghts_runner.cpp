@@ -13,6 +13,8 @@
 
 #include "atomic_file.hpp"
 #include "cli/child_process.hpp"
+#include "liggghts/liggghts_resume.hpp"
+#include "input_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/liggghts_result.hpp"
 #include "io/live_stream.hpp"
@@ -29,6 +31,8 @@ namespace {
 
 constexpr const char* kDeck = "in.penetration";
 constexpr const char* kLog = "log.liggghts";
+constexpr const char* kResumeLog = "log.resume";   // a resumed run's (the first run's log stays)
+constexpr const char* kScene = "scene.toml";       // the scene, kept for --resume
 constexpr const char* kScreen = "screen.txt";
 constexpr const char* kForces = "force.dat";
 // The progress line at most once per this wall time [s] (as our engine's).
@@ -88,6 +92,7 @@ struct Watch {
   std::vector<Sample> pending;  ///< force samples waiting for the bed's measures (the header needs them)
   std::string error;            ///< a force file or log that cannot be read: the run stops
   long forces_line{0};
+  long last_step{-1};  ///< of the last force sample: restart files before the newest complete one can go
 };
 
 // New log lines and force samples; samples are published once the bed is known.
@@ -111,6 +116,7 @@ void read_new_output(Watch& w) {
       return;
     }
     if (is_sample) w.pending.push_back(liggghts_sample(w.scene, f));
+    if (is_sample) w.last_step = f.step;
   }
   if (!w.seen.bed_measured) return;
   RunState& st = w.run.state();
@@ -164,7 +170,8 @@ class Progress {
 
 // run.json: what ran, with which substitutes, and how it ended.
 bool write_run_json(const std::string& dir, const std::vector<std::string>& argv, const LiggghtsRunOptions& lo,
-                    const std::vector<LiggghtsSubstitute>& subs, const std::string& bed, const Watch& w,
+                    const std::vector<LiggghtsSubstitute>& subs, const std::string& bed, long resumed_step,
+                    const Watch& w,
                     const std::string& status,
                     const std::string& message, double wall, std::string& error) {
   nlohmann::json j;
@@ -175,6 +182,7 @@ bool write_run_json(const std::string& dir, const std::vector<std::string>& argv
   j["command"] = argv;
   j["deck"] = dir + "/" + kDeck;
   j["bed"] = bed;  // "": LIGGGHTS rained and settled its own
+  if (resumed_step >= 0) j["resumed_from_step"] = resumed_step;  // this process began at restart.STEP
   j["substitutes"] = nlohmann::json::array();
   for (const LiggghtsSubstitute& s : subs)
     j["substitutes"].push_back({{"key", s.key}, {"paper", s.paper}, {"model", s.model}, {"substitute", s.substitute}});
@@ -204,11 +212,43 @@ void show_failure(const Watch& w, const std::string& dir) {
   std::fprintf(stderr, "  deck: %s/%s, log: %s/%s\n", dir.c_str(), kDeck, dir.c_str(), kLog);
 }
 
+// --resume PATH: the run folder (PATH itself, or the folder of a file in it).
+std::string resumed_folder(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return path;
+  const std::string parent = std::filesystem::path(path).parent_path().string();
+  return parent.empty() ? "." : parent;
+}
+
+// Before a resumed run starts: the newest complete restart file, the bed's
+// measures from the first run's log, force.dat cut back to that restart.
+bool prepare_resume(const std::string& dir, const std::string& forces, long& step, LiggghtsLog& first,
+                    std::string& error) {
+  step = resumable_restart_step(dir, forces, error);
+  if (step < 0) return false;
+  std::string text;
+  if (!read_input_file(dir + "/" + kLog, "LIGGGHTS log", InputKind::regular_file, text, error)) return false;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    first.feed(text.substr(at, end - at));
+    at = end + 1;
+  }
+  if (!first.bed_measured) {
+    error = dir + "/" + kLog + ": no \"MALT bed: psi = ..., surface = ... m\" line: the first run never reached "
+            "the penetration; run the scene again from its start";
+    return false;
+  }
+  return keep_forces_up_to(forces, step, error);
+}
+
 }  // namespace
 
 ExitCode run_liggghts(const RunnerOptions& opt, const LiggghtsRunOptions& lo) {
-  if (!opt.resume_path.empty() || opt.prepare_only) {
-    report("--engine liggghts runs a scene file from its start or on a --bed (no --resume or prepare yet)");
+  const bool resuming = !opt.resume_path.empty();
+  if (opt.prepare_only) {
+    report("--engine liggghts has no prepare: malt-sim prepare makes a bed for it (--bed)");
     return ExitCode::bad_input;
   }
   if (opt.out_given && opt.out_dir.empty()) {
@@ -224,17 +264,32 @@ ExitCode run_liggghts(const RunnerOptions& opt, const LiggghtsRunOptions& lo) {
     report("--hostfile " + lo.hostfile + ": no such file");
     return ExitCode::bad_input;
   }
+  // Resumed: the folder's own copy of the scene, and the folder itself.
+  const std::string resume_dir = resuming ? resumed_folder(opt.resume_path) : "";
+  if (resuming && !opt.bed_path.empty()) {
+    report("--bed with --resume: the restart file holds the grains");
+    return ExitCode::bad_input;
+  }
+  if (resuming && opt.out_given && !std::filesystem::equivalent(opt.out_dir, resume_dir, ec)) {
+    report("--resume " + opt.resume_path + " writes into its run's folder " + resume_dir +
+           "; --out cannot move a LIGGGHTS run");
+    return ExitCode::bad_input;
+  }
+  const std::string scene_path = resuming ? resume_dir + "/" + kScene : opt.scene_path;
   Scene scene;
-  std::string error;
-  if (!load_scene(opt.scene_path, scene, error)) {
-    report(error);
+  std::string scene_text, error;
+  if (!read_scene_text(scene_path, scene_text, error) || !parse_scene(scene_text, scene_path, scene, error)) {
+    report(error + (resuming ? " (the scene a LIGGGHTS run keeps in its folder for --resume)" : ""));
     return ExitCode::bad_input;
   }
   if (scene.repose.present) {
-    report(opt.scene_path + ": has a [repose] section: it is a sand pile, which the LIGGGHTS engine does not run");
+    report(scene_path + ": has a [repose] section: it is a sand pile, which the LIGGGHTS engine does not run");
     return ExitCode::bad_input;
   }
-  if (opt.out_given) scene.output.directory = opt.out_dir;
+  if (resuming)
+    scene.output.directory = resume_dir;
+  else if (opt.out_given)
+    scene.output.directory = opt.out_dir;
   if (!opt.lcm_url.empty()) scene.output.lcm_url = opt.lcm_url;
   const std::vector<LiggghtsSubstitute> subs = liggghts_substitutes(scene);
   if (!substitutes_allowed(subs, lo.allow_substitutes)) return ExitCode::bad_input;
@@ -247,27 +302,47 @@ ExitCode run_liggghts(const RunnerOptions& opt, const LiggghtsRunOptions& lo) {
     return directory.in_use() ? ExitCode::in_use : ExitCode::failed;
   }
   const std::string dir = directory.path();
-  // An earlier run's output in the folder would be read as this run's.
-  for (const char* name : {kLog, kScreen, kForces, "run.json", "bed.data", "bed_as_read.txt"})
-    std::filesystem::remove(directory.file(name), ec);
-  // --bed: our prepared bed, checked against the scene as for our engine, becomes bed.data.
+  std::filesystem::remove(directory.file("run.json"), ec);  // written last: a run.json says the run ended
+  std::filesystem::remove(directory.file(kResumeLog), ec);
+  long resumed_step = -1;
+  LiggghtsLog first_run;
+  LiggghtsDeckPlan plan;
   std::unique_ptr<PenetrationRun> bed_run;
-  LiggghtsBed bed;
-  if (!opt.bed_path.empty()) {
-    std::string bytes;
-    bed_run = std::make_unique<PenetrationRun>(scene);
-    if (!read_checkpoint_file(opt.bed_path, bytes, error) ||
-        !open_prepared_bed(bytes, opt.bed_path, scene, *bed_run, error)) {
-      report("bed " + opt.bed_path + " cannot be used for " + scene.name + ": " + error);
+  if (resuming) {
+    if (!prepare_resume(dir, directory.file(kForces), resumed_step, first_run, error)) {
+      report(error);
+      return ExitCode::failed;
+    }
+    plan = liggghts_deck_plan(scene);
+  } else {
+    // An earlier run's output in the folder would be read as this run's.
+    for (const char* name : {kLog, kScreen, kForces, "bed.data", "bed_as_read.txt"})
+      std::filesystem::remove(directory.file(name), ec);
+    for (long step : liggghts_restart_steps(dir))
+      std::filesystem::remove(directory.file("restart." + std::to_string(step)), ec);
+    // --bed: our prepared bed, checked against the scene as for our engine, becomes bed.data.
+    LiggghtsBed bed;
+    if (!opt.bed_path.empty()) {
+      std::string bytes;
+      bed_run = std::make_unique<PenetrationRun>(scene);
+      if (!read_checkpoint_file(opt.bed_path, bytes, error) ||
+          !open_prepared_bed(bytes, opt.bed_path, scene, *bed_run, error)) {
+        report("bed " + opt.bed_path + " cannot be used for " + scene.name + ": " + error);
+        return ExitCode::bad_input;
+      }
+      bed = {&bed_run->world().particles(), bed_run->state().bed.packing_fraction,
+             bed_run->state().bed.surface_height};
+    }
+    if (!write_liggghts_deck(scene, dir, plan, error, bed_run ? &bed : nullptr)) {
+      report(error);
       return ExitCode::bad_input;
     }
-    bed = {&bed_run->world().particles(), bed_run->state().bed.packing_fraction,
-           bed_run->state().bed.surface_height};
-  }
-  LiggghtsDeckPlan plan;
-  if (!write_liggghts_deck(scene, dir, plan, error, bed_run ? &bed : nullptr)) {
-    report(error);
-    return ExitCode::bad_input;
+    // The scene as given, for --resume (a study's run folder holds it already).
+    const bool same = std::filesystem::equivalent(scene_path, directory.file(kScene), ec);
+    if (!same && !write_file_atomically(directory.file(kScene), scene_text, error)) {
+      report(error);
+      return ExitCode::failed;
+    }
   }
   LiveStream stream;
   if (!stream.open(scene.output.lcm_url, engine_label("", lo.ranks, subs))) {
@@ -284,7 +359,17 @@ ExitCode run_liggghts(const RunnerOptions& opt, const LiggghtsRunOptions& lo) {
   argv.push_back(liggghts);
   // Not -screen none: LIGGGHTS 3.8's insertion writes to the screen unchecked
   // and crashes without one; the screen goes to screen.txt.
-  for (const char* a : {"-in", kDeck, "-log", kLog, "-echo", "none"}) argv.push_back(a);
+  if (resuming) {
+    char measures[64];
+    for (const char* a : {"-in", kLiggghtsResumeDeck, "-log", kResumeLog, "-echo", "none"}) argv.push_back(a);
+    argv.insert(argv.end(), {"-var", "restart_file", "restart." + std::to_string(resumed_step)});
+    std::snprintf(measures, sizeof measures, "%.17g", first_run.packing);
+    argv.insert(argv.end(), {"-var", "psi0", measures});
+    std::snprintf(measures, sizeof measures, "%.17g", first_run.surface);
+    argv.insert(argv.end(), {"-var", "zsurf0", measures});
+  } else {
+    for (const char* a : {"-in", kDeck, "-log", kLog, "-echo", "none"}) argv.push_back(a);
+  }
   if (!opt.quiet) {
     std::string line;
     for (const std::string& a : argv) line += " " + a;
@@ -292,7 +377,7 @@ ExitCode run_liggghts(const RunnerOptions& opt, const LiggghtsRunOptions& lo) {
   }
 
   PenetrationRun run(scene);  // no grains: a carrier for the header and the samples
-  Watch w{scene, run, stream, GrowingFile(directory.file(kLog)), GrowingFile(directory.file(kForces)), {}, {},
+  Watch w{scene, run, stream, GrowingFile(directory.file(resuming ? kResumeLog : kLog)), GrowingFile(directory.file(kForces)), {}, {},
           {}, 0};
   g_stop.store(false);
   std::signal(SIGINT, on_liggghts_signal);
@@ -313,7 +398,9 @@ ExitCode run_liggghts(const RunnerOptions& opt, const LiggghtsRunOptions& lo) {
       child.stop(kStopGraceSeconds);
       break;
     }
+    const long last_step = w.last_step;
     read_new_output(w);
+    if (w.last_step != last_step) remove_stale_restarts(dir, w.last_step);
     stream.set_engine(engine_label(w.seen.version, lo.ranks, subs));
     if (!opt.quiet) progress.print_if_due(w);
     std::this_thread::sleep_for(std::chrono::duration<double>(lo.poll_s));
@@ -321,6 +408,7 @@ ExitCode run_liggghts(const RunnerOptions& opt, const LiggghtsRunOptions& lo) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   read_new_output(w);  // what it wrote before it ended
+  remove_stale_restarts(dir, w.last_step);
   if (!w.seen.bed_measured && !w.pending.empty() && w.error.empty())
     w.error = dir + "/" + kLog + ": force samples but no \"MALT bed: psi = ..., surface = ... m\" line";
   const std::string engine = engine_label(w.seen.version, lo.ranks, subs);
@@ -334,7 +422,8 @@ ExitCode run_liggghts(const RunnerOptions& opt, const LiggghtsRunOptions& lo) {
   if (interrupted) {
     status = run_end_status::interrupted;
     state = "interrupted";
-    message = "interrupted: LIGGGHTS stopped (" + child.status() + "); no resume for this engine yet";
+    message = "interrupted: LIGGGHTS stopped (" + child.status() + "); resume with malt-sim run --engine liggghts "
+              "--resume " + dir;
     rc = ExitCode::interrupted;
   } else if (!w.error.empty()) {
     status = run_end_status::failed;
@@ -354,7 +443,7 @@ ExitCode run_liggghts(const RunnerOptions& opt, const LiggghtsRunOptions& lo) {
     rc = ExitCode::failed;
   }
   if (!write_results(run, dir, status, wall, message, error, engine) ||
-      !write_run_json(dir, argv, lo, subs, opt.bed_path, w, state, message, wall, error)) {
+      !write_run_json(dir, argv, lo, subs, opt.bed_path, resumed_step, w, state, message, wall, error)) {
     report(error);
     return ExitCode::failed;
   }

@@ -27,7 +27,8 @@ struct LiggghtsRunOptions {
 /// effects without allow_substitutes; failed when mpirun or liggghts is
 /// missing, when LIGGGHTS fails, or when its force file stops short of the
 /// target depth (the run is then marked failed, "incomplete"); interrupted
-/// after SIGINT/SIGTERM (LIGGGHTS stopped; no resume for this engine yet).
+/// after SIGINT/SIGTERM (LIGGGHTS stopped; --resume DIR goes on from its
+/// newest complete restart file).
 ExitCode run_liggghts(const RunnerOptions& options, const LiggghtsRunOptions& liggghts);
 
 }  // namespace malt::sim

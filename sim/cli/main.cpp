@@ -1,6 +1,7 @@
 // malt-sim: the DEM simulator of the paper's penetration experiments.
 //   malt-sim run SCENE.toml [--out DIR] [--lcm-url URL] [--threads N] [--force]
 //   malt-sim run --resume DIR/checkpoint.bin     (writes into DIR again unless --out)
+//   malt-sim run --resume DIR --engine liggghts  (a LIGGGHTS run from its newest complete restart file)
 //   malt-sim run SCENE.toml --engine liggghts --ranks N [--hostfile F] [--mpirun-arg=ARG]... [--allow-substitutes]
 //                           [--bed DIR/bed.bin]   (our settled bed, read by LIGGGHTS)
 //       the scene's deck under mpirun, the same outputs (docs/simulator.md, "LIGGGHTS")

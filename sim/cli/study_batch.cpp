@@ -108,8 +108,9 @@ std::string runs_script(const StudyOptions& opt, const StudyBatch& b, const std:
          "# of runs.txt (task i: line i+1, \"<condition> <bed>\"), each `malt-sim run --engine\n"
          "# liggghts` on --ntasks MPI ranks, on the bed beds.sbatch prepared. A condition\n"
          "# whose run.json says complete exits 0 at once (malt-sim run writes run.json last,\n"
-         "# after run.lcm, and removes it when it starts); any other starts again from its\n"
-         "# scene (LIGGGHTS runs have no checkpoint). Written by malt-sim study --batch\n"
+         "# after run.lcm, and removes it when it starts); one an earlier task left with\n"
+         "# restart files resumes from them (run --resume), falling back to its scene if\n"
+         "# that fails; any other starts from its scene. Written by malt-sim study --batch\n"
          "# slurm (docs/study-cluster.md); submit.sh submits it after the beds.\n" +
          header(opt, b, "runs",
                 {"--array=0-" + std::to_string(count - 1), "--ntasks=" + std::to_string(opt.ranks),
@@ -133,10 +134,19 @@ std::string runs_script(const StudyOptions& opt, const StudyBatch& b, const std:
          "# needed. Sites that launch MPI programs with srun only (srun --mpi=pmix\n"
          "# liggghts ...) run the deck by hand instead: malt-sim-deck, srun, then malt-sim\n"
          "# import-liggghts (docs/simulator.md, \"The manual path\").\n"
-         "rc=0\n"
-         "\"$SIM\" run \"$dir/scene.toml\" --bed \"$OUT/beds/$bed/bed.bin\" --out \"$dir\" --quiet --ranks "
-         "\"${SLURM_NTASKS:-" + std::to_string(opt.ranks) + "}\"" + words(liggghts_run_arguments(opt)) +
+         "ranks=${SLURM_NTASKS:-" + std::to_string(opt.ranks) + "}\n"
+         "rc=1\n"
+         "if ls \"$dir\"/restart.* > /dev/null 2>&1; then\n"
+         "  rc=0\n"
+         "  \"$SIM\" run --resume \"$dir\" --quiet --ranks \"$ranks\"" + words(liggghts_run_arguments(opt)) +
          " >> \"$dir/log.txt\" 2>&1 || rc=$?\n"
+         "fi\n"
+         "# 1: no restart file, or the resume failed (an interrupted one, 3, is left for the next task).\n"
+         "if [ \"$rc\" = 1 ]; then\n"
+         "  rc=0\n"
+         "  \"$SIM\" run \"$dir/scene.toml\" --bed \"$OUT/beds/$bed/bed.bin\" --out \"$dir\" --quiet --ranks \"$ranks\"" +
+         words(liggghts_run_arguments(opt)) + " >> \"$dir/log.txt\" 2>&1 || rc=$?\n"
+         "fi\n"
          "echo \"$label: malt-sim run --engine liggghts exit $rc\"\n"
          "exit $rc\n";
 }

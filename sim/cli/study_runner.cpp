@@ -24,6 +24,7 @@
 #include "cli/child_process.hpp"
 #include "cli/run_folder.hpp"
 #include "cli/study_batch.hpp"
+#include "liggghts/liggghts_resume.hpp"
 #include "input_file.hpp"
 #include "lcmlog/event_log.hpp"
 #include "malt_rt/dem_run_header_t.hpp"
@@ -89,14 +90,18 @@ std::vector<std::string> child_arguments(const Task& t, const StudyPlan& plan, c
                                          const StudyOptions& opt, bool stop_this_one, int threads) {
   std::vector<std::string> a = {"malt-sim"};
   if (t.liggghts) {
-    // Always from the scene on the bed: this engine has no checkpoint to
-    // resume from, and no --stop-after-steps (a checkpoint.bin left by an
-    // earlier run on our engine is not its own).
-    a.insert(a.end(), {"run", t.dir + "/scene.toml", "--bed", beds[plan.runs[t.index].bed].dir + "/bed.bin",
-                       "--ranks", std::to_string(opt.ranks)});
+    // From its newest complete restart file if an interrupted LIGGGHTS run
+    // left one, else from the scene on the bed; never --stop-after-steps (a
+    // checkpoint.bin left by an earlier run on our engine is not its own).
+    std::string none;
+    if (resumable_restart_step(t.dir, t.dir + "/force.dat", none) >= 0)
+      a.insert(a.end(), {"run", "--resume", t.dir, "--ranks", std::to_string(opt.ranks)});
+    else
+      a.insert(a.end(), {"run", t.dir + "/scene.toml", "--bed", beds[plan.runs[t.index].bed].dir + "/bed.bin",
+                         "--ranks", std::to_string(opt.ranks), "--out", t.dir});
     const std::vector<std::string> rest = liggghts_run_arguments(opt);
     a.insert(a.end(), rest.begin(), rest.end());
-    a.insert(a.end(), {"--out", t.dir, "--quiet"});
+    a.push_back("--quiet");
     return a;
   }
   if (t.is_bed) {

@@ -90,6 +90,10 @@ LiggghtsDeckPlan plan_of(const Scene& s, const Sizes& z) {
   const PenetrationSpec& pen = s.penetration;
   p.penetration_steps = static_cast<long>(std::ceil((pen.start_gap + pen.target_depth) / (pen.velocity * dt)));
   p.sample_every = std::max(1L, std::lround(pen.sample_dz / (pen.velocity * dt)));
+  // About kRestartsPerPenetration restart files over the penetration, each
+  // on a sample boundary, so that a resumed run's first window starts on it.
+  const long samples = std::max(1L, p.penetration_steps / p.sample_every);
+  p.restart_every = p.sample_every * std::max(1L, samples / kRestartsPerPenetration);
   p.box_top = z.box_top;
   return p;
 }
@@ -213,7 +217,9 @@ void write_step_counts(std::ostream& o, const Scene& s, const LiggghtsDeckPlan& 
     << "variable relax_steps index " << p.relax_steps << "   # relax_time " << num(s.preparation.relax_time)
     << " s\n"
     << "variable pen_steps index " << p.penetration_steps << "   # (start_gap + target_depth) / (v dt)\n"
-    << "variable sample_every index " << p.sample_every << "   # sample_dz / (v dt)\n\n";
+    << "variable sample_every index " << p.sample_every << "   # sample_dz / (v dt)\n"
+    << "variable restart_every index " << p.restart_every
+    << "   # penetration steps between restart files (malt-sim run --resume)\n\n";
 }
 
 // Units, the periodic box and the neighbour skin.
@@ -340,9 +346,8 @@ void write_settle(std::ostream& o) {
 }
 
 // Phase relax: the bed type's friction, rolling and cohesion.
-void write_relax(std::ostream& o, const Scene& s, const DeckLaw& l) {
-  o << "print \"MALT phase relax\"\n"
-    << "fix m4 all property/global coefficientFriction peratomtypepair " << pair_table(l.friction, l.intruder_friction)
+void write_bed_type_materials(std::ostream& o, const Scene& s, const DeckLaw& l) {
+  o << "fix m4 all property/global coefficientFriction peratomtypepair " << pair_table(l.friction, l.intruder_friction)
     << "   # mu_gg of the bed type\n";
   if (l.rolling)
     o << "fix m5 all property/global coefficientRollingFriction peratomtypepair " << pair_table(l.roll_mu, 0.0)
@@ -350,26 +355,42 @@ void write_relax(std::ostream& o, const Scene& s, const DeckLaw& l) {
   if (l.cohesion)
     o << "fix m6 all property/global cohesionEnergyDensity peratomtypepair " << pair_table(l.k_cohesion, 0.0)
       << "   # sjkr k [J/m^3] for C = " << num(s.world.grains.cohesion) << " Pa\n";
+}
+
+void write_relax(std::ostream& o, const Scene& s, const DeckLaw& l) {
+  o << "print \"MALT phase relax\"\n";
+  write_bed_type_materials(o, s, l);
   o << "run ${relax_steps}\n\n";
 }
 
 // Phase penetrate: the intruder mesh lifted to the start, driven down at
-// constant speed, its force averaged per sample into force.dat.
-void write_penetration(std::ostream& o, const Scene& s, const Sizes& z, const DeckLaw& l) {
+// constant speed, its force averaged per sample into force.dat, a restart
+// file every restart_every steps. Resumed (in.resume): the step count, the
+// grains and their contacts come from the restart file, the mesh is placed
+// where the drive had taken it, and force.dat is appended to.
+void write_penetration(std::ostream& o, const Scene& s, const Sizes& z, const DeckLaw& l, bool resume) {
   const PenetrationSpec& pen = s.penetration;
   const double v = pen.velocity, dt = s.world.timestep;
-  o << "print \"MALT phase penetrate\"\n"
-       "# Freeze the measures now (immediate substitution), then count steps from 0.\n"
-       "variable psi0 equal ${psi}\n"
-       "variable zsurf0 equal ${zsurf}\n"
-    << "variable ztip0 equal ${zsurf0}+" << num(pen.start_gap) << "\n"
-    << "print \"MALT bed: psi = ${psi0}, surface = ${zsurf0} m, tip starts at ${ztip0} m\"\n"
-       "reset_timestep 0\n"
-    << "# The mesh's apex is at (" << num(z.cx) << ", " << num(z.cy)
-    << ", 0) in intruder.stl; lift it to the start. Its force and the\n"
+  o << "print \"MALT phase penetrate\"\n";
+  if (!resume)
+    o << "# Freeze the measures now (immediate substitution), then count steps from 0.\n"
+         "variable psi0 equal ${psi}\n"
+         "variable zsurf0 equal ${zsurf}\n";
+  o << "variable ztip0 equal ${zsurf0}+" << num(pen.start_gap) << "\n"
+    << "print \"MALT bed: psi = ${psi0}, surface = ${zsurf0} m, tip starts at ${ztip0} m\"\n";
+  if (!resume) o << "reset_timestep 0\n";
+  // Where the mesh goes when it is loaded: the start, or (resumed) where the drive is at this step.
+  std::string place = "${ztip0}";
+  if (resume) {
+    o << "variable ztip_now equal ${ztip0}-" << num(v * dt) << "*step\n"
+      << "variable ztip_at equal ${ztip_now}\n";
+    place = "${ztip_at}";
+  }
+  o << "# The mesh's apex is at (" << num(z.cx) << ", " << num(z.cy)
+    << ", 0) in intruder.stl; lift it into place. Its force and the\n"
        "# reference point (the apex; given in the moved frame) are the stress module's global vector.\n"
-    << "fix cad all mesh/surface/stress file intruder.stl type 2 move 0.0 0.0 ${ztip0} stress on reference_point "
-    << num(z.cx) << " " << num(z.cy) << " ${ztip0}\n"
+    << "fix cad all mesh/surface/stress file intruder.stl type 2 move 0.0 0.0 " << place
+    << " stress on reference_point " << num(z.cx) << " " << num(z.cy) << " " << place << "\n"
     << "fix intruder_wall all wall/gran " << l.models << " mesh n_meshes 1 meshes cad\n"
     << "fix drive all move/mesh mesh cad linear 0.0 0.0 " << num(-v) << "\n"
     << "# Depth of the tip from the time (the drive is exact): -start_gap + v dt step.\n"
@@ -377,13 +398,47 @@ void write_penetration(std::ostream& o, const Scene& s, const Sizes& z, const De
     << "fix favg all ave/time 1 ${sample_every} ${sample_every} f_cad[1] f_cad[2] f_cad[3]\n"
        "variable fx equal f_favg[1]\nvariable fy equal f_favg[2]\nvariable fz equal f_favg[3]\n"
        "variable zref equal f_cad[9]\n"
-       "variable nstep equal step\n"
-       "fix out all print ${sample_every} \"${nstep} ${depth} ${fx} ${fy} ${fz} ${zref}\" file force.dat screen no"
-       " title \"# step depth_m fx_N fy_N fz_N ztip_reported_m\"\n"
-       "thermo_style custom step atoms ke c_vmax f_cad[3]\n"
+       "variable nstep equal step\n";
+  if (resume)
+    o << "fix out all print ${sample_every} \"${nstep} ${depth} ${fx} ${fy} ${fz} ${zref}\" append force.dat"
+         " screen no\n";
+  else
+    o << "fix out all print ${sample_every} \"${nstep} ${depth} ${fx} ${fy} ${fz} ${zref}\" file force.dat"
+         " screen no title \"# step depth_m fx_N fy_N fz_N ztip_reported_m\"\n";
+  o << "thermo_style custom step atoms ke c_vmax f_cad[3]\n"
        "thermo_modify lost ignore norm no flush yes\n"
-       "run ${pen_steps}\n"
-       "print \"MALT done\"\n";
+       "# restart.STEP files (malt-sim run deletes the older ones as newer ones are complete).\n"
+       "restart ${restart_every} restart.*\n"
+    << (resume ? "run ${pen_steps} upto\n" : "run ${pen_steps}\n") << "print \"MALT done\"\n";
+}
+
+// in.resume: the penetration from a restart file, with the bed's measures
+// of the first run (-var restart_file FILE -var psi0 PSI -var zsurf0 Z).
+void write_resume_deck(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsDeckPlan& p) {
+  const DeckLaw l = law_of(s, z);
+  const Material& mat = s.world.material;
+  o << "# LIGGGHTS 3.8 (PUBLIC) deck for MALT-RT scene \"" << s.name << "\": the penetration of in.penetration\n"
+       "# resumed from one of its restart files. Written with it by sim/liggghts/deck_writer.cpp; run by\n"
+       "#   malt-sim run --engine liggghts --resume DIR\n"
+       "# which gives -var restart_file restart.STEP -var psi0 PSI -var zsurf0 Z (the bed's measures from the\n"
+       "# first run's log) and keeps force.dat up to STEP. The grains, the step count and the contact\n"
+       "# histories LIGGGHTS keeps in restart files come from the file; the rest is set as in.penetration.\n\n";
+  write_step_counts(o, s, p);
+  o << "atom_modify map array\nnewton off\n";
+  if (mat.youngs_modulus > 1e9) o << "hard_particles yes\n";
+  if (mat.youngs_modulus < 5e6) o << "soft_particles yes\n";
+  o << "processors * * 1\n"
+       "read_restart ${restart_file}\n"
+       "communicate single vel yes\n"
+    << "neighbor " << num(s.world.skin_fraction * 2.0 * z.r_max) << " bin\n"
+    << "neigh_modify delay 0\n\n";
+  write_contact_model(o, s, l);
+  write_bed_type_materials(o, s, l);
+  o << "fix integr all nve/sphere\n"
+       "variable speed atom sqrt(vx*vx+vy*vy+vz*vz)\n"
+       "compute vmax all reduce max v_speed\n"
+       "thermo 1000\n\n";
+  write_penetration(o, s, z, l, true);
 }
 
 void write_deck(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsDeckPlan& p, const LiggghtsBed* bed) {
@@ -402,7 +457,7 @@ void write_deck(std::ostream& o, const Scene& s, const Sizes& z, const LiggghtsD
   write_bed_measures(o, s, z, bed);
   if (!bed) write_settle(o);
   write_relax(o, s, l);
-  write_penetration(o, s, z, l);
+  write_penetration(o, s, z, l, false);
 }
 
 // bed.data: LIGGGHTS's data file for atom_style granular (diameter and
@@ -436,6 +491,8 @@ bool write_bed_data(const Scene& s, const Sizes& z, const LiggghtsBed& bed, cons
 }
 
 }  // namespace
+
+LiggghtsDeckPlan liggghts_deck_plan(const Scene& s) { return plan_of(s, sizes_of(s)); }
 
 bool write_liggghts_deck(const Scene& s, const std::string& dir, std::string& error) {
   LiggghtsDeckPlan plan;
@@ -472,12 +529,19 @@ bool write_liggghts_deck(const Scene& s, const std::string& dir, LiggghtsDeckPla
   if (!write_stl_ascii(intruder_mesh(g, 64), Vec3(z.cx, z.cy, 0.0), base + "intruder.stl", error)) return false;
   if (bed && !write_bed_data(s, z, *bed, base + "bed.data", error)) return false;
   return write_file_atomically(
-      base + "in.penetration",
-      [&](std::ostream& out, std::string&) {
-        write_deck(out, s, z, plan, bed);
-        return true;
-      },
-      error);
+             base + "in.penetration",
+             [&](std::ostream& out, std::string&) {
+               write_deck(out, s, z, plan, bed);
+               return true;
+             },
+             error) &&
+         write_file_atomically(
+             base + kLiggghtsResumeDeck,
+             [&](std::ostream& out, std::string&) {
+               write_resume_deck(out, s, z, plan);
+               return true;
+             },
+             error);
 }
 
 std::vector<LiggghtsSubstitute> liggghts_substitutes(const Scene& s) {
@@ -518,7 +582,7 @@ bool parse_liggghts_force_line(const std::string& line, const std::string& path,
     error = path + ":" + std::to_string(number) + ": depth or force is not finite: \"" + line + "\"";
     return false;
   }
-  sample = {v[1], v[2], v[3], v[4]};
+  sample = {v[1], v[2], v[3], v[4], std::lround(v[0])};
   is_sample = true;
   return true;
 }

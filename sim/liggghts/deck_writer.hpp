@@ -5,7 +5,10 @@
 // Eq. 3, the bed's random realisation) and what it does instead.
 //
 // Files written into `dir` (created if missing):
-//   in.penetration  the input script (run: liggghts -in in.penetration, from dir)
+//   in.penetration  the input script (run: liggghts -in in.penetration, from dir);
+//                   in its penetration it writes restart.STEP files
+//   in.resume       the penetration resumed from one of them (needs -var
+//                   restart_file, psi0 and zsurf0; malt-sim run --resume)
 //   intruder.stl    the intruder mesh (geometry/intruder_mesh.hpp), apex at
 //                   the centre of the box floor; the deck lifts it above the
 //                   settled surface when it loads it
@@ -29,8 +32,16 @@ struct LiggghtsDeckPlan {
   long relax_steps{0};
   long penetration_steps{0};
   long sample_every{0};        ///< steps per force sample (sample_dz of travel)
+  long restart_every{0};       ///< penetration steps per restart file, a multiple of sample_every
   double box_top{0};           ///< [m]
 };
+
+/// Restart files over a penetration: about this many, each on a sample
+/// boundary (LiggghtsDeckPlan::restart_every).
+constexpr long kRestartsPerPenetration = 10;
+/// The deck that resumes the penetration from a restart file (written with
+/// in.penetration; malt-sim run --engine liggghts --resume runs it).
+constexpr const char* kLiggghtsResumeDeck = "in.resume";
 
 /// One place where the deck does something else than the paper's model: the
 /// scene key that asks for it, and what LIGGGHTS 3.8 PUBLIC does instead.
@@ -53,6 +64,7 @@ std::vector<LiggghtsSubstitute> liggghts_substitutes(const Scene& s);
 struct LiggghtsForce {
   double depth{0};          ///< [m]
   double fx{0}, fy{0}, fz{0};  ///< [N]
+  long step{0};                ///< LIGGGHTS's step of the sample (penetration steps from 0)
 };
 
 /// Parses one line of force.dat ("step depth fx fy fz ztip"): false with
@@ -78,6 +90,10 @@ struct LiggghtsBed {
 bool write_liggghts_deck(const Scene& s, const std::string& dir, std::string& error);
 bool write_liggghts_deck(const Scene& s, const std::string& dir, LiggghtsDeckPlan& plan, std::string& error,
                          const LiggghtsBed* bed = nullptr);
+
+/// The plan write_liggghts_deck gives for a scene without a bed of ours
+/// (its step counts; box_top and the settle chunks are the rain deck's).
+LiggghtsDeckPlan liggghts_deck_plan(const Scene& s);
 
 /// Reads the force.dat the deck writes: per line "step depth fx fy fz ztip",
 /// '#' lines are comments. Errors name the file and line.

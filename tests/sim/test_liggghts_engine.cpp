@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -12,6 +13,7 @@
 
 #include "liggghts/deck_writer.hpp"
 #include "liggghts/liggghts_log.hpp"
+#include "liggghts/liggghts_resume.hpp"
 
 namespace {
 using namespace malt::sim;
@@ -105,6 +107,7 @@ TEST(LiggghtsForces, OneLineParsesAsTheFileReaderDoes) {
   EXPECT_DOUBLE_EQ(df.fx, 0.25);  // the sideways force is ours too (samples.csv, run.lcm)
   EXPECT_DOUBLE_EQ(df.fy, -0.5);
   EXPECT_DOUBLE_EQ(df.fz, 1.25);
+  EXPECT_EQ(df.step, 100);
   EXPECT_FALSE(parse_liggghts_force_line("100 0.0005 0 0", "f.dat", 3, is_sample, df, error));
   EXPECT_NE(error.find("f.dat:3:"), std::string::npos) << error;
 }
@@ -157,6 +160,77 @@ TEST(LiggghtsBedExport, WithoutABedTheDeckRainsAsBefore) {
   const std::string deck = read_all(dir + "/in.penetration");
   EXPECT_EQ(deck.find("read_data"), std::string::npos);
   EXPECT_NE(deck.find("fix ins all insert/pack"), std::string::npos);
+}
+
+// --resume for this engine (liggghts/liggghts_resume.*): which restart file
+// is complete, and force.dat cut back to it.
+class LiggghtsResume : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char tmpl[] = "/tmp/malt-liggghts-resume.XXXXXX";
+    ASSERT_NE(mkdtemp(tmpl), nullptr);
+    dir_ = tmpl;
+  }
+  void TearDown() override { std::system(("rm -rf '" + dir_ + "'").c_str()); }
+  void write(const std::string& name, const std::string& text) { std::ofstream(dir_ + "/" + name) << text; }
+  bool exists(const std::string& name) { return std::ifstream(dir_ + "/" + name).good(); }
+  std::string read(const std::string& name) {
+    std::ifstream in(dir_ + "/" + name);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  std::string forces() { return dir_ + "/force.dat"; }
+  std::string dir_;
+};
+
+constexpr const char* kForceHeader = "# step depth_m fx_N fy_N fz_N ztip_reported_m\n";
+
+TEST_F(LiggghtsResume, TheNewestRestartBeforeTheLastSampleIsTheOneToResumeFrom) {
+  for (const char* f : {"restart.500", "restart.1000", "restart.1500", "restart.x", "restart."}) write(f, "r");
+  // The sample of step 1500 is written: restart.1500 may still be partial, 1000 is complete.
+  write("force.dat", std::string(kForceHeader) + "500 -0.0005 0 0 0 0.01\n1000 0 0 0 0.1 0.0095\n"
+                                                 "1500 0.0005 0 0 0.2 0.009\n");
+  EXPECT_EQ(liggghts_restart_steps(dir_), (std::vector<long>{500, 1000, 1500}));
+  EXPECT_EQ(last_force_step(forces()), 1500);
+  std::string error;
+  EXPECT_EQ(resumable_restart_step(dir_, forces(), error), 1000) << error;
+  remove_stale_restarts(dir_, 1500);
+  EXPECT_FALSE(exists("restart.500"));
+  EXPECT_TRUE(exists("restart.1000"));
+  EXPECT_TRUE(exists("restart.1500"));
+  EXPECT_TRUE(exists("restart.x"));  // not a restart file of the deck's: left alone
+}
+
+TEST_F(LiggghtsResume, ACutShortLastSampleDoesNotCount) {
+  write("restart.500", "r");
+  write("restart.1000", "r");
+  write("force.dat", std::string(kForceHeader) + "500 -0.0005 0 0 0 0.01\n1000 0 0 0 0.1 0.0095\n1500 0.00");
+  EXPECT_EQ(last_force_step(forces()), 1000);
+  std::string error;
+  EXPECT_EQ(resumable_restart_step(dir_, forces(), error), 500);
+  ASSERT_TRUE(keep_forces_up_to(forces(), 500, error)) << error;
+  EXPECT_EQ(read("force.dat"), std::string(kForceHeader) + "500 -0.0005 0 0 0 0.01\n");
+}
+
+TEST_F(LiggghtsResume, NoCompleteRestartSaysToStartAgain) {
+  std::string error;
+  EXPECT_EQ(resumable_restart_step(dir_, forces(), error), -1);  // nothing at all
+  EXPECT_NE(error.find("run the scene again from its start"), std::string::npos) << error;
+  write("restart.500", "r");
+  write("force.dat", std::string(kForceHeader) + "500 -0.0005 0 0 0 0.01\n");  // its own step only
+  error.clear();
+  EXPECT_EQ(resumable_restart_step(dir_, forces(), error), -1);
+  EXPECT_NE(error.find(dir_), std::string::npos) << error;
+}
+
+TEST_F(LiggghtsResume, ForcesAreKeptUpToTheRestartStepWithTheirComments) {
+  write("force.dat", std::string(kForceHeader) + "500 -0.0005 0 0 0 0.01\n1000 0 0 0 0.1 0.0095\n"
+                                                 "# Fix print output for fix out\n1500 0.0005 0 0 0.2 0.009\n");
+  std::string error;
+  ASSERT_TRUE(keep_forces_up_to(forces(), 1000, error)) << error;
+  EXPECT_EQ(read("force.dat"), std::string(kForceHeader) + "500 -0.0005 0 0 0 0.01\n1000 0 0 0 0.1 0.0095\n"
+                                                             "# Fix print output for fix out\n");
 }
 
 }  // namespace
