@@ -10,7 +10,7 @@
 # L (the prism's half width l [m], default 0.004, 8 mean grains across its
 # width), MODULUS (Young's modulus [Pa], default 1e7; the time step scales
 # as its -1/2 power), THREADS (per run, default 1), OUT (default
-# out/failure_modes).
+# out/failure_modes), SIM (the malt-sim binary, default build/ci/sim/malt-sim).
 # The paper's bed is 300 x 300 x 180 mm of 2 mm grains and its TP 45 deg
 # has l = 37.5 mm (37 grains across); this one keeps the paper's shape
 # ratios (l_c = 2 l, a box 5 widths across) at the grain count one core
@@ -25,7 +25,7 @@ l=${L:-0.004}
 modulus=${MODULUS:-1e7}
 threads=${THREADS:-1}
 out=${OUT:-out/failure_modes}
-sim=build/ci/sim/malt-sim
+sim=${SIM:-build/ci/sim/malt-sim}
 [ -x "$sim" ] || scripts/build.sh ci
 mkdir -p "$out/scenes"
 
