@@ -168,8 +168,9 @@ int run_validate(const ValidateArgs& a) {
   std::printf("%-48s %-10s %8s %6s %5s\n", "run", "variant", "k", "R2", "n");
   for (const auto& r : results) {
     if (r.ok)
-      std::printf("%-48.48s %-10s %8.4f %6.3f %5zu\n", r.run_id.c_str(), validate::variant_name(r.variant), r.fit.k,
-                  r.fit.r_squared, r.fit.samples);
+      std::printf("%-48.48s %-10s %8.4f %6.3f %5zu%s\n", r.run_id.c_str(), validate::variant_name(r.variant),
+                  r.fit.k, r.fit.r_squared, r.fit.samples,
+                  r.substitutes.empty() ? "" : ("  substitutes: " + r.substitutes).c_str());
     else
       std::printf("%-48.48s %-10s rejected: %s\n", r.run_id.c_str(), validate::variant_name(r.variant), r.message.c_str());
   }

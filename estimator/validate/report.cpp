@@ -37,10 +37,16 @@ std::string results_markdown(const std::vector<RunResult>& results, const Diagno
        << "\n\n";
     std::set<std::string> types;
     std::map<std::string, std::map<std::string, std::string>> cells;
+    std::map<std::string, std::string> substituted;  // run id -> what its engine ran instead of Eq. 2/3
     for (const RunResult& r : results) {
       if (r.variant != v) continue;
       types.insert(r.bed_type);
-      cells[row_key(r)][r.bed_type] = r.ok ? fmt("%.3f (%.2f)", r.fit.k, r.fit.r_squared) : "rejected";
+      std::string cell = r.ok ? fmt("%.3f (%.2f)", r.fit.k, r.fit.r_squared) : "rejected";
+      if (!r.substitutes.empty()) {
+        cell += " †";
+        substituted[r.run_id] = r.substitutes;
+      }
+      cells[row_key(r)][r.bed_type] = cell;
     }
     md << "| condition |";
     for (const auto& t : types) md << " type " << t << " |";
@@ -53,6 +59,12 @@ std::string results_markdown(const std::vector<RunResult>& results, const Diagno
         const auto it = row.second.find(t);
         md << " " << (it == row.second.end() ? "" : it->second) << " |";
       }
+      md << "\n";
+    }
+    if (!substituted.empty()) {
+      md << "\n† from an engine that ran substitutes, not the paper's Eq. 2/3 (docs/simulator.md, \"What LIGGGHTS "
+            "does instead of Eq. 2 and Eq. 3\"):";
+      for (const auto& [run, subs] : substituted) md << " " << run << ": " << subs << ";";
       md << "\n";
     }
     const Summary s = summarize(results, v);
@@ -79,13 +91,14 @@ std::string results_markdown(const std::vector<RunResult>& results, const Diagno
 
 std::string results_csv(const std::vector<RunResult>& results) {
   std::ostringstream csv;
-  csv << "run_id,variant,bed_type,cohesive,shape,theta_deg,mu_og,k,r_squared,abs_k_minus_1,samples,status,message\n";
+  csv << "run_id,variant,bed_type,cohesive,shape,theta_deg,mu_og,k,r_squared,abs_k_minus_1,samples,status,message,"
+         "substitutes\n";
   csv.precision(10);
   for (const RunResult& r : results) {
     csv << r.run_id << ',' << variant_name(r.variant) << ',' << r.bed_type << ',' << (r.cohesive ? 1 : 0) << ','
         << paper::shape_name(r.shape) << ',' << r.tip_half_angle_deg << ',' << r.interface_friction << ',' << r.fit.k
         << ',' << r.fit.r_squared << ',' << std::fabs(r.fit.k - 1.0) << ',' << r.fit.samples << ','
-        << (r.ok ? "ok" : "rejected") << ",\"" << r.message << "\"\n";
+        << (r.ok ? "ok" : "rejected") << ",\"" << r.message << "\",\"" << r.substitutes << "\"\n";
   }
   return csv.str();
 }

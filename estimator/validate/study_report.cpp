@@ -38,11 +38,26 @@ std::string row_label(const paper::TableRow& r) {
          num("%.1f", r.interface_friction) + ")";
 }
 
-std::string our_cell(const StudyGroup* g, std::size_t vi) {
+std::string our_cell(const Study& study, const StudyGroup* g, std::size_t vi) {
   if (g == nullptr) return "not run";
   const Fit& f = g->pooled[vi];
   if (!f.ok) return "no complete run";
-  return num("%.2f", f.k) + " (" + num("%.2f", f.r_squared) + ")";
+  // † : some of the group's runs came from an engine's substitutes for Eq. 2/3.
+  bool substituted = false;
+  for (std::size_t i : g->runs) substituted = substituted || !study.runs[i].result[vi].substitutes.empty();
+  return num("%.2f", f.k) + " (" + num("%.2f", f.r_squared) + ")" + (substituted ? " †" : "");
+}
+
+/// The runs whose engine ran substitutes for Eq. 2/3, one line each, or "".
+std::string substitutes_note(const Study& study) {
+  std::string note;
+  for (const StudyRun& r : study.runs)
+    if (!r.result[0].substitutes.empty())
+      note += "- " + r.result[0].run_id + ": " + r.result[0].substitutes + "\n";
+  if (note.empty()) return "";
+  return "**† Runs from an engine that ran substitutes, not the paper's Eq. 2/3** (docs/simulator.md, \"What "
+         "LIGGGHTS does instead of Eq. 2 and Eq. 3\"); every cell marked † pools at least one of them:\n\n" +
+         note + "\n";
 }
 
 void paper_layout_table(std::ostringstream& md, const Study& study, Variant v) {
@@ -57,7 +72,7 @@ void paper_layout_table(std::ostringstream& md, const Study& study, Variant v) {
         const paper::PaperCell* p = paper::find_paper_cell(key);
         const double pk = v == Variant::unmodified ? p->k_unmodified : p->k_modified;
         const double pr = v == Variant::unmodified ? p->r2_unmodified : p->r2_modified;
-        md << " " << our_cell(find_group(study, key), vi) << " / " << num("%.2f", pk) << " (" << num("%.2f", pr)
+        md << " " << our_cell(study, find_group(study, key), vi) << " / " << num("%.2f", pk) << " (" << num("%.2f", pr)
            << ") |";
       }
       md << "\n";
@@ -68,7 +83,7 @@ void paper_layout_table(std::ostringstream& md, const Study& study, Variant v) {
     if (g.paper != nullptr) continue;
     if (!custom) md << "\nGroups outside the paper's tables (custom conditions):\n\n| group | k (R²) |\n|---|---|\n";
     custom = true;
-    md << "| " << paper::group_label(g.group) << " | " << our_cell(&g, vi) << " |\n";
+    md << "| " << paper::group_label(g.group) << " | " << our_cell(study, &g, vi) << " |\n";
   }
   md << "\n";
 }
@@ -187,6 +202,7 @@ std::string study_markdown(const Study& study, const Diagnostics& diagnostics, c
   md << study.runs.size() << " runs (" << study.complete_runs() << " complete) in " << study.groups.size()
      << " condition groups. A group is (shape, μ_og, C/μ_gg, type); its k is one Eq. 10 fit through the origin\n"
         "over the samples of all its complete runs (every Θ and seed), as one cell of the paper's tables.\n\n";
+  md << substitutes_note(study);
   md << "## Table 4: unmodified model (C' = C, general failure, no Eq. 15)\n\n";
   paper_layout_table(md, study, Variant::unmodified);
   md << "## Table 5: modified model (Table 7)\n\n";
@@ -246,13 +262,13 @@ std::string study_groups_csv(const Study& study) {
 std::string study_runs_csv(const Study& study) {
   std::ostringstream csv;
   csv.precision(10);
-  csv << "run_id,group,seed,variant,theta_deg,k,r_squared,abs_k_minus_1,samples,status,message\n";
+  csv << "run_id,group,seed,variant,theta_deg,k,r_squared,abs_k_minus_1,samples,status,message,substitutes\n";
   for (const StudyRun& r : study.runs)
     for (const RunResult& x : r.result)
       csv << csv_text(x.run_id) << ',' << csv_text(paper::group_label(r.group)) << ',' << r.seed << ','
           << variant_name(x.variant) << ',' << x.tip_half_angle_deg << ',' << x.fit.k << ',' << x.fit.r_squared << ','
           << std::fabs(x.fit.k - 1.0) << ',' << x.fit.samples << ',' << (x.ok ? "ok" : "rejected") << ','
-          << csv_text(x.message) << '\n';
+          << csv_text(x.message) << ',' << csv_text(x.substitutes) << '\n';
   return csv.str();
 }
 

@@ -41,6 +41,15 @@ ForcePairs force_pairs(const Run& run, Variant variant, Diagnostics* diagnostics
   return p;
 }
 
+std::string engine_substitutes(const std::string& engine) {
+  const std::string key = "substitutes: ";
+  const std::size_t at = engine.find(key);
+  if (at == std::string::npos) return "";
+  const std::size_t from = at + key.size();
+  const std::size_t end = engine.find(')', from);
+  return engine.substr(from, end == std::string::npos ? std::string::npos : end - from);
+}
+
 std::vector<RunResult> validate_run(const Run& run, Diagnostics& diagnostics) {
   const auto& h = run.header;
   Soil soil;
@@ -61,6 +70,7 @@ std::vector<RunResult> validate_run(const Run& run, Diagnostics& diagnostics) {
     r.tip_half_angle_deg = h.tip_half_angle / limits::deg;
     r.interface_friction = h.interface_friction;
     r.variant = variant;
+    r.substitutes = engine_substitutes(h.engine);
     const ForcePairs pairs = force_pairs(run, variant, &diagnostics);
     if (!pairs.ok) {
       r.message = pairs.message;

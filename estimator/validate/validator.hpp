@@ -26,7 +26,15 @@ struct RunResult {
   Fit fit;
   bool ok{false};
   std::string message;  ///< why it was rejected, when !ok
+  /// What the engine ran instead of Eq. 2/3 ("effects.rolling=epsd2, ..."),
+  /// from the header's engine text; "" when it ran the paper's contact law.
+  std::string substitutes;
 };
+
+/// The substitutes a header's engine text names: what follows
+/// "substitutes: " up to the closing parenthesis, "" when there is none
+/// ("liggghts (LIGGGHTS-PUBLIC 3.8.0, 2 MPI ranks; substitutes: effects.rolling=epsd2)").
+std::string engine_substitutes(const std::string& engine);
 
 /// F_DEM and F_model of a run's usable samples (depth > 0, accepted by the
 /// model) for one variant: what Eq. 10 regresses, per run or pooled over a

@@ -150,3 +150,37 @@ TEST(Validator, NonFiniteSamplesAreDropped) {
   EXPECT_TRUE(o.results.back().ok);
   EXPECT_NEAR(o.results.back().fit.k, 1.3, 1e-12);
 }
+
+TEST(Validator, SubstitutesAreReadFromTheEngineText) {
+  EXPECT_EQ(engine_substitutes("liggghts (LIGGGHTS-PUBLIC 3.8.0, 2 MPI ranks; substitutes: effects.rolling=epsd2, "
+                               "effects.twisting=none)"),
+            "effects.rolling=epsd2, effects.twisting=none");
+  EXPECT_EQ(engine_substitutes("liggghts (LIGGGHTS-PUBLIC 3.8.0, 1 MPI rank)"), "");
+  EXPECT_EQ(engine_substitutes("malt-sim"), "");
+}
+
+TEST(Validator, EveryNumberFromASubstitutedRunIsMarkedAsSuch) {
+  // Two fitted runs of one condition's two types, one of them from LIGGGHTS's substitutes.
+  std::vector<RunResult> results;
+  for (const char* type : {"A", "B"}) {
+    RunResult r;
+    r.run_id = std::string("run-") + type;
+    r.bed_type = type;
+    r.tip_half_angle_deg = 30;
+    r.interface_friction = 0.3;
+    r.variant = Variant::modified;
+    r.fit.ok = r.ok = true;
+    r.fit.k = 1.1;
+    r.fit.r_squared = 0.9;
+    r.fit.samples = 10;
+    if (std::string(type) == "B") r.substitutes = "effects.rolling=epsd2";
+    results.push_back(r);
+  }
+  const std::string md = results_markdown(results, Diagnostics{});
+  EXPECT_NE(md.find("1.100 (0.90) † |"), std::string::npos) << md;
+  EXPECT_NE(md.find("run-B: effects.rolling=epsd2"), std::string::npos) << md;
+  EXPECT_EQ(md.find("run-A: "), std::string::npos) << md;
+  const std::string csv = results_csv(results);
+  EXPECT_NE(csv.find(",substitutes\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\"effects.rolling=epsd2\"\n"), std::string::npos) << csv;
+}

@@ -43,6 +43,8 @@ for log in run/run.lcm live.lcm; do
   "$MALT" validate --log "$log" --out "val_$(basename "$log" .lcm)" > validate.txt 2>&1 || rc=$?
   [ "$rc" = 0 ] || [ "$rc" = 3 ] || { cat validate.txt; fail "malt validate --log $log: exit $rc"; }
   grep -q "modified" validate.txt || { cat validate.txt; fail "the validator did not report $log"; }
+  grep -q "substitutes: effects.rolling=epsd2" validate.txt ||
+    { cat validate.txt; fail "the validator does not name the substitutes next to k ($log)"; }
   ! grep -q "status" validate.txt || { cat validate.txt; fail "$log is not a complete run"; }
 done
 echo "ok: $samples samples, validated"
