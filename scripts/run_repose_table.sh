@@ -52,7 +52,8 @@ text = put("cylinder_height", f"{2 * radius:g}", text)
 text = put("size_x", f"{2 * radius + 0.01:g}", text)
 text = put("size_y", f"{2 * radius + 0.01:g}", text)
 text = put("directory", f'"{out}"', text)
-text = put("relax_time", f'1.0   # the paper\'s 1 s\nsaucer_surface = "{surface}"', text)
+text = put("relax_time", "1.0   # the paper's 1 s", text)
+text = put("saucer_surface", f'"{surface}"', text)
 print(text)
 PY
 }
