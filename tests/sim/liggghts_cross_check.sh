@@ -7,12 +7,11 @@
 # liggghts or mpirun is missing.
 #   liggghts_cross_check.sh PATH/TO/malt-sim PATH/TO/malt SCENE.toml
 set -euo pipefail
-for p in liggghts mpirun python3; do
-  command -v "$p" >/dev/null 2>&1 || { echo "$p not installed: skipped"; exit 77; }
-done
+source "$(dirname "$0")/liggghts_test_lib.sh"
+skip_unless liggghts mpirun python3
 root=$(cd "$(dirname "$0")/../.." && pwd)
-T=$(mktemp -d "${TMPDIR:-/tmp}/malt-xcheck.XXXXXX")
-trap 'rm -rf "$T"' EXIT
-export SIM=$(realpath "$1") MALT=$(realpath "$2") SCENE=$(realpath "$3") OUT=$T
+export SIM=$(realpath "$1") MALT=$(realpath "$2") SCENE=$(realpath "$3")
+scratch xcheck
+export OUT=$T
 "$root/scripts/liggghts_cross_check.py" run 1 2 3
 "$root/scripts/liggghts_cross_check.py" summary --check

@@ -10,10 +10,8 @@ set -euo pipefail
 SIM=$(realpath "$1")
 MALT=$(realpath "$2")
 SCENE=$(realpath "$3")
-T=$(mktemp -d "${TMPDIR:-/tmp}/malt-liggghts-cli.XXXXXX")
-trap 'rm -rf "$T"' EXIT
-cd "$T"
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/liggghts_test_lib.sh"
+scratch liggghts-cli
 BASH_PATH=$(command -v bash)
 
 # 1. The tiny scene has effects.rolling = true (line 17): refused by key and line.

@@ -11,15 +11,9 @@ set -euo pipefail
 SIM=$(realpath "$1")
 MALT=$(realpath "$2")
 SCENE=$(realpath "$3")
-for p in liggghts mpirun; do
-  command -v "$p" >/dev/null 2>&1 || { echo "$p not installed (apt-get install liggghts): skipped"; exit 77; }
-done
-T=$(mktemp -d "${TMPDIR:-/tmp}/malt-liggghts-resume.XXXXXX")
-trap 'rm -rf "$T"' EXIT
-cd "$T"
-fail() { echo "FAIL: $*" >&2; exit 1; }
-mpi_args=(--mpirun-arg=--oversubscribe)
-[ "$(id -u)" != 0 ] || mpi_args+=(--mpirun-arg=--allow-run-as-root)
+source "$(dirname "$0")/liggghts_test_lib.sh"
+skip_unless liggghts mpirun
+scratch liggghts-resume
 
 # 8 mm deep at 0.02 m/s (start_gap 1 mm): 22,500 steps, 18 samples of 0.5 mm, a restart file
 # each (restart_every = sample_every when there are few samples).

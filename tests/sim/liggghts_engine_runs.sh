@@ -11,16 +11,9 @@ set -euo pipefail
 SIM=$(realpath "$1")
 MALT=$(realpath "$2")
 SCENE=$(realpath "$3")
-for p in liggghts mpirun; do
-  command -v "$p" >/dev/null 2>&1 || { echo "$p not installed (apt-get install liggghts): skipped"; exit 77; }
-done
-T=$(mktemp -d "${TMPDIR:-/tmp}/malt-liggghts-run.XXXXXX")
-trap 'rm -rf "$T"' EXIT
-cd "$T"
-fail() { echo "FAIL: $*" >&2; exit 1; }
-# Open MPI refuses root without this; --oversubscribe: 2 ranks on a 1-core runner.
-mpi_args=(--mpirun-arg=--oversubscribe)
-[ "$(id -u)" != 0 ] || mpi_args+=(--mpirun-arg=--allow-run-as-root)
+source "$(dirname "$0")/liggghts_test_lib.sh"
+skip_unless liggghts mpirun
+scratch liggghts-run
 
 rc=0
 nice -n 10 "$SIM" run "$SCENE" --engine liggghts --ranks 2 "${mpi_args[@]}" --allow-substitutes --out run \

@@ -12,13 +12,8 @@
 set -euo pipefail
 SIM=$(realpath "$1")
 STUDY=$(realpath "$2")
-T=$(mktemp -d "${TMPDIR:-/tmp}/malt-study-batch.XXXXXX")
-trap 'rm -rf "$T"' EXIT
-cd "$T"
-fail() { echo "FAIL: $*" >&2; exit 1; }
-# Open MPI refuses root without this; --oversubscribe: a 1-core runner.
-mpi_args=(--mpirun-arg=--oversubscribe)
-[ "$(id -u)" != 0 ] || mpi_args+=(--mpirun-arg=--allow-run-as-root)
+source "$(dirname "$0")/liggghts_test_lib.sh"
+scratch study-batch
 OUT=$T/study
 B=$OUT/batch
 
