@@ -26,7 +26,9 @@ mkdir -p "$out"
 "$deck_tool" "$scene" "$out/deck" >"$out/plan.txt"
 # Fixed step counts: settle_speed 0 never counts as settled, so the settle
 # phase always runs settle_max chunks (the scene's settle_time_max).
-fixed=(-var settle_speed 0)
+# No restart files (-var restart_every 0): the benchmark times the engine,
+# as bench_sim does ours, which writes no checkpoints either.
+fixed=(-var settle_speed 0 -var restart_every 0)
 
 echo "LIGGGHTS benchmark: $(basename "$scene"), $(date -u +%Y-%m-%dT%H:%M:%SZ), $(hostname)"
 echo "liggghts $(dpkg-query -W -f='${Version}' liggghts 2>/dev/null || echo '?'), $(mpirun --version 2>&1 | head -1)"

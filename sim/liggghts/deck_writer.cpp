@@ -407,8 +407,9 @@ void write_penetration(std::ostream& o, const Scene& s, const Sizes& z, const De
          " screen no title \"# step depth_m fx_N fy_N fz_N ztip_reported_m\"\n";
   o << "thermo_style custom step atoms ke c_vmax f_cad[3]\n"
        "thermo_modify lost ignore norm no flush yes\n"
-       "# restart.STEP files (malt-sim run deletes the older ones as newer ones are complete).\n"
-       "restart ${restart_every} restart.*\n"
+       "# restart.STEP files (malt-sim run deletes the older ones as newer ones are complete);\n"
+       "# -var restart_every 0: none (the benchmark's runs).\n"
+       "if \"${restart_every} > 0\" then \"restart ${restart_every} restart.*\"\n"
     << (resume ? "run ${pen_steps} upto\n" : "run ${pen_steps}\n") << "print \"MALT done\"\n";
 }
 
