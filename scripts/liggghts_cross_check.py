@@ -169,27 +169,7 @@ def run_whole(seed):
              lambda d: dict(k=validate(d)))
 
 
-def samples(run_dir):
-    z, f = [], []
-    with open(os.path.join(run_dir, "samples.csv")) as fh:
-        for row in csv.DictReader(fh):
-            z.append(float(row["depth_m"]))
-            f.append(float(row["force_z_N"]))
-    return z, f
-
-
-def rms_difference(run, ref, h):
-    """The sweep's metric (module docstring), run against ref."""
-    zr, fr = samples(ref)
-    z, f = samples(run)
-    diff2 = ref2 = 0.0
-    for x, y in zip(zr, fr):
-        if 0.3 * h - 1e-12 <= x <= h + 1e-12:
-            v = sweep.interp(z, f, x)
-            if v is not None:
-                diff2 += (v - y) ** 2
-                ref2 += y * y
-    return (diff2 / ref2) ** 0.5 if ref2 > 0 else float("nan")
+rms_difference = sweep.rms_difference  # the sweep's metric, one run folder against another
 
 
 def mean_std(values):

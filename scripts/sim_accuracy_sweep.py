@@ -224,9 +224,10 @@ def point_cost(name):
     return dict(wall_s=sum(x["wall_s"] or 0 for x in cost), cpu_s=sum(x["user_s"] or 0 for x in cost))
 
 
-def samples(name):
+def run_samples(run_dir):
+    """(depth, F_z) of a run folder's samples.csv."""
     z, f = [], []
-    with open(os.path.join(OUT, name, "samples.csv")) as fh:
+    with open(os.path.join(run_dir, "samples.csv")) as fh:
         for row in csv.DictReader(fh):
             z.append(float(row["depth_m"]))
             f.append(float(row["force_z_N"]))
@@ -241,10 +242,10 @@ def interp(z, f, x):
     return f[-1] if abs(x - z[-1]) < 1e-12 else None
 
 
-def rms_error(name, ref):
-    h = load_json(os.path.join(OUT, ref, "done.json"), {})["geometry"]["h"]
-    zr, fr = samples(ref)
-    z, f = samples(name)
+def rms_difference(run_dir, ref_dir, h):
+    """The metric (module docstring) of one run folder against another."""
+    zr, fr = run_samples(ref_dir)
+    z, f = run_samples(run_dir)
     diff2 = ref2 = 0.0
     for x, y in zip(zr, fr):
         if 0.3 * h - 1e-12 <= x <= h + 1e-12:
@@ -253,6 +254,11 @@ def rms_error(name, ref):
                 diff2 += (v - y) ** 2
                 ref2 += y * y
     return math.sqrt(diff2 / ref2) if ref2 > 0 else float("nan")
+
+
+def rms_error(name, ref):
+    h = load_json(os.path.join(OUT, ref, "done.json"), {})["geometry"]["h"]
+    return rms_difference(os.path.join(OUT, name), os.path.join(OUT, ref), h)
 
 
 AXES = {"box": "box", "grains": "grains_across", "floor": "floor", "modulus": "modulus", "dt": "dt_fraction"}
