@@ -145,6 +145,25 @@ IdentifierConfigResult Identifier<T>::configure(const SoilT<T>& soil, const Intr
   id.gains_.eq15 = options.interface_friction;
   id.gains_.tool_gain = teeth * soil.grain_density * soil.packing_fraction * soil.gravity * l3;
   id.gains_.cohesion_scale = teeth * id.scale_ * id.scale_;
+  const Geometry<T>& geo = id.geometry_;
+  Unit& u = id.unit_;
+  const T l = id.scale_;
+  u.exponent = geo.section_exponent();
+  u.inv_tip_terms = T(1) / static_cast<T>(u.exponent + 1);
+  u.inv_scale = T(1) / l;
+  u.tip_height = geo.tip_height() / l;
+  u.body_end = geo.total_length() / l;
+  u.tip_volume = geo.tip_volume() / l3;
+  u.base_area = geo.base_area() / (l * l);
+  T h_m = T(1);  // (h/ℓ)^m, without libm's pow (the M4F image has none)
+  for (int e = 0; e < u.exponent; ++e) h_m *= u.tip_height;
+  u.section = u.base_area / h_m;
+  u.body_volume_max = std::isfinite(u.body_end) ? u.base_area * (u.body_end - u.tip_height) : T(0);
+  const int n = id.config_.offset_count;
+  for (int k = 0; k < n; ++k)
+    id.offsets_[k] = n <= 1 ? T(0)
+                            : id.config_.offset_half_range *
+                                  (T(2) * static_cast<T>(k) / static_cast<T>(n - 1) - T(1));
   id.configured_ = true;
   out = id;
   return r;
@@ -158,15 +177,15 @@ void Identifier<T>::reset() noexcept {
   fresh.geometry_ = geometry_;
   fresh.gains_ = gains_;
   fresh.scale_ = scale_;
+  fresh.unit_ = unit_;
+  for (int k = 0; k < kMaxOffsetCandidates; ++k) fresh.offsets_[k] = offsets_[k];
   fresh.configured_ = true;
   *this = fresh;
 }
 
 template <typename T>
 T Identifier<T>::offset_at(int k) const noexcept {
-  const int n = config_.offset_count;
-  if (n <= 1) return T(0);
-  return config_.offset_half_range * (T(2) * static_cast<T>(k) / static_cast<T>(n - 1) - T(1));
+  return offsets_[k];
 }
 
 template <typename T>
@@ -213,31 +232,94 @@ SampleStatus Identifier<T>::update(T z, T force) noexcept {
     gate_scale_ += T(0.02) * (T(1.2533141) * std::fmin(std::fabs(e), T(1)) - gate_scale_);
   }
 
-  for (int k = 0; k < config_.offset_count; ++k) accumulate(k, z, force);
+  accumulate(z, force);
   weight_ = config_.forgetting_factor * weight_ + T(1);
   ++accepted_;
   return last_ = SampleStatus::accepted;
 }
 
 template <typename T>
-void Identifier<T>::accumulate(int k, T z, T force) noexcept {
-  Stats& s = stats_[k];
+void Identifier<T>::accumulate(T z, T force) noexcept {
   const T lambda = config_.forgetting_factor;
-  const Section<T> g = geometry_.at(z - offset_at(k));
-  const T l = scale_;
-  const T l2 = l * l, l3 = l2 * l;
-  const T x[kRegressors] = {g.tip_volume / l3, g.body_volume / l3, g.area / l2,
-                            g.tip_rate / l2,   g.body_rate / l2,   g.area_slope / l};
-  // With the surface known z0 is not fitted: the derivatives' sums stay 0.
-  const int used = config_.offset_count > 1 ? kRegressors : 3;
-  for (int i = 0; i < used; ++i) {
-    for (int j = i; j < used; ++j) {
-      T& m = s.m[pair_index(i, j, kRegressors)];
-      m = lambda * m + x[i] * x[j];
-    }
-    s.y[i] = lambda * s.y[i] + x[i] * force;
+  if (lambda != T(1)) {
+    for (auto& row : sums_)
+      for (T& v : row) v *= lambda;
   }
-  s.yy = lambda * s.yy + force * force;
+  force_squares_ = lambda * force_squares_ + force * force;
+  const Unit& g = unit_;
+  const int n = config_.offset_count;
+  for (int k = 0; k < n; ++k) {
+    // ζ = z - z0_k in units of ℓ; the parts as Geometry::at draws them (Eq. 5-6).
+    const T u = (z - offsets_[k]) * g.inv_scale;
+    if (u <= T(0)) continue;  // above the surface: every regressor is 0
+    if (u <= g.tip_height) {
+      T um1 = T(1);  // u^(m-1)
+      for (int e = 1; e < g.exponent; ++e) um1 *= u;
+      const T q = g.section * um1 * u;
+      const T p = q * u * g.inv_tip_terms;
+      const T r = static_cast<T>(g.exponent) * g.section * um1;
+      sums_[tip_pp][k] += p * p;
+      sums_[tip_pq][k] += p * q;
+      sums_[tip_pr][k] += p * r;
+      sums_[tip_qq][k] += q * q;
+      sums_[tip_qr][k] += q * r;
+      sums_[tip_rr][k] += r * r;
+      sums_[tip_pf][k] += p * force;
+      sums_[tip_qf][k] += q * force;
+      sums_[tip_rf][k] += r * force;
+    } else if (u <= g.body_end) {
+      const T v = g.base_area * (u - g.tip_height);
+      sums_[body_n][k] += T(1);
+      sums_[body_v][k] += v;
+      sums_[body_vv][k] += v * v;
+      sums_[body_f][k] += force;
+      sums_[body_vf][k] += v * force;
+    } else {  // the machine, not the tool, would be in the bed
+      sums_[past_n][k] += T(1);
+      sums_[past_f][k] += force;
+    }
+  }
+}
+
+template <typename T>
+typename Identifier<T>::Stats Identifier<T>::stats_at(int k) const noexcept {
+  constexpr int n = kRegressors;
+  const T P = unit_.tip_volume, Q = unit_.base_area, V = unit_.body_volume_max;
+  auto at = [&](Sum which) { return sums_[which][k]; };
+  const T bn = at(body_n), pn = at(past_n);
+  Stats s{};
+  T* m = s.m;
+  m[pair_index(0, 0, n)] = at(tip_pp) + P * P * (bn + pn);
+  m[pair_index(0, 1, n)] = P * at(body_v) + P * V * pn;
+  m[pair_index(0, 2, n)] = at(tip_pq) + P * Q * (bn + pn);
+  m[pair_index(0, 3, n)] = at(tip_pq);
+  m[pair_index(0, 4, n)] = P * Q * bn;
+  m[pair_index(0, 5, n)] = at(tip_pr);
+  m[pair_index(1, 1, n)] = at(body_vv) + V * V * pn;
+  m[pair_index(1, 2, n)] = Q * at(body_v) + V * Q * pn;
+  m[pair_index(1, 4, n)] = Q * at(body_v);
+  m[pair_index(2, 2, n)] = at(tip_qq) + Q * Q * (bn + pn);
+  m[pair_index(2, 3, n)] = at(tip_qq);
+  m[pair_index(2, 4, n)] = Q * Q * bn;
+  m[pair_index(2, 5, n)] = at(tip_qr);
+  m[pair_index(3, 3, n)] = at(tip_qq);
+  m[pair_index(3, 5, n)] = at(tip_qr);
+  m[pair_index(4, 4, n)] = Q * Q * bn;
+  m[pair_index(5, 5, n)] = at(tip_rr);
+  s.y[0] = at(tip_pf) + P * (at(body_f) + at(past_f));
+  s.y[1] = at(body_vf) + V * at(past_f);
+  s.y[2] = at(tip_qf) + Q * (at(body_f) + at(past_f));
+  s.y[3] = at(tip_qf);
+  s.y[4] = Q * at(body_f);
+  s.y[5] = at(tip_rf);
+  s.yy = force_squares_;
+  // With the surface known z0 is not fitted: the derivatives' sums stay 0.
+  if (config_.offset_count <= 1) {
+    for (int i = 0; i < n; ++i)
+      for (int j = i > 3 ? i : 3; j < n; ++j) m[pair_index(i, j, n)] = T(0);
+    for (int i = 3; i < n; ++i) s.y[i] = T(0);
+  }
+  return s;
 }
 
 template <typename T>
@@ -245,9 +327,9 @@ typename Identifier<T>::Stats Identifier<T>::interpolated(int mid, T t) const no
   // Quadratic (Lagrange) interpolation in z0 through grid points mid - 1,
   // mid, mid + 1; t in steps from mid.
   const T w[3] = {T(0.5) * t * (t - T(1)), (T(1) - t) * (T(1) + t), T(0.5) * t * (t + T(1))};
-  const Stats& a = stats_[mid - 1];
-  const Stats& b = stats_[mid];
-  const Stats& c = stats_[mid + 1];
+  const Stats a = stats_at(mid - 1);
+  const Stats b = stats_at(mid);
+  const Stats c = stats_at(mid + 1);
   Stats s;
   for (int i = 0; i < kPairs; ++i) s.m[i] = w[0] * a.m[i] + w[1] * b.m[i] + w[2] * c.m[i];
   for (int i = 0; i < kRegressors; ++i) s.y[i] = w[0] * a.y[i] + w[1] * b.y[i] + w[2] * c.y[i];
@@ -441,7 +523,7 @@ SoilEstimate<T> Identifier<T>::estimate() noexcept {
   const T f_guess = pred_f_ >= T(1) ? pred_f_ : tip_correction(gains_.theta, config_.mode_boundary);
   const int n = config_.offset_count;
   const T w = config_.offset_half_range;
-  Stats s = stats_[0];
+  Stats s = stats_at(0);
   T z0 = T(0), z0_sigma = T(0), z0_t = T(0), z0_dt = T(0);
   int z0_mid = 0;
   bool with_offset = false;
@@ -454,7 +536,7 @@ SoilEstimate<T> Identifier<T>::estimate() noexcept {
   for (int attempt = 0; attempt < 2; ++attempt) {
     const bool may_fit = attempt == 0;
     e.flags = flags_in;
-    s = stats_[0];
+    s = stats_at(0);
     z0 = z0_sigma = z0_t = z0_dt = T(0);
     z0_mid = 0;
     with_offset = false;
@@ -462,7 +544,7 @@ SoilEstimate<T> Identifier<T>::estimate() noexcept {
       T rss[kMaxOffsetCandidates];
       int best = -1;
       for (int k = 0; k < n; ++k) {
-        const Fit f = fit_at(stats_[k], f_guess);
+        const Fit f = fit_at(stats_at(k), f_guess);
         rss[k] = f.ok ? f.rss : std::numeric_limits<T>::infinity();
         if (f.ok && (best < 0 || rss[k] < rss[best])) best = k;
       }
@@ -472,7 +554,7 @@ SoilEstimate<T> Identifier<T>::estimate() noexcept {
       OffsetFit o;
       T z = offset_at(k);
       for (int pass = 0; pass < n; ++pass) {
-        o = offset_fit_at(stats_[k], f_guess);
+        o = offset_fit_at(stats_at(k), f_guess);
         if (!o.ok) break;
         z = offset_at(k) + o.dz * scale_;
         const T at = std::round((z - offset_at(0)) / step);

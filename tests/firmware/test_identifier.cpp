@@ -220,6 +220,48 @@ TEST(Identifier, KnownSurfaceExact) {
   }
 }
 
+// Samples in all three parts of a short-bodied cone (tip, body, past the
+// body, where the model holds the force at full burial) for every z0 grid
+// point: the sums kept by part must rebuild the same fit.
+TEST(Identifier, TipBodyAndPastTheBody) {
+  malt::Intruder tool;
+  malt::Modeld probe;
+  ASSERT_TRUE(malt::Modeld::configure(malt::Soil{}, tool, malt::Options{}, probe).ok());
+  const double h = probe.geometry().tip_height();
+  tool.body_length = 0.5 * h;
+  for (const double offset : {0.0, 0.002}) {
+    for (const auto& type : malt_test::kTypes) {
+      SCOPED_TRACE(std::string(1, type.name) + (offset > 0 ? ", surface searched" : ", surface known"));
+      const malt::Soil soil = malt_test::soil_of(type, true);
+      malt::Modeld m;
+      ASSERT_TRUE(malt::Modeld::configure(soil, tool, malt::Options::modified(type.mode), m).ok());
+      malt::IdentifierConfig cfg;
+      if (offset == 0.0) cfg.offset_half_range = 0;
+      malt::Identifierd id;
+      ASSERT_TRUE(malt::Identifierd::configure(soil, tool, malt::Options::modified(type.mode), cfg, id).ok());
+      int past = 0;
+      for (int i = 1; i <= 600; ++i) {
+        const double z = 2.5 * h * i / 600;
+        const malt::ForceResult<double> f = m.force(z - offset);
+        past += (f.flags & malt::flag_past_body) != 0;
+        ASSERT_EQ(id.update(z, f.force), malt::SampleStatus::accepted);
+        if (i % 50 == 0) id.estimate();
+      }
+      ASSERT_GT(past, 100);
+      const auto e = id.estimate();
+      ASSERT_TRUE(e.valid);
+      const double tol_phi = offset == 0.0 ? 1e-6 : 0.2 * kDeg;
+      const double tol_coh = offset == 0.0 ? 1e-5 : 0.05;
+      EXPECT_NEAR(e.candidates[static_cast<int>(type.mode)].friction_angle, type.phi_deg * kDeg, tol_phi);
+      EXPECT_NEAR(e.candidates[static_cast<int>(type.mode)].bulk_cohesion, m.coefficients().bulk_cohesion,
+                  tol_coh * m.coefficients().bulk_cohesion);
+      if (offset > 0) {
+        EXPECT_NEAR(e.surface_offset, offset, 1e-4);
+      }
+    }
+  }
+}
+
 // ---- hard cases: finite and flagged ----
 
 void expect_finite(const malt::SoilEstimate<double>& e) {

@@ -212,7 +212,33 @@ class Identifier {
     bool eq15;
   };
 
-  void accumulate(int k, T z, T force) noexcept;
+  // The sums per grid point k, kept grouped by the part of the tool the
+  // sample's ζ = z - z0_k lies in, because in each part most of the six
+  // regressors vanish or repeat: in the tip x = (p, 0, q, q, 0, r) with
+  // p = V_tip/ℓ³, q = S/ℓ², r = S'/ℓ; along the body x = (P, v, Q, 0, Q, 0)
+  // with v = V_body/ℓ³ and the constants P = V_tip(h)/ℓ³, Q = S(h)/ℓ²; past
+  // the body x = (P, V, Q, 0, 0, 0). 16 sums a point instead of 28, one
+  // part's worth per sample; stats_at(k) rebuilds the 28.
+  enum Sum : int {
+    tip_pp, tip_pq, tip_pr, tip_qq, tip_qr, tip_rr, tip_pf, tip_qf, tip_rf,
+    body_n, body_v, body_vv, body_f, body_vf,
+    past_n, past_f,
+    kSums
+  };
+  struct Unit {  // the geometry in units of ℓ, as the regressors use it
+    T section;     // A in q = A u^m, u = ζ/ℓ [-]
+    int exponent;  // m
+    T inv_tip_terms;   // 1/(m + 1)
+    T tip_height;  // h/ℓ
+    T body_end;    // (h + body)/ℓ, +inf for an endless body
+    T tip_volume;  // P
+    T base_area;   // Q
+    T body_volume_max;  // V past the body (0 for an endless one)
+    T inv_scale;   // 1/ℓ [1/m]
+  };
+
+  void accumulate(T z, T force) noexcept;
+  Stats stats_at(int k) const noexcept;  // the 28 sums of grid point k
   Stats interpolated(int mid, T t) const noexcept;  // at z0 = offset_at(mid) + t step
   Fit fit_at(const Stats& s, T f) const noexcept;
   OffsetFit offset_fit_at(const Stats& s, T f) const noexcept;  // (c, b, z0 step) at one grid point
@@ -226,7 +252,10 @@ class Identifier {
   Geometry<T> geometry_{};
   Gains gains_{};
   T scale_{T(1)};  // ℓ, regressor length scale [m]
-  Stats stats_[kMaxOffsetCandidates]{};
+  Unit unit_{};
+  T offsets_[kMaxOffsetCandidates]{};  // z0 of each grid point [m]
+  T sums_[kSums][kMaxOffsetCandidates]{};
+  T force_squares_{};  // Σ λ^k F², the same at every grid point [N²]
   T weight_{};     // Σ λ^k over accepted samples
   T z_min_{}, z_max_{};
   std::uint32_t accepted_{0}, ignored_{0}, rejected_{0}, outliers_{0};
