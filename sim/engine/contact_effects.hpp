@@ -153,18 +153,25 @@ MALT_SIM_INLINE T twisting_torque(T ws, T chi_r, T kt, T gt, T friction, T fn_ab
   return m_kept;
 }
 
+/// Cohesion, Eq. 3, in contact (δ > 0): the full attraction on i, towards
+/// the partner. (The block kernel's pairs all touch: this is all it needs.)
+template <class T>
+MALT_SIM_INLINE V3<T> cohesion_in_contact(const GrainInteraction& g, const V3<T>& n, T rsum) {
+  const T f0 = g.cohesion / g.friction * rsum * rsum;
+  return V3<T>{} - f0 * n;
+}
+
 /// Cohesion, Eq. 3: the attraction on i (towards the partner). In contact
-/// the pair bonds; apart, a bonded pair keeps the tail. One contact at a
-/// time only (the block kernel serves no cohesive combination).
+/// the pair bonds; apart, a bonded pair keeps the tail.
 template <class T>
 MALT_SIM_INLINE V3<T> cohesion_force(const GrainInteraction& g, const V3<T>& n, T overlap, T rsum,
                                      std::uint16_t& bonded) {
-  const T f0 = g.cohesion / g.friction * rsum * rsum;
-  const V3<T> zero{};
   if (overlap > 0.0) {
     bonded = 1;
-    return zero - f0 * n;
+    return cohesion_in_contact(g, n, rsum);
   }
+  const T f0 = g.cohesion / g.friction * rsum * rsum;
+  const V3<T> zero{};
   if (bonded) return zero - f0 * (1.0 + overlap / (g.cohesion_range * rsum)) * n;
   return zero;
 }

@@ -1,6 +1,6 @@
 // The contact law as one composition of its effects (contact_effects.hpp),
-// and its hosts for one contact at a time: grain_contact() (cohesive
-// combinations, tests) and wall_contact() (floor, intruder, any analytic
+// and its hosts for one contact at a time: grain_contact() (the pairs of
+// the Eq. 3 tail, tests) and wall_contact() (floor, intruder, any analytic
 // wall: every effect but cohesion, Eq. 2's moments included). The block
 // kernel (pair_block.hpp) runs the same composition for the pairs of the
 // force loop, so an effect added to contact_law() acts everywhere.
@@ -65,13 +65,18 @@ struct ContactForces {
 /// `friction` is μ of this contact (μ_gg between grains and on the floor,
 /// μ_og on the intruder), for the Coulomb limit and Eq. 2's twisting limit;
 /// `h` holds the parts of the history E uses. In contact (δ > 0) unless E
-/// has cohesion.
+/// has cohesion and How is kBranches (one contact at a time: the tail too).
 template <class E, Eval How, class T, class Motion>
 MALT_SIM_INLINE ContactForces<T> contact_law(const LawConstants& law, const GrainInteraction& g,
                                              const ContactGeometry<T>& c, Motion motion, T friction, T dt,
                                              PairHistory& h) {
   ContactForces<T> out;
-  if constexpr (E::cohesion) {
+  if constexpr (E::cohesion && How == Eval::kLanes) {
+    // The block kernel's pairs all touch (its tail pairs come one by one):
+    // each bonds, with Eq. 3's full attraction, as cohesion_force() gives.
+    out.force = cohesion_in_contact(g, c.n, c.rsum);
+    h.bonded = 1;
+  } else if constexpr (E::cohesion) {
     out.force = cohesion_force(g, c.n, c.overlap, c.rsum, h.bonded);
     if (c.overlap <= 0.0) {  // the tail of a bond alone: no elastic contact to remember
       h.shear = {};

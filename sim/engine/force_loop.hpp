@@ -6,11 +6,11 @@
 // in entry order (engine/partner_plan.hpp). No atomics, and the same numbers
 // for any number of threads. The passes, in order:
 //   plan_threads        the threads' chunks and slots (one thread)
-//   pairs_in_blocks     grain pairs without cohesion: the entries that touch
-//                       are collected into blocks, each evaluated without
-//                       branches (engine/pair_block.hpp) by flush_block
-//   pairs_one_by_one    grain pairs with cohesion (tails, bonds): each entry
-//                       in range through grain_contact's law
+//   pairs_in_blocks     grain pairs: the entries that touch are collected
+//                       into blocks, each evaluated without branches
+//                       (engine/pair_block.hpp) by flush_block; with
+//                       cohesion, the tail pairs of Eq. 3 take their places
+//                       in the block, evaluated one by one (grain_contact)
 //   sum_shared_slots    the shared partners' slots, in entry order
 //   grain_pass          per grain: floor and intruder contacts, the blow-up
 //                       and NaN checks, what its partners gave it, the step's
@@ -58,11 +58,7 @@ bool World::forces_and_kick(StepError& error) {
     mine.failures.clear();
     mine.intruder_forces.clear();
     const double started = omp_get_wtime();
-    if constexpr (kBlockServes<E>) {
-      pairs_in_blocks<E>(first, last, law, grains, plan_.slot_begin(thread), mine);
-    } else {
-      pairs_one_by_one<E>(first, last, law, grains, plan_.slot_begin(thread), mine);
-    }
+    pairs_in_blocks<E>(first, last, law, grains, plan_.slot_begin(thread), mine);
     mine.busy += omp_get_wtime() - started;
 #pragma omp barrier
     sum_shared_slots();
@@ -100,6 +96,14 @@ MALT_SIM_INLINE void World::flush_block(const LawConstants& law, const GrainInte
   evaluate_block<E>(block, law, grains, dt);
   for (std::uint32_t q = 0; q < block.count; ++q) {
     const std::uint32_t i = block.i[q], j = block.j[q];
+    if constexpr (kBlockHasTails<E>) {
+      if (block.tail.get(q)) {  // evaluated when added; a force along n only
+        const Vec3 f = vec3(block.tail_force.get(q));
+        p_.f[i] += f;
+        give(j, block.slot[q], f, Vec3::Zero());
+        continue;
+      }
+    }
     block.store_history<E>(q, list_, block.k[q]);
     const Vec3 f = vec3(block.force.get(q));
     p_.f[i] += f;
@@ -140,50 +144,26 @@ void World::pairs_in_blocks(std::uint32_t first, std::uint32_t last, const LawCo
       touched = 1;
       const std::uint32_t q = block.add(e, i, j, slot, d, dist2, vi, v_half_[j], wi, w_half_[j], ri, p_.r[j], mi,
                                         p_.m[j]);
+      if constexpr (kBlockHasTails<E>) {
+        // δ as grain_geometry() makes it, so that the two paths split the
+        // pairs exactly where contact_law() does.
+        if ((ri + p_.r[j]) - std::sqrt(dist2) <= 0.0) {
+          PairHistory h = list_.load<E>(e);
+          const ContactResult c = grain_contact_in_range<E>(law, grains, d, dist2, ri, p_.r[j], mi, p_.m[j], vi,
+                                                            v_half_[j], wi, w_half_[j], dt, h);
+          list_.store<E>(e, h);
+          block.set_tail(q, c.force);
+          block.set_history<E>(q, PairHistory{});  // defined lanes for the law that runs on them unused
+          if (block.full()) flush_block<E>(law, grains, dt, blowup, mine);
+          continue;
+        }
+        list_.part<BondedPart>(e) = 1;  // a touching pair bonds (Eq. 3)
+      }
       block.load_history<E>(q, list_, e);
       if (block.full()) flush_block<E>(law, grains, dt, blowup, mine);
     }
   }
   flush_block<E>(law, grains, dt, blowup, mine);
-}
-
-template <class E>
-void World::pairs_one_by_one(std::uint32_t first, std::uint32_t last, const LawConstants& law,
-                             const GrainInteraction& grains, std::uint32_t next_slot, ThreadScratch& mine) {
-  // Private copies (the loop stores doubles: see forces_and_kick).
-  const Domain domain = s_.domain;
-  const Vec3 gravity(0, 0, -s_.gravity);
-  const double dt = s_.timestep, blowup = s_.blowup_overlap;
-  const bool any_shared = plan_.shared_count() > 0;
-  for (std::uint32_t i = first; i < last; ++i) {
-    Vec3 f = p_.m[i] * gravity;
-    Vec3 t = Vec3::Zero();
-    const Vec3 xi = p_.x[i], vi = v_half_[i], wi = w_half_[i];
-    const double ri = p_.r[i], mi = p_.m[i];
-    for (std::uint32_t e = list_.begin(i); e < list_.end(i); ++e) {
-      const std::uint32_t j = list_.partner(e);
-      const std::uint32_t slot = any_shared && plan_.shared(j) ? next_slot++ : kNoSlot;
-      const Vec3 d = domain.image(xi - p_.x[j]);
-      const double dist2 = d.squaredNorm();
-      std::uint16_t& touched = list_.touched(e);
-      if (!interacts<E>(grains, dist2, ri + p_.r[j])) {  // out of range: the contact and its bond are over
-        if (touched) list_.forget<E>(e);
-        if (slot != kNoSlot) give(j, slot, Vec3::Zero(), Vec3::Zero());
-        continue;
-      }
-      touched = 1;
-      PairHistory h = list_.load<E>(e);
-      const ContactResult c = grain_contact_in_range<E>(law, grains, d, dist2, ri, p_.r[j], mi, p_.m[j], vi,
-                                                        v_half_[j], wi, w_half_[j], dt, h);
-      list_.store<E>(e, h);
-      give(j, slot, c.force, c.torque_partner);
-      f += c.force;
-      t += c.torque;
-      if (c.overlap > blowup * (ri < p_.r[j] ? ri : p_.r[j])) note_pair_blowup(mine, i, j);
-    }
-    p_.f[i] = f;
-    p_.t[i] = t;
-  }
 }
 
 /// The shared partners sum their slots in entry order (the serial order).

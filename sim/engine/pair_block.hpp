@@ -8,7 +8,11 @@
 // the compiler may use vector instructions). Each pass of that loop loads
 // one pair's lanes into locals, runs contact_law() (contact_kernel.hpp), the
 // same composition of the same effects as grain_contact(), with its choices
-// made per lane (Eval::kLanes), and stores the results back.
+// made per lane (Eval::kLanes), and stores the results back. With cohesion,
+// the pairs of Eq. 3's tail (apart, within reach: a force along n and
+// nothing else) take their places in the block too, each evaluated by
+// grain_contact() as it is added, so that every pair is handed out in entry
+// order wherever a block ends (the same bits for any number of threads).
 #pragma once
 #include <cmath>
 #include <cstdint>
@@ -26,11 +30,11 @@ namespace malt::sim {
 /// No slot: the partner's share is added to it directly (partner_plan.hpp).
 constexpr std::uint32_t kNoSlot = 0xffffffffU;
 
-/// The combinations the block serves: every one without cohesion. Its pairs
-/// all touch (δ > 0); the pairs of the Eq. 3 tail go through
-/// grain_contact() one by one (in a block they would pay for the whole law).
+/// A pair of the block that is a tail pair of Eq. 3 (apart, within reach):
+/// its result was made one by one when it was added (grain_contact), and
+/// the block only hands it out, in its place among the touching pairs.
 template <class E>
-constexpr bool kBlockServes = !E::cohesion;
+constexpr bool kBlockHasTails = E::cohesion;
 
 /// One lane per pair of a block, for a value of type V.
 template <class V, std::uint32_t N>
@@ -63,11 +67,20 @@ struct Lanes<V3<double>, N> {
   }
 };
 
-/// The history parts a block holds: those of every effect it serves (not
-/// cohesion's, not the contact's own flag, which the force loop keeps).
+/// The history parts a block holds: those of every effect but cohesion's
+/// bond flag (every touching pair bonds: the force loop sets it) and the
+/// contact's own flag (the force loop keeps it).
 template <class P>
 struct InBlock : std::bool_constant<(P::owner & ~std::uint32_t{kCohesion}) != 0> {};
 using BlockParts = FilterParts<InBlock, HistoryParts>::type;
+
+/// Calls f(P{}) for each part that the effects E use and the block holds.
+template <class E, class F>
+MALT_SIM_INLINE void each_block_part_of(F&& f) {
+  each_part_of<E>([&](auto part) {
+    if constexpr (InBlock<decltype(part)>::value) f(part);
+  });
+}
 
 struct PairBlock {
   static constexpr std::uint32_t kCapacity = 64;  ///< small enough to stay in the L1 cache
@@ -94,6 +107,11 @@ struct PairBlock {
   // Results: force on i (the partner gets -force), torques on i and on the partner, overlap δ.
   Lane<V3<double>> force, torque, torque_partner;
   Lane<double> overlap;
+  // Tail pairs of Eq. 3 (kBlockHasTails): 1 where pair q is one, and its
+  // force (a tail pair has no torques: contact_law returns before them).
+  // The law still runs on its lanes, and its result is not used.
+  Lane<std::uint16_t> tail;
+  Lane<V3<double>> tail_force;
   static_assert(kCapacity * sizeof(std::uint16_t) % 64 == 0, "arrays of whole cache lines");
 
   bool full() const { return count == kCapacity; }
@@ -119,26 +137,29 @@ struct PairBlock {
     rj.set(q, r_j);
     mi.set(q, m_i);
     mj.set(q, m_j);
+    tail.set(q, 0);
     return q;
+  }
+  /// Marks pair q a tail pair whose force on i is `f` (kBlockHasTails).
+  MALT_SIM_INLINE void set_tail(std::uint32_t q, const Vec3& f) {
+    tail.set(q, 1);
+    tail_force.set(q, f);
   }
   /// Pair q's history from entry k of `list` (a NeighborList: part<P>(k)),
   /// the parts E uses, copied straight from its arrays; and back.
   template <class E, class List>
   MALT_SIM_INLINE void load_history(std::uint32_t q, const List& list, std::uint32_t k) {
-    static_assert(kBlockServes<E>, "a block holds no cohesive pairs");
-    each_part_of<E>([&](auto p) { history.of<decltype(p)>().set(q, list.template part<decltype(p)>(k)); });
+    each_block_part_of<E>([&](auto p) { history.of<decltype(p)>().set(q, list.template part<decltype(p)>(k)); });
   }
   template <class E, class List>
   MALT_SIM_INLINE void store_history(std::uint32_t q, List& list, std::uint32_t k) const {
-    static_assert(kBlockServes<E>, "a block holds no cohesive pairs");
-    each_part_of<E>([&](auto p) { list.template part<decltype(p)>(k) = history.of<decltype(p)>().get(q); });
+    each_block_part_of<E>([&](auto p) { list.template part<decltype(p)>(k) = history.of<decltype(p)>().get(q); });
   }
-  /// Pair q's history: the parts E uses (the others zero).
+  /// Pair q's history: the parts E uses that the block holds (the others zero).
   template <class E>
   MALT_SIM_INLINE PairHistory history_of(std::uint32_t q) const {
-    static_assert(kBlockServes<E>, "a block holds no cohesive pairs");
     PairHistory h;
-    each_part_of<E>([&](auto part) {
+    each_block_part_of<E>([&](auto part) {
       using P = decltype(part);
       h.*P::member = history.of<P>().get(q);
     });
@@ -146,8 +167,7 @@ struct PairBlock {
   }
   template <class E>
   MALT_SIM_INLINE void set_history(std::uint32_t q, const PairHistory& h) {
-    static_assert(kBlockServes<E>, "a block holds no cohesive pairs");
-    each_part_of<E>([&](auto part) {
+    each_block_part_of<E>([&](auto part) {
       using P = decltype(part);
       history.of<P>().set(q, h.*P::member);
     });
@@ -183,11 +203,10 @@ MALT_SIM_INLINE void evaluate_pair(PairBlock& b, std::uint32_t q, const LawConst
   b.overlap.set(q, c.overlap);
 }
 
-/// Evaluates every pair of the block (all touch: δ > 0).
+/// Evaluates every pair of the block (all touch, δ > 0, but its tail pairs).
 template <class E>
 MALT_SIM_WIDEST_VECTORS void evaluate_block(PairBlock& b, const LawConstants& law, const GrainInteraction& g,
                                             double dt) {
-  static_assert(kBlockServes<E>, "cohesive pairs go through grain_contact()");
   const std::uint32_t count = b.count;
   // The body is one call on purpose: GCC gives each struct declared in an
   // `omp simd` body one copy per lane, which it then fails to vectorise;

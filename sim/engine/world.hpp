@@ -200,10 +200,6 @@ class World {
   template <class E>
   MALT_SIM_INLINE void flush_block(const LawConstants& law, const GrainInteraction& grains, double dt, double blowup,
                                    ThreadScratch& mine);
-  template <class E>
-  [[gnu::noinline]] void pairs_one_by_one(std::uint32_t first, std::uint32_t last, const LawConstants& law,
-                                          const GrainInteraction& grains, std::uint32_t next_slot,
-                                          ThreadScratch& mine);
   MALT_SIM_INLINE void give(std::uint32_t j, std::uint32_t slot, const Vec3& f, const Vec3& t);
   MALT_SIM_INLINE void note_pair_blowup(ThreadScratch& mine, std::uint32_t i, std::uint32_t partner);
   MALT_SIM_INLINE void sum_shared_slots();

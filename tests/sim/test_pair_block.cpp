@@ -1,6 +1,6 @@
 // The block kernel (engine/pair_block.hpp) runs the contact law of
 // grain_contact() lane by lane, its choices made without branches: for every
-// effect combination it serves it must give the same bits on random touching
+// effect combination it must give the same bits on random touching
 // pairs, sliding and sticking, limited and not, with either r* of Eq. 2
 // (RollingRadius), including the histories it hands back.
 #include <gtest/gtest.h>
@@ -52,6 +52,7 @@ void same_bits_as_grain_contact() {
   GrainInteraction g;
   g.friction = 0.5;
   g.rolling_shape = 0.6;
+  g.cohesion = 300.0;  // Eq. 3 (read by the cohesive combinations only)
   const double dt = 4e-6;
   int sliding = 0;
   for (int round = 0; round < 20; ++round) {
@@ -103,26 +104,15 @@ void same_bits_as_grain_contact() {
   }
 }
 
-// Each mask of the effects (effects.hpp) that the block serves; returns how many.
-template <std::uint32_t Mask>
-int if_served() {
-  if constexpr (kBlockServes<Effects<Mask>>) {
-    same_bits_as_grain_contact<Mask>();
-    return 1;
-  } else {
-    return 0;
-  }
-}
 template <std::size_t... M>
-int all_masks(std::index_sequence<M...>) {
-  return (if_served<static_cast<std::uint32_t>(M)>() + ...);
+void all_masks(std::index_sequence<M...>) {
+  (same_bits_as_grain_contact<static_cast<std::uint32_t>(M)>(), ...);
 }
 
+// Every combination, cohesion's too: the block holds the touching pairs of
+// a cohesive bed (its tail pairs are evaluated by grain_contact() itself).
 TEST(PairBlock, GivesTheSameBitsAsGrainContactForEveryEffectCombination) {
-  const int served = all_masks(std::make_index_sequence<std::size_t{kAllEffects} + 1>{});
-  // Every combination without cohesion (the force loop sends the others
-  // through grain_contact()).
-  EXPECT_EQ(served, 1 << (kEffectCount - 1));
+  all_masks(std::make_index_sequence<std::size_t{kAllEffects} + 1>{});
 }
 
 }  // namespace
