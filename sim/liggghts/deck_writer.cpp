@@ -8,6 +8,7 @@
 
 #include "atomic_file.hpp"
 #include "input_file.hpp"
+#include "number_text.hpp"
 #include "geometry/intruder_mesh.hpp"
 
 namespace malt::sim {
@@ -16,11 +17,7 @@ namespace {
 
 // 10 significant digits: the deck is read back by people and by the tests;
 // every scene value has far fewer.
-std::string num(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.10g", x);
-  return buf;
-}
+std::string num(double x) { return number_text(x, 10); }
 
 // LIGGGHTS wants its random seeds to be primes above 10000. The bed is a
 // different random realisation from our engine's whatever the seed, so the

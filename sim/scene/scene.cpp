@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "input_file.hpp"
+#include "number_text.hpp"
 #include "toml_reader.hpp"
 
 namespace malt::sim {
@@ -14,12 +15,7 @@ namespace {
 
 using config::TomlReader;
 
-/// A number for a message, as short as it can be ("0.0286", "800").
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string num(double v) { return number_text(v); }
 
 // One key of a scene file: its name, and how to read it (kind, bounds) into
 // its field. The reading and the unknown-key check both come from one table

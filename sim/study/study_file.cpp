@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "input_file.hpp"
+#include "number_text.hpp"
 #include "paper/conditions.hpp"
 #include "toml_reader.hpp"
 
@@ -13,11 +14,7 @@ namespace {
 
 using config::TomlReader;
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+std::string num(double v) { return number_text(v); }
 
 /// A string or a number of the file as the text a selection compares.
 bool scalar_text(const toml::node& n, std::string& out) {
