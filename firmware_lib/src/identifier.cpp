@@ -406,20 +406,30 @@ typename Identifier<T>::OffsetFit Identifier<T>::offset_fit_at(const Stats& s, T
   return r;
 }
 
+namespace {
+/// Eq. 7-8 or 14 at φ, and Eq. 15's factor (1 where the options leave it out).
+template <typename T>
+struct ModeFactors {
+  BearingFactors<T> k;
+  T eq15;
+};
+template <typename T>
+ModeFactors<T> mode_factors(FailureMode mode, T phi, bool eq15, T mu_og) noexcept {
+  return {mode == FailureMode::punching ? punching_factors(phi) : general_failure_factors(phi, Accuracy::fast),
+          eq15 ? interface_friction_factor(mu_og, phi) : T(1)};
+}
+}  // namespace
+
 template <typename T>
 T Identifier<T>::model_gain(FailureMode mode, T phi) const noexcept {
-  const BearingFactors<T> k =
-      mode == FailureMode::punching ? punching_factors(phi) : general_failure_factors(phi, Accuracy::fast);
-  const T eq15 = gains_.eq15 ? interface_friction_factor(gains_.mu_og, phi) : T(1);
-  return gains_.tool_gain * eq15 * k.K_phi;
+  const ModeFactors<T> m = mode_factors(mode, phi, gains_.eq15, gains_.mu_og);
+  return gains_.tool_gain * m.eq15 * m.k.K_phi;
 }
 
 template <typename T>
 T Identifier<T>::cohesion_factor(FailureMode mode, T phi) const noexcept {
-  const BearingFactors<T> k =
-      mode == FailureMode::punching ? punching_factors(phi) : general_failure_factors(phi, Accuracy::fast);
-  const T eq15 = gains_.eq15 ? interface_friction_factor(gains_.mu_og, phi) : T(1);
-  return gains_.cohesion_scale * eq15 * k.K_c;
+  const ModeFactors<T> m = mode_factors(mode, phi, gains_.eq15, gains_.mu_og);
+  return gains_.cohesion_scale * m.eq15 * m.k.K_c;
 }
 
 template <typename T>
