@@ -116,13 +116,17 @@ def scene_section(out, key, scene):
     whole = whole_run(out, key)
     if whole:
         steps, wall, user, rss = whole
+        grains = one_meta["grains"]
         line = (f"Whole run of ours (`malt-sim run`, rain, settle, relax, penetrate; 1 thread on CPU 0): "
-                f"{wall:.1f} s wall, {user:.1f} s user, {steps:,} steps, peak RSS {rss / 1024:.0f} MiB")
+                f"{wall:.1f} s wall, {user:.1f} s user, {steps:,} steps, peak RSS of the process "
+                f"{rss / 1024:.0f} MiB ({rss * 1024 / grains:,.0f} bytes per grain)")
         if lig.get(1, {}).get("all"):
             lsteps, lloop, _ = lig[1]["all"]
-            line += (f"; LIGGGHTS's whole deck on 1 rank: {lloop:.1f} s of loop time over {lsteps:,} steps, "
-                     f"{lloop / wall:.2f}× ours (the settle phases differ in length: LIGGGHTS runs its "
-                     f"settle_time_max, ours stops once settled)")
+            # Per step as well: ours stops settling once settled, LIGGGHTS's
+            # deck runs its settle_time_max, so the step counts can differ.
+            per_step = (lloop / lsteps) / (wall / steps)
+            line += (f"; LIGGGHTS's whole deck on 1 rank: {lloop:.1f} s of loop time over {lsteps:,} steps: "
+                     f"{lloop / wall:.2f}× our wall time, {per_step:.2f}× per step")
         lines.append("")
         lines.append(line + ".")
     lines.append("")
