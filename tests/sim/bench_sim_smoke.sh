@@ -7,6 +7,7 @@
 set -euo pipefail
 BENCH=$(realpath "$1")
 SCENE=$(cd "$(dirname "$0")/data" && pwd)/tiny.toml
+SUMMARY=$(cd "$(dirname "$0")/../../scripts" && pwd)/sim_bench_summary.py
 T=$(mktemp -d "${TMPDIR:-/tmp}/bench-sim-smoke.XXXXXX")
 trap 'rm -rf "$T"' EXIT
 cd "$T"
@@ -25,6 +26,18 @@ for r in d["rows"]:
     assert r["neighbour_entries_per_grain"] > 0, r
 PY
 grep -q "^fastest of 2 rounds:" out.txt || fail "no summary of the rounds"
+
+# scripts/sim_bench_summary.py turns that JSON (as run_sim_benchmarks.sh
+# names it) into a table between its markers, and replaces the table, not
+# the text around it, when it runs again.
+mkdir -p bench && cp out.json bench/sim_bench_small_1thread.json
+printf '# doc\n\nkept text\n' > doc.md
+python3 "$SUMMARY" bench doc.md > /dev/null || fail "summary failed"
+python3 "$SUMMARY" bench doc.md > /dev/null || fail "summary failed the second time"
+[ "$(grep -c 'generated: scripts/sim_bench_summary.py' doc.md)" = 1 ] || fail "the generated block is not replaced"
+grep -q "^kept text$" doc.md || fail "the text around the block was lost"
+grep -q "^| hertz,damping,tangential | [0-9.]* | - |" doc.md || fail "no row for the effects: $(cat doc.md)"
+grep -q "LIGGGHTS: not run" doc.md || fail "a missing LIGGGHTS run is not said"
 
 for bad in "--steps x" "--rounds 0" "--bogus 1" "--rounds"; do
   rc=0
