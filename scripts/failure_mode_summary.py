@@ -29,16 +29,27 @@ def main(argv):
         with open(path) as fh:
             run = json.load(fh)
         last = run["windows"][-1]
-        rows.setdefault((m.group(1), m.group(2)), []).append((int(m.group(3)), run["measured_failure_mode"], last))
+        # A run that blew up keeps the windows it finished (malt-sim leaves
+        # failed_state.bin beside them): named, and kept out of the spread.
+        blew_up = os.path.exists(os.path.join(os.path.dirname(path), "failed_state.bin"))
+        rows.setdefault((m.group(1), m.group(2)), []).append(
+            (int(m.group(3)), run["measured_failure_mode"], last, blew_up))
     print("| type | bed | paper | measured (per seed) | surface reach [widths], mean ± std | "
           "with threshold ×0.5 / ×2 |")
     print("|---|---|---|---|---|---|")
     for (t, c), runs in sorted(rows.items()):
-        reach = [r[2]["surface_reach"] for r in runs]
+        whole = [r for r in runs if not r[3]] or runs
+        reach = [r[2]["surface_reach"] for r in whole]
         spread = f"{statistics.mean(reach):.2f} ± {statistics.stdev(reach):.2f}" if len(reach) > 1 else f"{reach[0]:.2f}"
+        if len(whole) < len(runs):
+            spread += f" (the {len(whole)} runs that finished)"
+        elif any(r[3] for r in runs):
+            spread += " (every run blew up)"
         half = ", ".join(f"{r[2]['surface_reach_half_threshold']:.2f}" for r in runs)
         double = ", ".join(f"{r[2]['surface_reach_double_threshold']:.2f}" for r in runs)
-        modes = ", ".join(f"{MODE[r[1]]} (seed {r[0]})" for r in runs)
+        modes = ", ".join(
+            f"{MODE[r[1]]} (seed {r[0]}" + (f", blew up: windows to {r[2]['depth_to'] * 1e3:.1f} mm)" if r[3] else ")")
+            for r in runs)
         print(f"| {t} | {c} | {PAPER[t]} | {modes} | {spread} | {half} / {double} |")
     print()
     print("Surface reach: how far beyond the intruder's edge, in its widths, the high-strain-rate region "

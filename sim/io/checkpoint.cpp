@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -35,7 +36,7 @@ std::string history_layout() {
 static_assert(sizeof(V3<double>) == 3 * sizeof(double));
 static_assert(HistoryParts::flags <= 8, "a history's flags are packed in one byte");
 
-std::uint64_t fnv1a(const std::string& bytes) {
+std::uint64_t fnv1a(std::string_view bytes) {
   std::uint64_t h = 1469598103934665603ULL;
   for (unsigned char c : bytes) {
     h ^= c;
@@ -338,7 +339,23 @@ bool read_checkpoint_file(const std::string& path, std::string& bytes, std::stri
 }
 
 std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun& run, const std::string& output_dir) {
+  // One buffer for the whole file: the header, the payload, its checksum.
+  // Sized up front from the grain and entry counts, so that it is neither
+  // regrown (a doubling string holds two copies while it moves) nor copied
+  // into a second string: a 50,000-grain bed's checkpoint is tens of MB.
+  const std::size_t grains = run.world().particles().size(), entries = run.world().neighbors().entry_count();
+  const std::size_t per_grain = 5 * sizeof(Vec3) + sizeof(double) + sizeof(std::uint32_t) + 2 * history_bytes() +
+                                sizeof(Vec3);
+  const std::size_t per_entry = sizeof(std::uint32_t) + history_bytes();
+  const std::size_t estimate = 4096 + scene_text.size() + output_dir.size() + run.state().samples.size() * 40 +
+                               grains * (per_grain + sizeof(std::uint32_t)) + entries * per_entry;  // + offsets
   Out o;
+  o.b.reserve(estimate + estimate / 16 + (1U << 16));  // the strain-rate windows are not counted above
+  o.b.append(kMagic, sizeof kMagic);
+  const std::uint32_t version = kCheckpointVersion;
+  o.pod(version);
+  o.pod(std::uint64_t{0});  // the payload's size, filled in below
+  const std::size_t body = o.b.size();
   o.text(history_layout());
   o.text(output_dir);
   o.text(scene_text);
@@ -383,19 +400,19 @@ std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun
     o.vec3(w.histories().x_at_build[i]);
   }
   o.list(w.neighbors().offsets(), [&](std::uint32_t x) { o.pod(x); });
-  o.list(w.neighbors().entries(), [&](const NeighborEntry& e) {
-    o.pod(e.j);
-    o.history(e.h);
-  });
+  // The entries in place (NeighborList::entries() would copy them all first).
+  const NeighborList& list = w.neighbors();
+  o.pod(static_cast<std::uint64_t>(list.entry_count()));
+  for (std::uint32_t k = 0; k < list.entry_count(); ++k) {
+    o.pod(list.partner(k));
+    o.history(list.history(k));
+  }
 
-  std::string file(kMagic, sizeof kMagic);
-  const std::uint32_t version = kCheckpointVersion;
-  const std::uint64_t size = o.b.size(), sum = fnv1a(o.b);
-  file.append(reinterpret_cast<const char*>(&version), 4);
-  file.append(reinterpret_cast<const char*>(&size), 8);
-  file += o.b;
-  file.append(reinterpret_cast<const char*>(&sum), 8);
-  return file;
+  const std::uint64_t size = o.b.size() - body;
+  const std::uint64_t sum = fnv1a(std::string_view(o.b).substr(body));
+  std::memcpy(&o.b[body - sizeof size], &size, sizeof size);
+  o.pod(sum);
+  return std::move(o.b);
 }
 
 bool save_checkpoint(const std::string& path, const std::string& scene_text, const PenetrationRun& run,
