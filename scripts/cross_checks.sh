@@ -98,9 +98,20 @@ consumer_m4() {
   done
 }
 
+# firmware_lib is linked into machine controllers: no heap, no exceptions,
+# no I/O. What libmalt.a needs from outside itself must name none of them
+# (<new> is included for std::launder only, which is no call).
+no_heap_m4() {
+  local lib=build/cortex-m4f/firmware_lib/libmalt.a bad
+  bad=$(arm-none-eabi-nm -u "$lib" | awk '$1 == "U" { print $2 }' | sort -u |
+    grep -E '^(_Zn[wa]|_Zd[la]|__cxa_|_Unwind|__gxx_personality|malloc|calloc|realloc|free|_sbrk|printf|puts|putchar|fwrite|fputs|fopen|fprintf|write|_write|abort|exit)' || true)
+  [ -z "$bad" ] || { echo "libmalt.a needs: $bad" >&2; return 1; }
+}
+
 check_m4() {
   step "m4: configure (cortex-m4f)" cmake --preset cortex-m4f
   step "m4: build" cmake --build --preset cortex-m4f
+  step "m4: libmalt.a calls no allocator, exception or I/O function" no_heap_m4
   step "m4: self-test under qemu-system-arm mps2-an386" selftest_m4
   step "m4: negative control" negative_control_m4
   step "m4: install into a sysroot prefix ($M4_SYSROOT/usr)" install_m4
