@@ -147,18 +147,13 @@ IdentifierConfigResult Identifier<T>::configure(const SoilT<T>& soil, const Intr
   id.gains_.cohesion_scale = teeth * id.scale_ * id.scale_;
   const Geometry<T>& geo = id.geometry_;
   Unit& u = id.unit_;
-  const T l = id.scale_;
-  u.exponent = geo.section_exponent();
-  u.inv_tip_terms = T(1) / static_cast<T>(u.exponent + 1);
-  u.inv_scale = T(1) / l;
-  u.tip_height = geo.tip_height() / l;
-  u.body_end = geo.total_length() / l;
-  u.tip_volume = geo.tip_volume() / l3;
-  u.base_area = geo.base_area() / (l * l);
-  T h_m = T(1);  // (h/ℓ)^m, without libm's pow (the M4F image has none)
-  for (int e = 0; e < u.exponent; ++e) h_m *= u.tip_height;
-  u.section = u.base_area / h_m;
-  u.body_volume_max = std::isfinite(u.body_end) ? u.base_area * (u.body_end - u.tip_height) : T(0);
+  u.inv_l = T(1) / id.scale_;
+  u.inv_l2 = u.inv_l * u.inv_l;
+  u.inv_l3 = u.inv_l2 * u.inv_l;
+  u.tip_volume = geo.tip_volume() * u.inv_l3;
+  u.base_area = geo.base_area() * u.inv_l2;
+  const T body = geo.total_length() - geo.tip_height();
+  u.body_volume_max = std::isfinite(body) ? geo.base_area() * body * u.inv_l3 : T(0);
   const int n = id.config_.offset_count;
   for (int k = 0; k < n; ++k)
     id.offsets_[k] = n <= 1 ? T(0)
@@ -246,18 +241,24 @@ void Identifier<T>::accumulate(T z, T force) noexcept {
       for (T& v : row) v *= lambda;
   }
   force_squares_ = lambda * force_squares_ + force * force;
-  const Unit& g = unit_;
+  const Unit& u = unit_;
   const int n = config_.offset_count;
   for (int k = 0; k < n; ++k) {
-    // ζ = z - z0_k in units of ℓ; the parts as Geometry::at draws them (Eq. 5-6).
-    const T u = (z - offsets_[k]) * g.inv_scale;
-    if (u <= T(0)) continue;  // above the surface: every regressor is 0
-    if (u <= g.tip_height) {
-      T um1 = T(1);  // u^(m-1)
-      for (int e = 1; e < g.exponent; ++e) um1 *= u;
-      const T q = g.section * um1 * u;
-      const T p = q * u * g.inv_tip_terms;
-      const T r = static_cast<T>(g.exponent) * g.section * um1;
+    const T zeta = z - offsets_[k];
+    if (!(zeta > T(0))) continue;  // above the surface: every regressor is 0
+    const Section<T> g = geometry_.at(zeta);  // Eq. 5-6
+    if (g.flags & flag_past_body) {  // the machine, not the tool, would be in the bed
+      sums_[past_n][k] += T(1);
+      sums_[past_f][k] += force;
+    } else if (g.flags & flag_past_tip) {
+      const T v = g.body_volume * u.inv_l3;
+      sums_[body_n][k] += T(1);
+      sums_[body_v][k] += v;
+      sums_[body_vv][k] += v * v;
+      sums_[body_f][k] += force;
+      sums_[body_vf][k] += v * force;
+    } else {  // in the tip: tip_rate is S
+      const T p = g.tip_volume * u.inv_l3, q = g.area * u.inv_l2, r = g.area_slope * u.inv_l;
       sums_[tip_pp][k] += p * p;
       sums_[tip_pq][k] += p * q;
       sums_[tip_pr][k] += p * r;
@@ -267,16 +268,6 @@ void Identifier<T>::accumulate(T z, T force) noexcept {
       sums_[tip_pf][k] += p * force;
       sums_[tip_qf][k] += q * force;
       sums_[tip_rf][k] += r * force;
-    } else if (u <= g.body_end) {
-      const T v = g.base_area * (u - g.tip_height);
-      sums_[body_n][k] += T(1);
-      sums_[body_v][k] += v;
-      sums_[body_vv][k] += v * v;
-      sums_[body_f][k] += force;
-      sums_[body_vf][k] += v * force;
-    } else {  // the machine, not the tool, would be in the bed
-      sums_[past_n][k] += T(1);
-      sums_[past_f][k] += force;
     }
   }
 }

@@ -225,16 +225,11 @@ class Identifier {
     past_n, past_f,
     kSums
   };
-  struct Unit {  // the geometry in units of ℓ, as the regressors use it
-    T section;     // A in q = A u^m, u = ζ/ℓ [-]
-    int exponent;  // m
-    T inv_tip_terms;   // 1/(m + 1)
-    T tip_height;  // h/ℓ
-    T body_end;    // (h + body)/ℓ, +inf for an endless body
-    T tip_volume;  // P
-    T base_area;   // Q
-    T body_volume_max;  // V past the body (0 for an endless one)
-    T inv_scale;   // 1/ℓ [1/m]
+  struct Unit {  // what the regressors need of ℓ and of the tool's constants
+    T inv_l, inv_l2, inv_l3;  // 1/ℓ, 1/ℓ², 1/ℓ³
+    T tip_volume;             // P
+    T base_area;              // Q
+    T body_volume_max;        // V past the body (0 for an endless one)
   };
 
   void accumulate(T z, T force) noexcept;
