@@ -30,9 +30,9 @@ namespace malt::sim {
 /// No slot: the partner's share is added to it directly (partner_plan.hpp).
 constexpr std::uint32_t kNoSlot = 0xffffffffU;
 
-/// A pair of the block that is a tail pair of Eq. 3 (apart, within reach):
-/// its result was made one by one when it was added (grain_contact), and
-/// the block only hands it out, in its place among the touching pairs.
+/// Whether a block of E holds tail pairs of Eq. 3 (apart, within reach):
+/// each one's result is made by grain_contact() when it is added, and the
+/// block only hands it out, in its place among the touching pairs.
 template <class E>
 constexpr bool kBlockHasTails = E::cohesion;
 
