@@ -102,11 +102,15 @@ for t in $types; do
       if [ -s "$dir/strain_rate.json" ]; then echo "== $name: done"; continue; fi
       scene "$t" "$c" "$seed" > "$out/scenes/$name.toml"
       echo "== $name ($(date -u +%H:%M:%S))"
+      # A run that fails (a blow-up) keeps its windows and the others go on.
+      rc=0
       if [ -s "$dir/checkpoint.bin" ]; then
-        "$sim" run --resume "$dir/checkpoint.bin" --quiet
+        "$sim" run --resume "$dir/checkpoint.bin" --quiet || rc=$?
       else
-        "$sim" run "$out/scenes/$name.toml" --quiet
+        "$sim" run "$out/scenes/$name.toml" --quiet || rc=$?
       fi
+      [ "$rc" = 0 ] || echo "== $name: malt-sim exited with $rc"
+      [ -s "$dir/strain_rate.json" ] || continue
       /usr/bin/python3 scripts/plot_strain_rate.py "$dir/fig5.png" "$dir/strain_rate.json" "$name"
     done
   done

@@ -313,6 +313,8 @@ MALT_SIM_INLINE void World::record_failure(std::uint32_t i, const char* cause, c
     error.step = steps_;
     error.particle = p_.id[i];
     error.partner = partner != nullptr ? partner : "particle " + std::to_string(partner_id);
+    error.partner_id = partner_id;
+    error.partner_is_grain = partner == nullptr;
     error.cause = cause;
   }
 }

@@ -15,6 +15,36 @@ std::string StepError::message() const {
   char buf[256];
   std::snprintf(buf, sizeof buf, "step %ld: particle %u, contact with %s: %s", step, particle, partner.c_str(),
                 cause.c_str());
+  return detail.empty() ? std::string(buf) : std::string(buf) + "; " + detail;
+}
+
+std::string World::failure_detail(const StepError& e) const {
+  const auto index_of = [&](std::uint32_t id) {
+    return static_cast<std::size_t>(std::find(p_.id.begin(), p_.id.end(), id) - p_.id.begin());
+  };
+  const std::size_t n = p_.size(), i = index_of(e.particle);
+  if (i >= n) return "";
+  double fastest = 0;
+  for (const Vec3& v : p_.v) fastest = std::max(fastest, v.norm());
+  char buf[320];
+  const std::size_t j = e.partner_is_grain ? index_of(e.partner_id) : n;
+  if (j < n) {
+    // The pair's overlap and closing speed (> 0 approaching) from the state
+    // of the failed step; F_n is the Hertz force at that overlap.
+    const Vec3 d = s_.domain.image(p_.x[i] - p_.x[j]);
+    const double dist = d.norm(), overlap = p_.r[i] + p_.r[j] - dist;
+    const double closing = dist > 0 ? -(p_.v[i] - p_.v[j]).dot(d / dist) : 0.0;
+    const double r_eff = p_.r[i] * p_.r[j] / (p_.r[i] + p_.r[j]);
+    const double fn = overlap > 0 ? hertz_stiffness(LawConstants::of(s_.material), r_eff, overlap).kn * overlap : 0.0;
+    std::snprintf(buf, sizeof buf,
+                  "overlap %.3g of the smaller radius, closing at %.3g m/s, Hertz force %.3g N (%.3g grain "
+                  "weights); speeds %.3g and %.3g m/s, the fastest grain %.3g m/s",
+                  overlap / std::min(p_.r[i], p_.r[j]), closing, fn, fn / (p_.m[i] * s_.gravity), p_.v[i].norm(),
+                  p_.v[j].norm(), fastest);
+  } else {
+    std::snprintf(buf, sizeof buf, "grain speed %.3g m/s, the fastest grain %.3g m/s, intruder %.3g m/s",
+                  p_.v[i].norm(), fastest, intruder_.present ? intruder_.velocity.norm() : 0.0);
+  }
   return buf;
 }
 
@@ -231,6 +261,7 @@ bool World::step(StepError& error) {
   ++steps_;
   time_ += dt;
   const bool ok = (this->*forces_)(error);  // forces, then the second half kick (force_loop.hpp)
+  if (!ok) error.detail = failure_detail(error);
   // Pinned grains took their forces like any other (their neighbours need
   // the pairs' histories); put them back where they stay, at rest.
   if (!pinned_ids_.empty()) hold_pinned();

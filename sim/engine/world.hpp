@@ -58,6 +58,13 @@ struct StepError {
   std::uint32_t particle{0};  ///< stable id
   std::string partner;        ///< "particle N", "floor", "intruder"
   std::string cause;
+  /// For a grain partner: its stable id (partner_is_grain).
+  std::uint32_t partner_id{0};
+  bool partner_is_grain{false};
+  /// How the contact moved when it failed (World::failure_detail): what
+  /// tells a step too large (grains meeting fast) from grains too soft
+  /// (slow crushing under a steady load).
+  std::string detail;
   std::string message() const;
 };
 
@@ -135,6 +142,7 @@ class World {
  private:
   void configure_neighbors();
   int build_threads() const;  ///< threads for a list rebuild (as for the force loop)
+  std::string failure_detail(const StepError& e) const;
   using ForceFn = bool (World::*)(StepError&);
   static ForceFn force_function(std::uint32_t mask);
   template <std::size_t... M>

@@ -46,6 +46,10 @@ TEST(World, OverlapBlowUpIsDetectedInTheStepThatCausesItNamingTheContact) {
   EXPECT_EQ(err.particle, 0U);
   EXPECT_EQ(err.partner, "particle 1");
   EXPECT_NE(err.cause.find("overlap"), std::string::npos);
+  // How the pair moved, to tell a step too large from grains too soft.
+  EXPECT_NE(err.detail.find("overlap 0.5 of the smaller radius"), std::string::npos) << err.detail;
+  EXPECT_NE(err.detail.find("closing at"), std::string::npos) << err.detail;
+  EXPECT_NE(err.message().find(err.detail), std::string::npos);
 }
 
 TEST(World, NonFiniteStateIsDetected) {
