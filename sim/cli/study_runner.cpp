@@ -36,6 +36,13 @@
 namespace malt::sim {
 namespace {
 
+/// φ of each type the study runs, as its runs carry it.
+nlohmann::json repose_angles_used(const StudySpec& spec) {
+  nlohmann::json j = nlohmann::json::object();
+  for (char type : spec.types) j[std::string(1, type)] = repose_angle_deg(spec, type);
+  return j;
+}
+
 // The cost printed before anything runs: ns per particle-step per core with
 // all five effects on this 2-core AMD EPYC VM (docs/sim-performance.md,
 // "After the redesign": 333 ns). The ETA replaces it by the rate measured
@@ -392,6 +399,7 @@ struct Study {
                                     {"floor_over_width", spec.scale.floor_over_width},
                                     {"burial_margin", spec.scale.burial_margin},
                                     {"packing", spec.scale.packing}}},
+                                  {"repose_angles_deg", repose_angles_used(spec)},
                                   {"log", out + "/study.lcm"},
                                   {"runs_in_log", logs.size()},
                                   {"beds", bed_list},

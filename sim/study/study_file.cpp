@@ -177,6 +177,16 @@ bool value_matches(const std::string& key, const std::string& v, const StudyCond
   return same_number(x, static_cast<double>(c.seed));  // seed
 }
 
+bool repose_angles(TomlReader& r, std::map<char, double>& out) {
+  for (char type : {'A', 'B', 'C', 'D'}) {
+    const std::string key = std::string("repose_angles_deg.") + type;
+    double phi = -1;
+    if (!r.number(key, phi, 1, 89)) return false;
+    if (phi > 0) out[type] = phi;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string condition_name(const StudyCondition& c) {
@@ -194,6 +204,11 @@ std::string bed_label(const StudyCondition& c) {
   return buf;
 }
 
+double repose_angle_deg(const StudySpec& spec, char type) {
+  const auto it = spec.repose_angles_deg.find(type);
+  return it != spec.repose_angles_deg.end() ? it->second : paper::bed_type(type)->phi_deg;
+}
+
 bool parse_study(const std::string& text, const std::string& source, StudySpec& out, std::string& error) {
   toml::table root;
   if (!TomlReader::parse(text, source, root, error)) return false;
@@ -206,7 +221,8 @@ bool parse_study(const std::string& text, const std::string& source, StudySpec& 
       "study.name", "study.base_scene", "study.seeds", "study.failure_mode", "matrix.types", "matrix.cohesion",
       "matrix.tip_angles_deg", "matrix.shapes", "matrix.shape_friction", "matrix.cone_frictions",
       "scale.intruder_scale", "scale.diameter_scale", "scale.box_over_width", "scale.floor_over_width",
-      "scale.burial_margin", "scale.packing"};
+      "scale.burial_margin", "scale.packing", "repose_angles_deg.A", "repose_angles_deg.B", "repose_angles_deg.C",
+      "repose_angles_deg.D"};
   bool ok = r.known_keys(known, "select");
   ok = ok && r.text("study.name", s.name) && r.text("study.base_scene", s.base_scene) && seeds(r, s.seeds) &&
        r.text("study.failure_mode", failure_mode) && types(r, s.types) && cohesions(r, s.cohesion) &&
@@ -218,7 +234,8 @@ bool parse_study(const std::string& text, const std::string& source, StudySpec& 
        r.number("scale.box_over_width", s.scale.box_over_width, 1.01, 100) &&
        r.number("scale.floor_over_width", s.scale.floor_over_width, 0.05, 100) &&
        r.number("scale.burial_margin", s.scale.burial_margin, 0, 10) &&
-       r.number("scale.packing", s.scale.packing, 0.3, 0.74) && read_selection(r, s.select);
+       r.number("scale.packing", s.scale.packing, 0.3, 0.74) && repose_angles(r, s.repose_angles_deg) &&
+       read_selection(r, s.select);
   if (ok && failure_mode != "table7" && failure_mode != "measured")
     ok = r.fail(r.at("study.failure_mode"), "study.failure_mode",
                 "must be \"table7\" (the paper's: A, B punching; C, D general) or \"measured\" (got \"" +

@@ -60,11 +60,18 @@ struct StudySpec {
   double shape_friction{0.3};    ///< mu_og of the shape group
   std::vector<double> cone_frictions{0.0, 0.1, 0.5, 0.7};  ///< mu_og of the cone-only group
   StudyScale scale;
+  /// [repose_angles_deg] A..D: the φ each type's runs carry (measured sand
+  /// piles, say); a type not named keeps Table 1's. Only the model's side
+  /// of a comparison uses it: the bed is the type's μ_gg and χ either way.
+  std::map<char, double> repose_angles_deg;
   StudySelection select;
 };
 
 /// The selection keys, in the order of messages.
 inline constexpr const char* kSelectionKeys[] = {"type", "cohesion", "shape", "theta", "mu_og", "seed"};
+
+/// φ [deg] the runs of a type carry: the study's [repose_angles_deg], else Table 1's.
+double repose_angle_deg(const StudySpec& spec, char type);
 
 /// Parses a study file; errors name the file, line and key.
 bool parse_study(const std::string& text, const std::string& source, StudySpec& out, std::string& error);

@@ -125,7 +125,7 @@ bool plan_study(const StudySpec& spec, const std::vector<StudyCondition>& condit
     scene.insert_or_assign("name", condition_name(c));
     scene.insert_or_assign("seed", static_cast<std::int64_t>(c.seed));
     scene.insert_or_assign("bed_type", std::string(1, c.type));
-    scene.insert_or_assign("repose_angle_deg", type.phi_deg);
+    scene.insert_or_assign("repose_angle_deg", repose_angle_deg(spec, c.type));
     const int table7 = paper::failure_mode_for(c.type) == FailureMode::punching ? 1 : 0;
     scene.insert_or_assign("failure_mode", spec.measured_failure_mode ? -1 : table7);
     toml::table& gr = section(t, "grains");

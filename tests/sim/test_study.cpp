@@ -181,6 +181,21 @@ TEST(StudyPlan, ScenesTakeTable1Table2AndThePackingOfThePaper) {
   EXPECT_EQ(bed_mismatch(bed_scene, s60), "");
 }
 
+// Measured sand piles can stand in for Table 1's phi, type by type.
+TEST(StudyPlan, ReposeAnglesOfTheStudyReplaceTable1sForTheTypesNamed) {
+  const StudyPlan plan = planned(
+      "[matrix]\ntypes = [\"A\", \"B\"]\ncohesion = [\"dry\"]\nshapes = [\"cone\"]\ntip_angles_deg = [45]\n"
+      "cone_frictions = []\n[scale]\nintruder_scale = 0.1\n[repose_angles_deg]\nB = 23.7\n");
+  ASSERT_EQ(plan.runs.size(), 2U);
+  const double deg = M_PI / 180;
+  EXPECT_NEAR(scene_of(plan.runs[0].scene_text).repose_angle, 17.3 * deg, 1e-12);  // A: Table 1
+  EXPECT_NEAR(scene_of(plan.runs[1].scene_text).repose_angle, 23.7 * deg, 1e-12);  // B: the study's
+  EXPECT_DOUBLE_EQ(scene_of(plan.runs[1].scene_text).world.grains.friction, 0.2);  // the bed stays Table 1's
+  EXPECT_NE(refusal("[repose_angles_deg]\nC = 95\n").find("s.toml:2: repose_angles_deg.C must be in"),
+            std::string::npos);
+  EXPECT_EQ(refusal("[repose_angles_deg]\nE = 30\n"), "s.toml:2: repose_angles_deg.E is not a known key");
+}
+
 TEST(StudyPlan, AtThePapersScaleABedIsThePapers) {
   // 300 mm x 300 mm x 180 mm at psi = 0.6: 2.25 M grains (Sec. 2.1.3).
   const StudyPlan plan = planned("[select]\ntype = \"A\"\ncohesion = \"dry\"\n");
