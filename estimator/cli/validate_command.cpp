@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "atomic_file.hpp"
 #include "cli/number_option.hpp"
@@ -41,7 +42,7 @@ const NumberRange kSynthRate{0, 1e6, false, false, " messages/s"};
 constexpr int kNoRunsExit = 3;  ///< `malt validate` read no usable run (docs/validation.md)
 
 struct ValidateArgs {
-  std::string log;
+  std::vector<std::string> logs;  ///< --log, repeatable: read in turn into one set of runs
   std::string url;
   std::string runs{"0"};
   std::string idle_timeout{"5"};
@@ -133,8 +134,8 @@ bool publish_results(const std::string& url, const std::vector<validate::RunResu
 }
 
 int run_validate(const ValidateArgs& a) {
-  if (a.log.empty() == a.url.empty()) {
-    std::fprintf(stderr, "malt validate: give exactly one of --log FILE or --url URL\n");
+  if (a.logs.empty() == a.url.empty()) {
+    std::fprintf(stderr, "malt validate: give --log FILE (one or more) or --url URL\n");
     return 2;
   }
   if (!a.study_report.empty() && absolute_directory(a.study_report) == absolute_directory(a.out_dir)) {
@@ -150,11 +151,11 @@ int run_validate(const ValidateArgs& a) {
     return 2;
   }
   validate::RunCollector collector;
-  const bool ok =
-      a.log.empty()
-          ? validate::listen_live(validate::LiveOptions{a.url, static_cast<int>(runs), idle_timeout, kLiveMaxSeconds},
-                                  collector, &error)
-          : validate::read_log(a.log, collector, &error);
+  bool ok = true;
+  if (a.logs.empty())
+    ok = validate::listen_live(validate::LiveOptions{a.url, static_cast<int>(runs), idle_timeout, kLiveMaxSeconds},
+                               collector, &error);
+  for (const std::string& log : a.logs) ok = ok && validate::read_log(log, collector, &error);
   if (!ok) {
     std::fprintf(stderr, "malt validate: %s\n", error.c_str());
     return 1;
@@ -208,7 +209,9 @@ int run_validate(const ValidateArgs& a) {
     if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "malt validate: plotting failed (%s)\n", cmd.c_str());
   }
   if (!a.study_report.empty()) {
-    const int rc = write_study_report(a, collector, a.log.empty() ? a.url : a.log);
+    std::string source = a.url;
+    for (const std::string& log : a.logs) source += (source.empty() ? "" : ", ") + log;
+    const int rc = write_study_report(a, collector, source);
     if (rc != 0) return rc;
   }
   if (!a.publish.empty() && !publish_results(a.publish, results)) {
@@ -286,7 +289,7 @@ int run_synth(const SynthArgs& a) {
 void add_validate_command(CLI::App& app) {
   auto a = std::make_shared<ValidateArgs>();
   CLI::App* cmd = app.add_subcommand("validate", "k and R^2 (Eq. 10) of DEM runs against the model");
-  cmd->add_option("--log", a->log, "Read runs from this LCM log file");
+  cmd->add_option("--log", a->logs, "Read runs from this LCM log file (repeat it for several: one set of runs)");
   cmd->add_option("--url", a->url, "Listen live on this LCM URL (udpm://..., memq://)");
   cmd->add_option("--runs", a->runs, "Live: stop after this many runs ended (0: at the idle timeout)")
       ->capture_default_str()

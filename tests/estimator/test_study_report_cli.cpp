@@ -109,3 +109,29 @@ TEST(StudyReportCli, TheStudyNeedsAFolderOfItsOwn) {
                 dir + "/err.txt"),
             2 << 8);
 }
+
+// Two studies' logs (seed 1 of a matrix, more seeds of a part of it) read as
+// one set of runs: the report's seed table then has both seeds.
+TEST(StudyReportCli, SeveralLogsAreReadAsOneStudy) {
+  const std::string dir = fresh_dir("study_report_two_logs");
+  malt::validate::SyntheticOptions one, two;
+  one.run_id_suffix = "-seed1";
+  two.run_id_suffix = "-seed2";
+  two.seed = 2;
+  const auto conditions = malt::validate::small_condition_set();
+  ASSERT_TRUE(write_log(dir + "/seed1.lcm", malt::validate::synthetic_stream(conditions, one)));
+  ASSERT_TRUE(write_log(dir + "/seed2.lcm", malt::validate::synthetic_stream(conditions, two)));
+  const std::string malt = MALT_CLI_PATH;
+  ASSERT_EQ(run(malt + " validate --log " + dir + "/seed1.lcm --log " + dir + "/seed2.lcm --out " + dir +
+                    "/out --no-figures --study-report " + dir + "/study",
+                dir + "/validate.txt"),
+            0)
+      << slurp(dir + "/validate.txt");
+  const std::string md = slurp(dir + "/study/study.md");
+  EXPECT_EQ(md.find("No group has runs of two or more seeds"), std::string::npos) << md;
+  EXPECT_NE(md.find("| k per seed |"), std::string::npos) << md;
+  std::size_t rows = 0;  // 16 runs per log, one results line per run and variant
+  const std::string csv = slurp(dir + "/out/validation.csv");
+  for (std::size_t at = csv.find("-seed2"); at != std::string::npos; at = csv.find("-seed2", at + 1)) ++rows;
+  EXPECT_EQ(rows, 32u) << csv;
+}
