@@ -227,7 +227,9 @@ struct Pair {
 /// thread's pairs are in grain order.
 std::vector<std::vector<Pair>> pairs_within_reach(const Particles& p, const Domain& dom, const CellGrid& grid,
                                                   const CellOrder& cells, double reach, double skin, int threads,
-                                                  std::size_t expected_pairs) {
+                                                  std::size_t expected_pairs,
+                                                  const std::vector<std::uint8_t>& pinned_by_id) {
+  const bool any_pinned = !pinned_by_id.empty();
   const std::size_t n = p.size();
   std::vector<std::vector<Pair>> found(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads) if (threads > 1)
@@ -246,11 +248,13 @@ std::vector<std::vector<Pair>> pairs_within_reach(const Particles& p, const Doma
       const Vec3 xi = p.x[i];
       const double ri = p.r[i];
       const auto after = static_cast<std::uint32_t>(i) + 1;
+      const bool i_pinned = any_pinned && pinned_by_id[p.id[i]] != 0;
       for (int q = 0; q < near_count; ++q) {
         const int cc = near[q];
         for (std::uint32_t j = std::max(cells.start[cc], after); j < cells.start[cc + 1]; ++j) {
           const double lim = (ri + p.r[j]) * (1.0 + reach) + skin;
-          if (dom.image(xi - p.x[j]).squaredNorm() < lim * lim) mine.push_back(Pair{static_cast<std::uint32_t>(i), j});
+          if (dom.image(xi - p.x[j]).squaredNorm() < lim * lim && !(i_pinned && pinned_by_id[p.id[j]] != 0))
+            mine.push_back(Pair{static_cast<std::uint32_t>(i), j});
         }
       }
     }
@@ -311,14 +315,15 @@ void order_and_carry_over(std::vector<NeighborEntry>& fresh, const std::vector<s
 
 }  // namespace
 
-void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& dom, int threads) {
+void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& dom, int threads,
+                         const std::vector<std::uint8_t>& pinned_by_id) {
   ++builds_;
   if (threads < 1) threads = 1;
   const OldLists old = old_lists(offset_, p);
   const CellGrid grid(p, dom, reach_, skin_);
   const CellOrder cells = sort_by_cell(p, hist, grid);
   std::vector<std::vector<Pair>> found =
-      pairs_within_reach(p, dom, grid, cells, reach_, skin_, threads, partner_.size());
+      pairs_within_reach(p, dom, grid, cells, reach_, skin_, threads, partner_.size(), pinned_by_id);
   std::vector<std::uint32_t> offset;
   std::vector<NeighborEntry> fresh = file_under_smaller_id(found, p, offset);
   order_and_carry_over(fresh, offset, p, old, *this, threads);

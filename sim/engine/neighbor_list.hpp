@@ -46,7 +46,11 @@ class NeighborList {
   }
   /// Sorts `p` (and `hist`) by cell and rebuilds the lists, on `threads`
   /// threads (the lists are the same for any number).
-  void build(Particles& p, ParticleHistories& hist, const Domain& dom, int threads = 1);
+  /// `pinned_by_id` (empty: none) flags grains by stable id that never
+  /// move (World::pin): a pair of two of them is left out, as its force
+  /// moves nothing.
+  void build(Particles& p, ParticleHistories& hist, const Domain& dom, int threads = 1,
+             const std::vector<std::uint8_t>& pinned_by_id = {});
   /// True when, from the largest squared displacement of a grain since the
   /// last build, some grain moved more than skin/2.
   bool moved_too_far(double max_displacement2) const { return max_displacement2 > 0.25 * skin_ * skin_; }

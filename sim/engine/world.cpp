@@ -99,17 +99,25 @@ void World::set_walls(const Walls& w) {
 }
 
 void World::pin(const std::vector<std::uint32_t>& ids) {
-  pinned_ids_ = ids;
-  std::sort(pinned_ids_.begin(), pinned_ids_.end());
-  pinned_ids_.erase(std::unique(pinned_ids_.begin(), pinned_ids_.end()), pinned_ids_.end());
+  std::vector<std::uint32_t> sorted = ids;
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  // A grain let go must find its pinned partners again at once (the lists
+  // leave out pairs of two pinned grains); a grain newly pinned can wait
+  // for the next rebuild: its pairs are only extra work until then.
+  bool released = false;
+  for (std::uint32_t id : pinned_ids_) released = released || !std::binary_search(sorted.begin(), sorted.end(), id);
+  pinned_ids_ = std::move(sorted);
   pin_flag_.clear();
   pin_x_.clear();
-  if (pinned_ids_.empty()) return;
-  pin_flag_.assign(p_.size(), 0);
-  pin_x_.assign(p_.size(), Vec3::Zero());
-  for (std::uint32_t id : pinned_ids_) pin_flag_.at(id) = 1;
-  for (std::size_t i = 0; i < p_.size(); ++i)
-    if (p_.id[i] < pin_flag_.size() && pin_flag_[p_.id[i]] != 0) pin_x_[p_.id[i]] = p_.x[i];
+  if (!pinned_ids_.empty()) {
+    pin_flag_.assign(p_.size(), 0);
+    pin_x_.assign(p_.size(), Vec3::Zero());
+    for (std::uint32_t id : pinned_ids_) pin_flag_.at(id) = 1;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (p_.id[i] < pin_flag_.size() && pin_flag_[p_.id[i]] != 0) pin_x_[p_.id[i]] = p_.x[i];
+  }
+  if (released && p_.size() > 0) rebuild();
   half_ready_ = false;  // the next step makes its half-step velocities again, the pinned ones zero
 }
 
@@ -133,6 +141,10 @@ void World::add_particle(const Vec3& x, double radius) {
   Vec3 pos = x;
   s_.domain.wrap(pos);
   p_.add(pos, radius, s_.material.density);
+  if (!pin_flag_.empty()) {  // a new grain is free; the flags stay one per id
+    pin_flag_.push_back(0);
+    pin_x_.emplace_back(Vec3::Zero());
+  }
   hist_.floor.emplace_back();
   hist_.intruder.emplace_back();
   if (walls_.any()) {  // a scene without a sand pile keeps no histories for its walls
@@ -155,7 +167,7 @@ int World::build_threads() const {
 
 void World::rebuild() {
   configure_neighbors();
-  list_.build(p_, hist_, s_.domain, build_threads());
+  list_.build(p_, hist_, s_.domain, build_threads(), pin_flag_);
   half_ready_ = false;  // the particles were re-sorted
 }
 
@@ -255,7 +267,7 @@ bool World::step(StepError& error) {
   if (intruder_.present) intruder_.apex += dt * intruder_.velocity;
   if (walls_.cylinder.present) walls_.cylinder.bottom += dt * walls_.cylinder.lift_speed;
   if (list_.moved_too_far(moved2)) {
-    list_.build(p_, hist_, s_.domain, build_threads());
+    list_.build(p_, hist_, s_.domain, build_threads(), pin_flag_);
     make_half_step_velocities();  // the particles were re-sorted: in their new order
   }
   ++steps_;

@@ -87,8 +87,11 @@ class World {
   Walls& walls_state() { return walls_; }
   /// Pins the grains of these stable ids where they are now: from here on
   /// each step puts them back there with zero velocity, spin and half-step
-  /// velocities (the sand pile's glued base, protocols/repose_run.hpp). The
-  /// other grains meet them as fixed, rough obstacles. Replaces any earlier
+  /// velocities (the sand pile's glued base, protocols/repose_run.hpp; the
+  /// frozen far field of a penetration, `penetration.freeze_beyond`). The
+  /// other grains meet them as fixed, rough obstacles; a pair of two pinned
+  /// grains is left out of the lists from their next rebuild on, as its
+  /// force moves nothing (that is what freezing saves). Replaces any earlier
   /// set; an empty one pins nothing, and then no pass runs at all (the same
   /// bits as before pinning existed). Ids must be < the grain count.
   void pin(const std::vector<std::uint32_t>& ids);

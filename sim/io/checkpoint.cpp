@@ -273,7 +273,7 @@ bool read_strain_rate(In& in, StrainRateProgress& p) {
 /// history layout. `name` is for messages (the file's path). The payload's
 /// fields after the layout start at `body`.
 bool open_payload(const std::string& all, const std::string& name, std::string& payload, std::size_t& body,
-                  std::string& error) {
+                  std::string& error, std::uint32_t* version_out = nullptr) {
   const std::size_t head = sizeof kMagic + 4 + 8;
   if (all.size() < head + 8 || std::memcmp(all.data(), kMagic, sizeof kMagic) != 0) {
     error = name + ": not a MALT-RT checkpoint (bad magic or too short)";
@@ -283,14 +283,14 @@ bool open_payload(const std::string& all, const std::string& name, std::string& 
   std::uint64_t size, sum;
   std::memcpy(&version, all.data() + 8, 4);
   std::memcpy(&size, all.data() + 12, 8);
-  if (version != kCheckpointVersion) {
+  if (version != kCheckpointVersion && version != 4) {
     // What each older version lacks, so that the refusal says why.
     const char* lacks = version == 1 ? "version 1 has no history layout; "
                         : version == 2 ? "version 2 does not record its output directory; "
                         : version == 3 ? "version 3 has no strain-rate windows; "
                                        : "";
     error = name + ": checkpoint version " + std::to_string(version) + ", this build reads version " +
-            std::to_string(kCheckpointVersion) + " only (" + lacks + "make it again with this build)";
+            std::to_string(kCheckpointVersion) + " and 4 only (" + lacks + "make it again with this build)";
     return false;
   }
   if (size != all.size() - head - 8) {
@@ -312,6 +312,7 @@ bool open_payload(const std::string& all, const std::string& name, std::string& 
     return false;
   }
   body = in.at;
+  if (version_out != nullptr) *version_out = version;
   return true;
 }
 
@@ -407,6 +408,7 @@ std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun
     o.pod(list.partner(k));
     o.history(list.history(k));
   }
+  o.list(w.pinned(), [&](std::uint32_t id) { o.pod(id); });  // version 5
 
   const std::uint64_t size = o.b.size() - body;
   const std::uint64_t sum = fnv1a(std::string_view(o.b).substr(body));
@@ -459,7 +461,7 @@ namespace {
 /// The payload after the scene text, as checkpoint_bytes() wrote it. Every
 /// count is bounded by the bytes left (In::count), so a forged count cannot
 /// make it allocate more than the file's size.
-bool read_saved_run(In& in, SavedRun& s, std::string& why) {
+bool read_saved_run(In& in, std::uint32_t version, SavedRun& s, std::string& why) {
   RunState& st = s.state;
   const auto phase = in.pod<std::int32_t>();
   if (phase < 0 || phase > 3) {
@@ -525,6 +527,10 @@ bool read_saved_run(In& in, SavedRun& s, std::string& why) {
     e.j = in.pod<std::uint32_t>();
     e.h = in.history();
   }
+  if (version >= 5) {
+    s.pinned.resize(in.count(4));
+    for (auto& id : s.pinned) id = in.pod<std::uint32_t>();
+  }
   if (!in.ok || in.at != in.b.size()) {
     why = "damaged checkpoint (grains or neighbour lists)";
     return false;
@@ -538,13 +544,14 @@ bool load_checkpoint_from_bytes(const std::string& bytes, const std::string& nam
                                 std::string& error, CheckpointUse use) {
   std::string payload;
   std::size_t body = 0;
-  if (!open_payload(bytes, name, payload, body, error)) return false;
+  std::uint32_t version = 0;
+  if (!open_payload(bytes, name, payload, body, error, &version)) return false;
   In in{payload, body};
   in.text();  // the output directory: checkpoint_origin_from_bytes's
   in.text();  // the scene: the caller built `run` from it
   SavedRun s;
   std::string why;
-  const bool read = read_saved_run(in, s, why);
+  const bool read = read_saved_run(in, version, s, why);
   // A prepared bed starts its penetration (and its strain-rate windows)
   // afresh under the run's scene: what the preparing scene's probe held is not used.
   if (read && use == CheckpointUse::prepared_bed) s.state.strain = StrainRateProgress{};
@@ -583,6 +590,7 @@ bool load_checkpoint_from_bytes(const std::string& bytes, const std::string& nam
   h.x_at_build = std::move(s.x_at_build);
   w.restore_neighbors(std::move(s.offsets), s.entries);
   w.restore_clock(s.time, s.steps);
+  w.pin(s.pinned);  // where they are now is where they were pinned
   return true;
 }
 

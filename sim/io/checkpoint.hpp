@@ -23,7 +23,8 @@
 
 namespace malt::sim {
 
-constexpr unsigned kCheckpointVersion = 4;
+/// Written as version 5 (4 and the pinned grains); version 4 is read too.
+constexpr unsigned kCheckpointVersion = 5;
 
 /// `output_dir`: the absolute output directory of the run, recorded for
 /// --resume ("": none recorded; resuming it then needs --out).

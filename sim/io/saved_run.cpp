@@ -118,6 +118,10 @@ std::string check_lists(const SavedRun& s) {
       if (!finite(e.h)) return "neighbour entry " + std::to_string(k) + ": its history is not finite";
     }
   }
+  for (std::size_t k = 0; k < s.pinned.size(); ++k)
+    if (s.pinned[k] >= n || (k > 0 && s.pinned[k] <= s.pinned[k - 1]))
+      return "pinned grain " + std::to_string(s.pinned[k]) + " is not a grain id (0.." + std::to_string(n - 1) +
+             ") in ascending order";
   return "";
 }
 

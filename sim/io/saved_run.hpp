@@ -29,6 +29,7 @@ struct SavedRun {
   std::vector<Vec3> x_at_build;
   std::vector<std::uint32_t> offsets;  ///< neighbour list of grain i: entries [offsets[i], offsets[i + 1])
   std::vector<NeighborEntry> entries;
+  std::vector<std::uint32_t> pinned;  ///< stable ids, ascending (World::pin); version 4: none
 };
 
 /// Empty when `saved` is a state that a run of `scene` can reach (as far as

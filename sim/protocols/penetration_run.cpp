@@ -122,6 +122,21 @@ bool PenetrationRun::step_relax() {
   return true;
 }
 
+namespace {
+
+/// Stable ids of the grains farther than `radius` from the vertical axis
+/// through `apex` (periodic images: the nearest).
+std::vector<std::uint32_t> far_grains(const Particles& p, const Domain& d, const Vec3& apex, double radius) {
+  std::vector<std::uint32_t> ids;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3 rel = d.image(p.x[i] - apex);
+    if (rel.x() * rel.x() + rel.y() * rel.y() > radius * radius) ids.push_back(p.id[i]);
+  }
+  return ids;
+}
+
+}  // namespace
+
 void PenetrationRun::begin_penetration() {
   state_.phase = Phase::penetrate;
   state_.phase_start = world_.time();
@@ -143,6 +158,7 @@ void PenetrationRun::begin_penetration() {
     apex.z() += lift + 1e-6;
   }
   world_.set_intruder(pen.intruder, apex, Vec3(0, 0, -pen.velocity));
+  if (pen.freeze_beyond > 0) world_.pin(far_grains(p, d, apex, pen.freeze_beyond * 2.0 * pen.intruder.base_half_width));
   // Samples on the grid k Δz of depth, starting above the surface.
   const double dz = pen.sample_dz, start_depth = state_.bed.surface_height - apex.z();
   state_.next_sample_depth = (std::floor(start_depth / dz + 1e-9) + 1.0) * dz;

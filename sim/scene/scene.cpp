@@ -173,6 +173,13 @@ bool strain_rate_is_usable(TomlReader& r, Scene& s) {
   return true;
 }
 
+/// penetration.freeze_beyond: outside the intruder's own width, or off.
+bool freezing_is_usable(TomlReader& r, const Scene& s) {
+  const double f = s.penetration.freeze_beyond;
+  if (f == 0 || f > 0.5) return true;
+  return r.fail(r.at("penetration.freeze_beyond"), "penetration.freeze_beyond",
+                "= " + num(f) + " would freeze grains the intruder meets: 0 (off) or more than 0.5 widths");
+}
 
 /// Number-weighted mean and largest grain diameter, and the mean grain volume [m, m, m³].
 struct GrainSizes {
@@ -336,6 +343,7 @@ bool parse_scene(const std::string& toml_text, const std::string& source, Scene&
       number("penetration.start_gap", s.penetration.start_gap, 0, 10),
       number("penetration.target_depth", s.penetration.target_depth, 1e-5, 100),
       number("penetration.sample_dz", s.penetration.sample_dz, 1e-7, 10),
+      number("penetration.freeze_beyond", s.penetration.freeze_beyond, 0, 100),
       boolean("strain_rate.enabled", s.strain_rate.enabled),
       number("strain_rate.cell", s.strain_rate.cell, 0, 10),
       number("strain_rate.half_thickness", s.strain_rate.half_thickness, 0, 10),
@@ -371,7 +379,8 @@ bool parse_scene(const std::string& toml_text, const std::string& source, Scene&
   bool ok = r.known_keys(names);
   for (const Key& k : keys) ok = ok && k.read(r);
   tool.tip_half_angle = tip_deg * M_PI / 180.0;
-  ok = ok && combinations_hold(r, s, cohesion) && output_is_usable(r, s) && strain_rate_is_usable(r, s);
+  ok = ok && combinations_hold(r, s, cohesion) && output_is_usable(r, s) && strain_rate_is_usable(r, s) &&
+       freezing_is_usable(r, s);
   if (!ok) {
     error = r.error;
     return false;

@@ -41,6 +41,11 @@ struct PenetrationSpec {
   double start_gap{0.002};     ///< tip above the free surface at the start [m]
   double target_depth{0.02};   ///< stop when the tip is this deep [m]
   double sample_dz{0.0005};    ///< a sample every Δz of travel [m]
+  /// A cost saver: grains farther than this many intruder widths (2 l)
+  /// from the intruder's axis when the penetration starts are frozen
+  /// (World::pin) for all of it. 0: none. Its error and saving are
+  /// measured in docs/sim-accuracy.md [-]
+  double freeze_beyond{0};
 };
 
 /// The shear strain-rate field of Sec. 3.1 (Eq. 12-13) during penetration,

@@ -91,4 +91,27 @@ TEST(PinnedGrains, AnEmptySetPinsNothingAndUnpins) {
   EXPECT_LT(w.particles().x[0].z(), 0.03);
 }
 
+// Two pinned grains' pair moves nothing: it leaves the lists at the next
+// rebuild (what freezing a far field saves); a grain let go has its pairs
+// back at once.
+TEST(PinnedGrains, APairOfTwoPinnedGrainsLeavesTheListsAndComesBackWhenReleased) {
+  WorldSettings s = soft();
+  s.gravity = 0;
+  World w(s);
+  w.add_particle(Vec3(0.02, 0.02, 0.02), 1e-3);
+  w.add_particle(Vec3(0.02199, 0.02, 0.02), 1e-3);  // touching
+  w.rebuild();
+  ASSERT_EQ(w.neighbors().entry_count(), 1U);
+  w.pin({0, 1});
+  EXPECT_EQ(w.neighbors().entry_count(), 1U);  // until the next rebuild
+  w.rebuild();
+  EXPECT_EQ(w.neighbors().entry_count(), 0U);
+  w.pin({0});  // grain 1 let go
+  EXPECT_EQ(w.neighbors().entry_count(), 1U);
+  StepError err;
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(w.step(err)) << err.message();
+  EXPECT_GT(w.particles().x[index_of(w, 1)].x(), 0.02199);  // pushed off the pinned one
+  EXPECT_EQ(w.particles().x[index_of(w, 0)].x(), 0.02);
+}
+
 }  // namespace

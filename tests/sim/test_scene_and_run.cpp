@@ -45,6 +45,9 @@ TEST(Scene, ErrorsNameTheFileLineAndKey) {
   EXPECT_EQ(error.rfind("f.toml:1:", 0), 0U) << error;
   EXPECT_FALSE(parse_scene("[effects]\ncohesion = true\n[grains]\nfriction = 0\n", "g.toml", s, error));
   EXPECT_NE(error.find("grains.friction"), std::string::npos) << error;
+  EXPECT_FALSE(parse_scene("[penetration]\nfreeze_beyond = 0.3\n", "h.toml", s, error));
+  EXPECT_EQ(error.rfind("h.toml:2: penetration.freeze_beyond = 0.3 would freeze grains the intruder meets", 0), 0U)
+      << error;
 }
 
 TEST(Scene, EffectsListedInTheFileAreTheOnesTheEngineRuns) {
@@ -247,23 +250,23 @@ TEST(PenetrationRun, CheckpointsOfAnotherVersionOrHistoryLayoutAreRefusedNamingB
   old[8] = 1;  // u32 version after the magic: version 1, before the layout was stored
   const std::string why_version = attempt(old);
   EXPECT_EQ(why_version.find(path), 0U) << why_version;
-  EXPECT_NE(why_version.find("checkpoint version 1, this build reads version 4 only (version 1 has no history "
+  EXPECT_NE(why_version.find("checkpoint version 1, this build reads version 5 and 4 only (version 1 has no history "
                              "layout"),
             std::string::npos)
       << why_version;
   old[8] = 2;  // before the output directory was recorded
   const std::string why_v2 = attempt(old);
-  EXPECT_NE(why_v2.find("checkpoint version 2, this build reads version 4 only (version 2 does not record its "
+  EXPECT_NE(why_v2.find("checkpoint version 2, this build reads version 5 and 4 only (version 2 does not record its "
                         "output directory"),
             std::string::npos)
       << why_v2;
   old[8] = 3;  // before the strain-rate windows were stored
   const std::string why_v3 = attempt(old);
-  EXPECT_NE(why_v3.find("checkpoint version 3, this build reads version 4 only (version 3 has no strain-rate "
+  EXPECT_NE(why_v3.find("checkpoint version 3, this build reads version 5 and 4 only (version 3 has no strain-rate "
                         "windows"),
             std::string::npos)
       << why_v3;
-  ASSERT_EQ(kCheckpointVersion, 4U);
+  ASSERT_EQ(kCheckpointVersion, 5U);
 
   // The layout is the payload's first text (u64 length, then the text); the
   // payload starts after magic, version and size, and its FNV-1a ends the file.
@@ -289,6 +292,75 @@ TEST(PenetrationRun, CheckpointsOfAnotherVersionOrHistoryLayoutAreRefusedNamingB
   PenetrationRun target(scene);
   std::string why;
   EXPECT_TRUE(load_checkpoint(path, target, why)) << why;
+}
+
+// A version-4 checkpoint (the same payload without the pinned grains'
+// count at its end) still loads: runs and prepared beds made before
+// version 5 resume.
+TEST(PenetrationRun, AVersion4CheckpointStillLoads) {
+  const Scene scene = tiny();
+  PenetrationRun run(scene);
+  run.start();
+  std::string v4 = checkpoint_bytes(kTinyScene, run);
+  const std::size_t head = 8 + 4 + 8;
+  v4.erase(v4.size() - 16, 8);  // the u64 count of no pinned grains, before the checksum
+  v4[8] = 4;
+  const std::uint64_t size = v4.size() - head - 8;
+  v4.replace(12, 8, reinterpret_cast<const char*>(&size), 8);
+  const std::uint64_t sum = checkpoint_checksum(v4.substr(head, size));
+  v4.replace(v4.size() - 8, 8, reinterpret_cast<const char*>(&sum), 8);
+  PenetrationRun target(scene);
+  std::string why;
+  EXPECT_TRUE(load_checkpoint_from_bytes(v4, "v4.bin", target, why)) << why;
+  EXPECT_EQ(target.world().particles().x, run.world().particles().x);
+  EXPECT_TRUE(target.world().pinned().empty());
+}
+
+// penetration.freeze_beyond: the grains farther than that many intruder
+// widths from its axis stay where they were when the penetration began,
+// their mutual pairs leave the lists, and the frozen set survives a
+// checkpoint (the resumed run ends bit for bit as the straight one).
+TEST(PenetrationRun, FrozenFarGrainsStayPutAndSurviveACheckpoint) {
+  std::string text = kTinyScene;
+  const std::string key = "[penetration]\n";
+  ASSERT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(key), key.size(), key + "freeze_beyond = 0.75\n");
+  Scene scene;
+  std::string error;
+  ASSERT_TRUE(parse_scene(text, "tiny.toml", scene, error)) << error;
+  PenetrationRun free_run(tiny());
+  free_run.start();
+  const std::vector<Sample> free_samples = run_to_end(free_run);
+  PenetrationRun straight(scene);
+  straight.start();
+  const std::vector<Sample> expected = run_to_end(straight);
+  const World& w = straight.world();
+  ASSERT_FALSE(w.pinned().empty());
+  EXPECT_LT(w.pinned().size(), w.particles().size());
+  EXPECT_LT(w.neighbors().entry_count(), free_run.world().neighbors().entry_count());
+  for (std::size_t i = 0; i < w.particles().size(); ++i)
+    if (w.is_pinned(w.particles().id[i])) {
+      EXPECT_EQ(w.particles().v[i], Vec3::Zero());
+      for (std::uint32_t e = w.neighbors().offsets()[i]; e < w.neighbors().offsets()[i + 1]; ++e)
+        EXPECT_FALSE(w.is_pinned(w.particles().id[w.neighbors().partner(e)])) << "a pair of two frozen grains";
+    }
+  EXPECT_EQ(expected.size(), free_samples.size());
+
+  PenetrationRun first(scene);
+  first.start();
+  std::atomic<bool> stop{false};
+  RunHooks hooks;
+  hooks.on_sample = [&](const Sample&) {
+    if (first.state().samples.size() == 3) stop = true;
+  };
+  ASSERT_EQ(first.run(stop, hooks, error), RunStatus::interrupted) << error;
+  PenetrationRun resumed(scene);
+  ASSERT_TRUE(load_checkpoint_from_bytes(checkpoint_bytes(text, first), "frozen.bin", resumed, error)) << error;
+  EXPECT_EQ(resumed.world().pinned(), first.world().pinned());
+  const std::vector<Sample> got = run_to_end(resumed);
+  ASSERT_EQ(got.size(), expected.size());
+  for (std::size_t k = 0; k < got.size(); ++k) EXPECT_EQ(got[k].force, expected[k].force) << "sample " << k;
+  EXPECT_EQ(resumed.world().particles().x, straight.world().particles().x);
 }
 
 // Where the run wrote goes into its checkpoints, for --resume to write there
