@@ -305,10 +305,10 @@ ExitCode finish_prepared(const RunEnding& r) {
     return ExitCode::failed;
   }
   const RunState& st = r.run.state();
-  std::printf("bed of %zu grains ready: packing %.3f (%s), surface at %.2f mm; wrote %s\n"
+  std::printf("bed of %zu grains ready: packing %.3f (%s), surface at %.2f mm, %ld steps; wrote %s\n"
               "penetrate it with: malt-sim run SCENE --bed %s\n", r.grains,
               st.bed.packing_fraction, st.settled ? "settled" : "NOT settled", st.bed.surface_height * 1e3,
-              bed.c_str(), bed.c_str());
+              r.run.world().steps(), bed.c_str(), bed.c_str());
   return ExitCode::done;
 }
 
