@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# The paper's study as far as this machine runs it (issue 15, docs/study.md).
+#   scripts/paper_subset_study.sh run      run the five studies (resumable: run it again after a stop)
+#   scripts/paper_subset_study.sh logs     copy their runs into docs/study/logs/, one log per part
+#   scripts/paper_subset_study.sh report   docs/study/report/ from docs/study/logs/ (the committed logs)
+# The parts: sim/studies/paper_subset.toml at E = 1e7 Pa (types A, B and C
+# dry are kept: the locked groups blow up there), paper_subset_seeds.toml
+# (seeds 2 and 3; C cohesive blows up there too), paper_subset_stiff_C and
+# paper_subset_stiff (C cohesive, D dry) at E = 1e8 Pa, and
+# paper_subset_D_cohesive_1e9 (D cohesive blows up at 1e8 too; about an hour
+# here). A log holds only the complete runs of its part's selection, so no
+# group mixes two moduli; a part not run yet is skipped.
+# Environment: SIM, MALT (the binaries), OUT (default out/study).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+sim=${SIM:-build/ci/sim/malt-sim}
+malt=${MALT:-build/ci/estimator/malt}
+out=${OUT:-out/study}
+logs=docs/study/logs
+
+# part name, study file, then the --select options that keep its groups
+parts=(
+  "ab|paper_subset|--select type=A,B"
+  "c_dry|paper_subset|--select type=C --select cohesion=dry"
+  "seeds_dry|paper_subset_seeds|--select cohesion=dry"
+  "seeds_b_cohesive|paper_subset_seeds|--select type=B --select cohesion=cohesive"
+  "c_cohesive_1e8|paper_subset_stiff_C|"
+  "d_dry_1e8|paper_subset_stiff|--select cohesion=dry"
+  "d_cohesive_1e9|paper_subset_D_cohesive_1e9|"
+)
+
+case "${1:-}" in
+  run)
+    # A failed condition (a blow-up) does not stop the others: exit 1 is expected for the first two.
+    for s in paper_subset paper_subset_seeds paper_subset_stiff_C paper_subset_stiff paper_subset_D_cohesive_1e9; do
+      "$sim" study "sim/studies/$s.toml" --out "$out/$s" || echo "== $s: some conditions failed (listed above)"
+    done
+    ;;
+  logs)
+    mkdir -p "$logs"
+    for p in "${parts[@]}"; do
+      IFS='|' read -r name study select <<< "$p"
+      [ -d "$out/$study" ] || { echo "$study: not run yet, skipped"; continue; }
+      # Every selected condition is complete: this runs nothing, it merges their logs.
+      # shellcheck disable=SC2086
+      "$sim" study "sim/studies/$study.toml" --out "$out/$study" $select --quiet > /dev/null
+      cp "$out/$study/study.lcm" "$logs/$name.lcm.tmp" && mv "$logs/$name.lcm.tmp" "$logs/$name.lcm"
+      echo "$logs/$name.lcm"
+    done
+    ;;
+  report)
+    args=()
+    for p in "${parts[@]}"; do
+      log="$logs/${p%%|*}.lcm"
+      if [ -s "$log" ]; then args+=(--log "$log"); else echo "$log: not there, skipped"; fi
+    done
+    "$malt" validate "${args[@]}" --out "$out/validation" --study-report docs/study/report
+    ;;
+  *)
+    sed -n '2,4p' "$0"
+    exit 2
+    ;;
+esac
