@@ -131,6 +131,11 @@ struct InputsForgedCheckpoint : ::testing::Test {
   }
   /// Where grain i's record starts (its centre).
   std::size_t grain_at(std::size_t i) const { return find_first(file, bytes_of_vec3(original.world().particles().x[i])); }
+  /// Where the neighbour entries end: after them come the pinned grains
+  /// (a u64 count, none in this run) and the checksum.
+  std::size_t entries_end() const {
+    return file.size() - 8 - 8 - 4 * original.world().pinned().size();
+  }
   std::size_t offsets_at() const {
     const auto& off = original.world().neighbors().offsets();
     std::string pattern = bytes_of(static_cast<std::uint64_t>(off.size()));
@@ -218,12 +223,12 @@ TEST_F(InputsForgedCheckpoint, AStableIdOutOfRangeOrUsedTwiceIsRefused) {
 }
 
 TEST_F(InputsForgedCheckpoint, APartnerIndexOutOfRangeIsRefused) {
-  // The last entry's partner: the entries are the end of the payload, each
-  // a u32 partner and a history; find it from the end.
+  // The last entry's partner: each entry is a u32 partner and a history;
+  // find it from the entries' end.
   const NeighborList& list = original.world().neighbors();
-  const std::size_t entry_bytes = (file.size() - 8 - (offsets_at() + 4 * list.offsets().size() + 8)) /
+  const std::size_t entry_bytes = (entries_end() - (offsets_at() + 4 * list.offsets().size() + 8)) /
                                   list.entry_count();
-  const std::size_t last_partner = file.size() - 8 - entry_bytes;
+  const std::size_t last_partner = entries_end() - entry_bytes;
   std::uint32_t j;
   std::memcpy(&j, &file[last_partner], 4);
   ASSERT_EQ(j, list.partner(static_cast<std::uint32_t>(list.entry_count() - 1)));
@@ -231,12 +236,30 @@ TEST_F(InputsForgedCheckpoint, APartnerIndexOutOfRangeIsRefused) {
   expect_refused("out of range", "partner.bin");
 }
 
+// The frozen grains of a penetration (version 5): the pinned ids follow the
+// entries, before the checksum; one beyond the grains, or out of order, is
+// refused before World::pin could index with it.
+TEST_F(InputsForgedCheckpoint, APinnedGrainThatIsNoGrainIsRefused) {
+  original.world().pin({1, 3});
+  file = checkpoint_bytes(text, original);
+  const std::size_t last_id = file.size() - 8 - 4;
+  std::uint32_t id;
+  std::memcpy(&id, &file[last_id], 4);
+  ASSERT_EQ(id, 3U);
+  const std::string good = file;
+  overwrite(file, last_id, std::uint32_t{1000000});
+  expect_refused("pinned grain 1000000 is not a grain id", "pinned.bin");
+  file = good;
+  overwrite(file, last_id, std::uint32_t{0});  // 1 then 0: not ascending
+  expect_refused("pinned grain 0 is not a grain id", "pinned_order.bin");
+}
+
 TEST_F(InputsForgedCheckpoint, AGrainPairedWithItselfIsRefused) {
   const NeighborList& list = original.world().neighbors();
   std::size_t owner = 0;
   while (list.begin(owner) == list.end(owner)) ++owner;
   const std::size_t first_entry = offsets_at() + 4 * list.offsets().size() + 8;
-  const std::size_t entry_bytes = (file.size() - 8 - first_entry) / list.entry_count();
+  const std::size_t entry_bytes = (entries_end() - first_entry) / list.entry_count();
   overwrite(file, first_entry + list.begin(owner) * entry_bytes, static_cast<std::uint32_t>(owner));
   expect_refused("is not a grain of larger id", "self.bin");
 }
