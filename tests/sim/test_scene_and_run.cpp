@@ -89,6 +89,18 @@ std::vector<Sample> run_to_end(PenetrationRun& run) {
   return run.state().samples;
 }
 
+/// Starts `run` and stops it (as an interruption) once it has 3 samples.
+void start_and_stop_after_three_samples(PenetrationRun& run) {
+  run.start();
+  std::atomic<bool> stop{false};
+  RunHooks hooks;
+  hooks.on_sample = [&](const Sample&) {
+    if (run.state().samples.size() == 3) stop = true;
+  };
+  std::string error;
+  ASSERT_EQ(run.run(stop, hooks, error), RunStatus::interrupted) << error;
+}
+
 TEST(PenetrationRun, InterruptedAndResumedGivesTheSameSamplesBitForBit) {
   const Scene scene = tiny();
   PenetrationRun straight(scene);
@@ -99,14 +111,8 @@ TEST(PenetrationRun, InterruptedAndResumedGivesTheSameSamplesBitForBit) {
 
   // Interrupt in the middle of the penetration, checkpoint, resume in a new run.
   PenetrationRun first(scene);
-  first.start();
-  std::atomic<bool> stop{false};
-  RunHooks hooks;
-  hooks.on_sample = [&](const Sample&) {
-    if (first.state().samples.size() == 3) stop = true;
-  };
+  start_and_stop_after_three_samples(first);
   std::string error;
-  ASSERT_EQ(first.run(stop, hooks, error), RunStatus::interrupted) << error;
   const std::string path = ::testing::TempDir() + "tiny_checkpoint.bin";
   ASSERT_TRUE(save_checkpoint(path, kTinyScene, first, error)) << error;
 
@@ -347,13 +353,7 @@ TEST(PenetrationRun, FrozenFarGrainsStayPutAndSurviveACheckpoint) {
   EXPECT_EQ(expected.size(), free_samples.size());
 
   PenetrationRun first(scene);
-  first.start();
-  std::atomic<bool> stop{false};
-  RunHooks hooks;
-  hooks.on_sample = [&](const Sample&) {
-    if (first.state().samples.size() == 3) stop = true;
-  };
-  ASSERT_EQ(first.run(stop, hooks, error), RunStatus::interrupted) << error;
+  start_and_stop_after_three_samples(first);
   PenetrationRun resumed(scene);
   ASSERT_TRUE(load_checkpoint_from_bytes(checkpoint_bytes(text, first), "frozen.bin", resumed, error)) << error;
   EXPECT_EQ(resumed.world().pinned(), first.world().pinned());
