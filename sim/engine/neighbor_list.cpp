@@ -227,9 +227,7 @@ struct Pair {
 /// thread's pairs are in grain order.
 std::vector<std::vector<Pair>> pairs_within_reach(const Particles& p, const Domain& dom, const CellGrid& grid,
                                                   const CellOrder& cells, double reach, double skin, int threads,
-                                                  std::size_t expected_pairs,
-                                                  const std::vector<std::uint8_t>& pinned_by_id) {
-  const bool any_pinned = !pinned_by_id.empty();
+                                                  std::size_t expected_pairs) {
   const std::size_t n = p.size();
   std::vector<std::vector<Pair>> found(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads) if (threads > 1)
@@ -248,18 +246,24 @@ std::vector<std::vector<Pair>> pairs_within_reach(const Particles& p, const Doma
       const Vec3 xi = p.x[i];
       const double ri = p.r[i];
       const auto after = static_cast<std::uint32_t>(i) + 1;
-      const bool i_pinned = any_pinned && pinned_by_id[p.id[i]] != 0;
       for (int q = 0; q < near_count; ++q) {
         const int cc = near[q];
         for (std::uint32_t j = std::max(cells.start[cc], after); j < cells.start[cc + 1]; ++j) {
           const double lim = (ri + p.r[j]) * (1.0 + reach) + skin;
-          if (dom.image(xi - p.x[j]).squaredNorm() < lim * lim && !(i_pinned && pinned_by_id[p.id[j]] != 0))
-            mine.push_back(Pair{static_cast<std::uint32_t>(i), j});
+          if (dom.image(xi - p.x[j]).squaredNorm() < lim * lim) mine.push_back(Pair{static_cast<std::uint32_t>(i), j});
         }
       }
     }
   }
   return found;
+}
+
+/// Drops the pairs of two pinned grains (their force moves nothing). A pass
+/// of its own, so that the search above stays as it is when none is pinned.
+void drop_pinned_pairs(std::vector<std::vector<Pair>>& found, const Particles& p,
+                       const std::vector<std::uint8_t>& pinned_by_id) {
+  const auto both_pinned = [&](const Pair& e) { return pinned_by_id[p.id[e.i]] != 0 && pinned_by_id[p.id[e.j]] != 0; };
+  for (auto& part : found) part.erase(std::remove_if(part.begin(), part.end(), both_pinned), part.end());
 }
 
 /// Files each pair in the list of its grain with the smaller stable id (so
@@ -323,7 +327,8 @@ void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& do
   const CellGrid grid(p, dom, reach_, skin_);
   const CellOrder cells = sort_by_cell(p, hist, grid);
   std::vector<std::vector<Pair>> found =
-      pairs_within_reach(p, dom, grid, cells, reach_, skin_, threads, partner_.size(), pinned_by_id);
+      pairs_within_reach(p, dom, grid, cells, reach_, skin_, threads, partner_.size());
+  if (!pinned_by_id.empty()) drop_pinned_pairs(found, p, pinned_by_id);
   std::vector<std::uint32_t> offset;
   std::vector<NeighborEntry> fresh = file_under_smaller_id(found, p, offset);
   order_and_carry_over(fresh, offset, p, old, *this, threads);
