@@ -69,6 +69,31 @@ def whole_run(out, key):
     return int(m.group(1)), float(t["wall_s"]), float(t.get("user_s", "nan")), float(t.get("max_rss_kb", "nan"))
 
 
+def phase_costs(out, key):
+    """The whole run's phase_costs.json (malt-sim run writes it), or None."""
+    path = os.path.join(out, f"whole_{key}", "phase_costs.json")
+    if not os.path.exists(path):
+        return None
+    with open(path, encoding="utf-8") as f:
+        return json.load(f)
+
+
+def phase_table(costs):
+    """Markdown rows: each phase's steps, rebuilds and what the rebuilds cost."""
+    lines = ["| phase | steps | rebuilds (steps per rebuild) | wall [s] | of it rebuilds | a rebuild [ns per grain] | "
+             "rebuild by stage: sort / search / file / carry / store |",
+             "|---|---|---|---|---|---|---|"]
+    for p in costs["phases"]:
+        r = p["rebuild_seconds"]
+        total = r["total"]
+        stages = " / ".join(f"{100 * r[k] / total:.0f} %" if total > 0 else "-"
+                            for k in ("sort", "search", "file", "carry", "store"))
+        per = p.get("steps_per_rebuild")
+        lines.append(f"| {p['phase']} | {p['steps']:,} | {p['rebuilds']:,} ({fmt(per, 0)}) | {p['seconds']:.1f} | "
+                     f"{100 * p['rebuild_share']:.1f} % | {fmt(p.get('ns_per_grain_per_rebuild'), 0)} | {stages} |")
+    return lines
+
+
 def fmt(v, digits=1):
     return "-" if v is None else f"{v:.{digits}f}"
 
@@ -129,6 +154,10 @@ def scene_section(out, key, scene):
                      f"{lloop / wall:.2f}× our wall time, {per_step:.2f}× per step")
         lines.append("")
         lines.append(line + ".")
+        costs = phase_costs(out, key)
+        if costs:
+            lines += ["", "The whole run by phase (its phase_costs.json; the rain falls in the settle phase):", ""]
+            lines += phase_table(costs)
     lines.append("")
     return lines
 

@@ -38,7 +38,7 @@ malt_warnings(malt_sim_scene)
 # the run's event log (msgs/: shared with the estimator, which sim does not link).
 add_library(malt_sim_run protocols/bed_analysis.cpp protocols/penetration_run.cpp protocols/bed_reuse.cpp
   protocols/strain_rate_probe.cpp protocols/repose_run.cpp io/checkpoint.cpp io/saved_run.cpp io/prepared_bed.cpp
-  io/run_messages.cpp io/run_log.cpp io/live_stream.cpp io/liggghts_result.cpp io/strain_rate_output.cpp io/repose_checkpoint.cpp io/repose_result.cpp)
+  io/run_messages.cpp io/run_log.cpp io/live_stream.cpp io/liggghts_result.cpp io/strain_rate_output.cpp io/phase_costs_output.cpp io/repose_checkpoint.cpp io/repose_result.cpp)
 target_include_directories(malt_sim_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(malt_sim_run PUBLIC malt_sim_scene malt_sim_analysis malt_sim_io malt_msgs malt_lcmlog

@@ -16,6 +16,7 @@
 #include "output_directory.hpp"
 #include "io/checkpoint.hpp"
 #include "io/live_stream.hpp"
+#include "io/phase_costs_output.hpp"
 #include "io/prepared_bed.hpp"
 #include "io/run_log.hpp"
 #include "io/run_messages.hpp"
@@ -300,7 +301,8 @@ ExitCode finish_output_failed(const RunEnding& r, const std::string& failure, co
 ExitCode finish_prepared(const RunEnding& r) {
   const std::string bed = r.out.dir + "/bed.bin";
   std::string error;
-  if (!save_checkpoint(bed, r.scene.text, r.run, error, r.out.absolute)) {
+  if (!save_checkpoint(bed, r.scene.text, r.run, error, r.out.absolute) ||
+      !write_phase_costs_json(r.run, r.out.dir, r.run.world().threads(), error)) {
     report(error);
     return ExitCode::failed;
   }

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace malt::sim {
@@ -323,18 +324,30 @@ void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& do
                          const std::vector<std::uint8_t>& pinned_by_id) {
   ++builds_;
   if (threads < 1) threads = 1;
+  using Clock = std::chrono::steady_clock;
+  auto mark = Clock::now();
+  auto lap = [&mark](double& into) {  // a few clock reads per rebuild, against thousands of pairs
+    const auto now = Clock::now();
+    into += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
   const OldLists old = old_lists(offset_, p);
   const CellGrid grid(p, dom, reach_, skin_);
   const CellOrder cells = sort_by_cell(p, hist, grid);
+  lap(times_.sort);
   std::vector<std::vector<Pair>> found =
       pairs_within_reach(p, dom, grid, cells, reach_, skin_, threads, partner_.size());
   if (!pinned_by_id.empty()) drop_pinned_pairs(found, p, pinned_by_id);
+  lap(times_.search);
   std::vector<std::uint32_t> offset;
   std::vector<NeighborEntry> fresh = file_under_smaller_id(found, p, offset);
+  lap(times_.file);
   order_and_carry_over(fresh, offset, p, old, *this, threads);
+  lap(times_.carry);
   offset_ = std::move(offset);
   replace_entries(fresh);
   index_incoming();
+  lap(times_.store);
 }
 
 }  // namespace malt::sim

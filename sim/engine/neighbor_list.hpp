@@ -27,6 +27,17 @@ struct NeighborEntry {
   PairHistory h;
 };
 
+/// Where this process's rebuilds spent their wall time [s], by stage (a
+/// measurement, not state: not in checkpoints).
+struct BuildTimes {
+  double sort{0};    ///< the old lists by id, the cell grid, the grains sorted by cell
+  double search{0};  ///< the pairs within reach (and pinned pairs dropped)
+  double file{0};    ///< each pair filed under its smaller id
+  double carry{0};   ///< each list sorted, the old histories carried over
+  double store{0};   ///< the arrays of the new lists, the incoming index
+  double total() const { return sort + search + file + carry + store; }
+};
+
 /// Per-particle state that must follow a particle when the order changes.
 struct ParticleHistories {
   std::vector<PairHistory> floor;     ///< contact with the floor
@@ -106,6 +117,7 @@ class NeighborList {
   void clear_unused_parts(std::uint32_t mask);
   std::size_t bytes() const;
   long builds() const { return builds_; }
+  const BuildTimes& build_times() const { return times_; }
   /// Changes whenever the lists change (build or restore): plans made from
   /// them (World's partner plan) are stale when it differs.
   long generation() const { return generation_; }
@@ -131,6 +143,7 @@ class NeighborList {
   PerPart<PartArray> parts_;  ///< entry k's history is element k of each
   std::vector<std::uint32_t> in_offset_{0}, in_entry_;
   long builds_{0};
+  BuildTimes times_;
   long generation_{0};
   void index_incoming();
   void replace_entries(const std::vector<NeighborEntry>& entries);  ///< replaces the arrays, exact sizes

@@ -130,6 +130,9 @@ class World {
   double elastic_energy() const;
   const NeighborList& neighbors() const { return list_; }
   std::size_t memory_bytes() const;
+  /// Threads the force loop and the rebuilds run on (one below
+  /// settings().parallel_min_grains).
+  int threads() const { return build_threads(); }
 
   // For checkpoints.
   ParticleHistories& histories() { return hist_; }

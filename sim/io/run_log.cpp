@@ -6,6 +6,7 @@
 
 #include "atomic_file.hpp"
 #include "channels.hpp"
+#include "io/phase_costs_output.hpp"
 #include "io/run_messages.hpp"
 #include "io/strain_rate_output.hpp"
 #include "lcmlog/event_log.hpp"
@@ -55,7 +56,8 @@ bool write_results(const PenetrationRun& run, const std::string& dir, int status
   return write_file_atomically(
              dir + "/samples.csv", [&](std::ostream& out, std::string&) { return static_cast<bool>(out << text); },
              error) &&
-         write_strain_rate_json(run, dir, error);
+         write_strain_rate_json(run, dir, error) &&
+         write_phase_costs_json(run, dir, run.world().threads(), error);
 }
 
 

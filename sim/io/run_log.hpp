@@ -1,6 +1,7 @@
 // A run's results as files: the LCM log the validator reads (header,
 // samples, strain-rate windows, end), samples.csv and, with [strain_rate]
-// on, strain_rate.json; each written atomically.
+// on, strain_rate.json; phase_costs.json (what each phase cost this
+// process); each written atomically.
 #pragma once
 #include <string>
 

@@ -1,5 +1,6 @@
 #include "protocols/penetration_run.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -209,22 +210,57 @@ void PenetrationRun::step_strain_rate(const RunHooks& hooks, double z) {
   if (hooks.on_strain_window) hooks.on_strain_window(p.done.back(), field);
 }
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// The rebuilds' stage times that `now` adds to `before`, into `into`.
+void add_rebuild_times(BuildTimes& into, const BuildTimes& now, const BuildTimes& before) {
+  into.sort += now.sort - before.sort;
+  into.search += now.search - before.search;
+  into.file += now.file - before.file;
+  into.carry += now.carry - before.carry;
+  into.store += now.store - before.store;
+}
+
+}  // namespace
+
 RunStatus PenetrationRun::run(const std::atomic<bool>& stop, const RunHooks& hooks, std::string& error,
                                Phase until) {
   while (state_.phase != Phase::done && state_.phase != until) {
     if (stop.load(std::memory_order_relaxed)) return RunStatus::interrupted;
+    // Timed per step (one clock read against thousands of pairs), into
+    // the phase the step belongs to: the one it began in.
+    PhaseCost& cost = costs_[static_cast<std::size_t>(state_.phase)];
+    const auto t0 = Clock::now();
+    const long builds0 = world_.neighbors().builds();
+    const BuildTimes times0 = world_.neighbors().build_times();
     StepError err;
-    if (!world_.step(err)) {
+    const bool ok = world_.step(err);
+    if (ok) {
+      switch (state_.phase) {
+        case Phase::settle: step_settle(); break;
+        case Phase::relax: step_relax(); break;
+        case Phase::penetrate: step_penetrate(hooks); break;
+        case Phase::done: break;
+      }
+    }
+    ++cost.steps;
+    cost.rebuilds += world_.neighbors().builds() - builds0;
+    add_rebuild_times(cost.rebuild, world_.neighbors().build_times(), times0);
+    cost.grains = world_.particles().size();
+    cost.seconds += seconds_since(t0);
+    if (!ok) {
       error = err.message();
       return RunStatus::failed;
     }
-    switch (state_.phase) {
-      case Phase::settle: step_settle(); break;
-      case Phase::relax: step_relax(); break;
-      case Phase::penetrate: step_penetrate(hooks); break;
-      case Phase::done: break;
+    if (hooks.on_progress && world_.steps() % 1000 == 0) {
+      const auto h0 = Clock::now();
+      hooks.on_progress(world_, state_);
+      cost.output_seconds += seconds_since(h0);
     }
-    if (hooks.on_progress && world_.steps() % 1000 == 0) hooks.on_progress(world_, state_);
   }
   return RunStatus::done;
 }

@@ -11,6 +11,7 @@
 // Every step can be interrupted; the state (world + this run's progress) is
 // what a checkpoint stores, so a resumed run continues bit for bit.
 #pragma once
+#include <array>
 #include <atomic>
 #include <functional>
 #include <string>
@@ -48,6 +49,18 @@ struct RunState {
 
 enum class RunStatus { done, interrupted, failed };
 
+/// What one phase cost this process: a measurement, not state (not in
+/// checkpoints; a resumed run counts from its resumption).
+struct PhaseCost {
+  long steps{0};
+  long rebuilds{0};           ///< of the neighbour lists
+  double seconds{0};          ///< wall time of its steps, rebuilds and the protocol's work included [s]
+  BuildTimes rebuild;         ///< of which the rebuilds, by stage [s]
+  double output_seconds{0};   ///< the progress hook (checkpoints, the last good state, the progress line) [s]
+  std::size_t grains{0};      ///< at its last step
+};
+using PhaseCosts = std::array<PhaseCost, 3>;  ///< settle (the rain included), relax, penetrate
+
 /// Where the rain falls when not over the whole box: the lattice sites of a
 /// vertical column (the sand pile's cylinder), from a base height up.
 struct RainColumn {
@@ -79,6 +92,7 @@ class PenetrationRun {
   RunState& state() { return state_; }
   const RunState& state() const { return state_; }
   const Scene& scene() const { return scene_; }
+  const PhaseCosts& phase_costs() const { return costs_; }
   /// Effects and grain parameters the engine uses in the current phase.
   void apply_phase_settings();
   /// After a prepared bed was loaded (phase penetrate, no samples): puts this
@@ -96,6 +110,7 @@ class PenetrationRun {
   Scene scene_;
   World world_;
   RunState state_;
+  PhaseCosts costs_;
 };
 
 }  // namespace malt::sim

@@ -6,10 +6,12 @@
 
 #include <atomic>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
 #include "io/checkpoint.hpp"
+#include "io/phase_costs_output.hpp"
 #include "protocols/bed_reuse.hpp"
 #include "protocols/penetration_run.hpp"
 #include "scene/scene.hpp"
@@ -130,6 +132,47 @@ TEST(PenetrationRun, InterruptedAndResumedGivesTheSameSamplesBitForBit) {
     EXPECT_EQ(got[k].force, expected[k].force) << "sample " << k;  // bit for bit
   }
   EXPECT_EQ(resumed.world().particles().x, straight.world().particles().x);
+}
+
+// What each phase cost (phase_costs.json): every step and every rebuild of
+// the run is counted in exactly one phase, the rebuilds' stages add up to
+// no more than their phase's wall time, and the file says so.
+TEST(PenetrationRun, EveryStepAndRebuildIsCountedInOnePhase) {
+  const Scene scene = tiny();
+  PenetrationRun run(scene);
+  run.start();
+  const long builds_at_start = run.world().neighbors().builds();
+  run_to_end(run);
+  long steps = 0, rebuilds = 0;
+  for (const PhaseCost& c : run.phase_costs()) {
+    EXPECT_GT(c.steps, 0);
+    EXPECT_EQ(c.grains, run.world().particles().size());
+    EXPECT_GE(c.rebuild.sort, 0.0);
+    EXPECT_GE(c.rebuild.search, 0.0);
+    EXPECT_LE(c.rebuild.total(), c.seconds);
+    steps += c.steps;
+    rebuilds += c.rebuilds;
+  }
+  EXPECT_EQ(steps, run.world().steps());
+  EXPECT_EQ(rebuilds, run.world().neighbors().builds() - builds_at_start);
+  EXPECT_GT(run.phase_costs()[0].rebuilds, 0);  // the rain moves grains past the skin
+
+  const std::string dir = ::testing::TempDir() + "phase_costs_run";
+  std::filesystem::create_directories(dir);
+  std::string error;
+  ASSERT_TRUE(write_phase_costs_json(run, dir, 1, error)) << error;
+  std::ifstream in(dir + "/phase_costs.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* key : {"\"settle\"", "\"relax\"", "\"penetrate\"", "\"rebuild_share\"", "\"search\""})
+    EXPECT_NE(text.find(key), std::string::npos) << key;
+
+  // A run that took no step in this process writes nothing.
+  PenetrationRun idle(scene);
+  const std::string empty_dir = ::testing::TempDir() + "phase_costs_idle";
+  std::filesystem::create_directories(empty_dir);
+  std::filesystem::remove(empty_dir + "/phase_costs.json");
+  ASSERT_TRUE(write_phase_costs_json(idle, empty_dir, 1, error)) << error;
+  EXPECT_FALSE(std::filesystem::exists(empty_dir + "/phase_costs.json"));
 }
 
 // Eq. 2's histories at the walls (δθ_r, δθ_s of each grain's contact with the
