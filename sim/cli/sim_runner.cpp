@@ -419,15 +419,18 @@ ExitCode run_scene(const RunnerOptions& opt) {
   };
   hooks.on_progress = [&](const World& w, const RunState& st) {
     if (last_good.keep) {
-      last_good.bytes = checkpoint_bytes(s.text, run, out.absolute);
+      checkpoint_bytes_into(last_good.bytes, s.text, run, out.absolute);
       last_good.step = w.steps();
     }
     if (opt.stop_after_steps > 0 && w.steps() >= opt.stop_after_steps) stop.store(true);
     if (g_stop.load()) stop.store(true);
     const auto now = Clock::now();
     if (seconds_between(last_checkpoint, now) >= scene.output.checkpoint_every_s) {
+      // The last good state is this very state: its bytes are the
+      // checkpoint's (no second buffer of the whole bed beside them).
       std::string e;
-      if (save_checkpoint(out.checkpoint, s.text, run, e, out.absolute))
+      if (last_good.keep ? write_checkpoint_bytes(out.checkpoint, last_good.bytes, e)
+                         : save_checkpoint(out.checkpoint, s.text, run, e, out.absolute))
         resume_from = out.checkpoint;
       else
         output_failed(e);

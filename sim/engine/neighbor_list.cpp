@@ -70,6 +70,21 @@ void NeighborList::replace_entries(const std::vector<NeighborEntry>& entries) {
   std::swap(parts_, parts);
 }
 
+void NeighborList::carry_entries(const std::vector<Carried>& entries) {
+  const std::size_t m = entries.size();
+  HistoryParts::each([&](auto part) {
+    using P = decltype(part);
+    std::vector<typename P::Value>& old = parts_.of<P>().v;
+    std::vector<typename P::Value> v(m);
+    for (std::size_t k = 0; k < m; ++k)
+      if (entries[k].from != Carried::kNew) v[k] = old[entries[k].from];
+    old.swap(v);  // the old array goes here, before the next part's is made
+  });
+  std::vector<std::uint32_t> partner(m);
+  for (std::size_t k = 0; k < m; ++k) partner[k] = entries[k].j;
+  partner_.swap(partner);
+}
+
 void NeighborList::index_incoming() {
   ++generation_;
   const std::size_t n = offset_.size() - 1;
@@ -267,11 +282,13 @@ void drop_pinned_pairs(std::vector<std::vector<Pair>>& found, const Particles& p
   for (auto& part : found) part.erase(std::remove_if(part.begin(), part.end(), both_pinned), part.end());
 }
 
+using Carried = NeighborList::Carried;
+
 /// Files each pair in the list of its grain with the smaller stable id (so
 /// a history never changes owner or sign): the entries (partners only) and
 /// the lists' offsets. Frees `found` as it goes.
-std::vector<NeighborEntry> file_under_smaller_id(std::vector<std::vector<Pair>>& found, const Particles& p,
-                                                 std::vector<std::uint32_t>& offset) {
+std::vector<Carried> file_under_smaller_id(std::vector<std::vector<Pair>>& found, const Particles& p,
+                                           std::vector<std::uint32_t>& offset) {
   const std::size_t n = p.size();
   std::vector<std::uint32_t> count(n, 0);
   auto owner = [&](const Pair& e) { return p.id[e.i] < p.id[e.j] ? e.i : e.j; };
@@ -279,7 +296,7 @@ std::vector<NeighborEntry> file_under_smaller_id(std::vector<std::vector<Pair>>&
     for (const Pair& e : part) ++count[owner(e)];
   offset.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) offset[i + 1] = offset[i] + count[i];
-  std::vector<NeighborEntry> fresh(offset[n]);
+  std::vector<Carried> fresh(offset[n]);
   std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
   for (auto& part : found) {
     for (const Pair& e : part) {
@@ -292,17 +309,21 @@ std::vector<NeighborEntry> file_under_smaller_id(std::vector<std::vector<Pair>>&
 }
 
 /// Sorts each list by the partner's stable id (a deterministic order,
-/// whatever the threads found first) and gives it the old histories, found
+/// whatever the threads found first) and finds each entry's old history,
 /// by the partner's id in the grain's old list (which refers to partners by
 /// old index; in no particular order, and short). Then the pairs in contact
-/// go first, each part still by id.
-void order_and_carry_over(std::vector<NeighborEntry>& fresh, const std::vector<std::uint32_t>& offset,
+/// go first, each part still by id. The histories themselves move later,
+/// one part at a time (NeighborList::carry_entries).
+void order_and_carry_over(std::vector<Carried>& fresh, const std::vector<std::uint32_t>& offset,
                           const Particles& p, const OldLists& old, const NeighborList& old_list, int threads) {
   const std::size_t n = p.size();
+  const auto touched = [&](const Carried& e) {
+    return e.from != Carried::kNew && old_list.part<TouchedPart>(e.from) != 0;
+  };
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
   for (std::size_t i = 0; i < n; ++i) {
     const auto first = fresh.begin() + offset[i], last = fresh.begin() + offset[i + 1];
-    std::sort(first, last, [&](const NeighborEntry& a, const NeighborEntry& b) { return p.id[a.j] < p.id[b.j]; });
+    std::sort(first, last, [&](const Carried& a, const Carried& b) { return p.id[a.j] < p.id[b.j]; });
     if (!old.present) continue;
     const std::uint32_t me = p.id[i];
     const std::uint32_t lo = old.first[me], hi = old.last[me];
@@ -310,11 +331,11 @@ void order_and_carry_over(std::vector<NeighborEntry>& fresh, const std::vector<s
       const std::uint32_t want = p.id[it->j];
       for (std::uint32_t e = lo; e < hi; ++e)
         if (old.id_of[old_list.partner(e)] == want) {
-          it->h = old_list.history(e);
+          it->from = e;
           break;
         }
     }
-    std::stable_partition(first, last, [](const NeighborEntry& e) { return e.h.touched != 0; });
+    std::stable_partition(first, last, touched);
   }
 }
 
@@ -340,12 +361,12 @@ void NeighborList::build(Particles& p, ParticleHistories& hist, const Domain& do
   if (!pinned_by_id.empty()) drop_pinned_pairs(found, p, pinned_by_id);
   lap(times_.search);
   std::vector<std::uint32_t> offset;
-  std::vector<NeighborEntry> fresh = file_under_smaller_id(found, p, offset);
+  std::vector<Carried> fresh = file_under_smaller_id(found, p, offset);
   lap(times_.file);
   order_and_carry_over(fresh, offset, p, old, *this, threads);
   lap(times_.carry);
   offset_ = std::move(offset);
-  replace_entries(fresh);
+  carry_entries(fresh);
   index_incoming();
   lap(times_.store);
 }

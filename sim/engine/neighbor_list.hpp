@@ -126,6 +126,13 @@ class NeighborList {
   const std::vector<std::uint32_t>& offsets() const { return offset_; }
   /// A copy of all entries, in order.
   std::vector<NeighborEntry> entries() const;
+  /// A rebuilt entry before its history is in place: its partner and the
+  /// entry of the old lists whose history it takes (kNew: none).
+  struct Carried {
+    static constexpr std::uint32_t kNew = 0xffffffffU;
+    std::uint32_t j{0};
+    std::uint32_t from{kNew};
+  };
   void restore(std::vector<std::uint32_t> offsets, const std::vector<NeighborEntry>& entries) {
     offset_ = std::move(offsets);
     replace_entries(entries);
@@ -147,6 +154,9 @@ class NeighborList {
   long generation_{0};
   void index_incoming();
   void replace_entries(const std::vector<NeighborEntry>& entries);  ///< replaces the arrays, exact sizes
+  /// The same from the rebuilt entries, each part gathered from the old
+  /// arrays in turn (one new array at a time beside the old ones).
+  void carry_entries(const std::vector<Carried>& entries);
 };
 
 }  // namespace malt::sim

@@ -339,11 +339,14 @@ bool read_checkpoint_file(const std::string& path, std::string& bytes, std::stri
   return read_input_file(path, "checkpoint", InputKind::regular_file, bytes, error);
 }
 
-std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun& run, const std::string& output_dir) {
+void checkpoint_bytes_into(std::string& bytes, const std::string& scene_text, const PenetrationRun& run,
+                          const std::string& output_dir) {
   // One buffer for the whole file: the header, the payload, its checksum.
   // Sized up front from the grain and entry counts, so that it is neither
   // regrown (a doubling string holds two copies while it moves) nor copied
   // into a second string: a 50,000-grain bed's checkpoint is tens of MB.
+  // The caller's buffer is reused (the last good state is rewritten every
+  // thousand steps): no second one beside it, no fresh pages each time.
   const std::size_t grains = run.world().particles().size(), entries = run.world().neighbors().entry_count();
   const std::size_t per_grain = 5 * sizeof(Vec3) + sizeof(double) + sizeof(std::uint32_t) + 2 * history_bytes() +
                                 sizeof(Vec3);
@@ -351,6 +354,8 @@ std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun
   const std::size_t estimate = 4096 + scene_text.size() + output_dir.size() + run.state().samples.size() * 40 +
                                grains * (per_grain + sizeof(std::uint32_t)) + entries * per_entry;  // + offsets
   Out o;
+  o.b.swap(bytes);
+  o.b.clear();
   o.b.reserve(estimate + estimate / 16 + (1U << 16));  // the strain-rate windows are not counted above
   o.b.append(kMagic, sizeof kMagic);
   const std::uint32_t version = kCheckpointVersion;
@@ -414,7 +419,13 @@ std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun
   const std::uint64_t sum = fnv1a(std::string_view(o.b).substr(body));
   std::memcpy(&o.b[body - sizeof size], &size, sizeof size);
   o.pod(sum);
-  return std::move(o.b);
+  bytes.swap(o.b);
+}
+
+std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun& run, const std::string& output_dir) {
+  std::string bytes;
+  checkpoint_bytes_into(bytes, scene_text, run, output_dir);
+  return bytes;
 }
 
 bool save_checkpoint(const std::string& path, const std::string& scene_text, const PenetrationRun& run,

@@ -34,6 +34,9 @@ bool save_checkpoint(const std::string& path, const std::string& scene_text, con
 /// writing such bytes to a file atomically.
 std::string checkpoint_bytes(const std::string& scene_text, const PenetrationRun& run,
                              const std::string& output_dir = {});
+/// The same into `bytes`, reusing its memory (what it held is replaced).
+void checkpoint_bytes_into(std::string& bytes, const std::string& scene_text, const PenetrationRun& run,
+                           const std::string& output_dir = {});
 bool write_checkpoint_bytes(const std::string& path, const std::string& bytes, std::string& error);
 
 /// Where a checkpoint came from: the scene text (to rebuild the Scene

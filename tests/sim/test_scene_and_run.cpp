@@ -280,6 +280,26 @@ TEST(PenetrationRun, DamagedCheckpointsAreRefusedWithAReason) {
   EXPECT_NE(attempt(version).find("version"), std::string::npos);
 }
 
+// The last good state is rewritten into the same buffer every thousand
+// steps: what the buffer held before (a larger, later state) leaves no
+// trace, and the bytes are those of a fresh checkpoint.
+TEST(PenetrationRun, ACheckpointBuiltIntoAReusedBufferIsTheSameFile) {
+  const Scene scene = tiny();
+  PenetrationRun early(scene), late(scene);
+  early.start();
+  start_and_stop_after_three_samples(late);
+  std::string buffer;
+  checkpoint_bytes_into(buffer, kTinyScene, late, "/some/where/else");
+  const std::string late_bytes = buffer;
+  checkpoint_bytes_into(buffer, kTinyScene, early);
+  EXPECT_EQ(buffer, checkpoint_bytes(kTinyScene, early));
+  EXPECT_NE(buffer, late_bytes);
+  PenetrationRun loaded(scene);
+  std::string error;
+  ASSERT_TRUE(load_checkpoint_from_bytes(buffer, "reused.bin", loaded, error)) << error;
+  EXPECT_EQ(loaded.world().steps(), early.world().steps());
+}
+
 // A checkpoint of an older format, or one whose contact histories have other
 // parts (another build's effects), is refused naming the file and both sides.
 TEST(PenetrationRun, CheckpointsOfAnotherVersionOrHistoryLayoutAreRefusedNamingBoth) {
