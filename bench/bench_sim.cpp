@@ -46,6 +46,21 @@ double time_steps(PenetrationRun& run, long steps) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// Where a row's steps went, in µs per step: the step's parts on the
+/// calling thread, then each force-pass thread's parts and waits.
+void print_step_times(const World& w, double wall, long steps, double rebuild) {
+  const World::StepTimes& t = w.step_times();
+  const double us = 1e6 / static_cast<double>(steps);
+  std::printf("    per step [us]: %.1f in all: drift %.1f, rebuilds %.1f, force pass %.1f (of it the plan %.1f), "
+              "the rest %.1f\n", wall * us, t.drift * us, rebuild * us, t.forces * us, t.plan * us,
+              (wall - t.drift - rebuild - t.forces) * us);
+  for (std::size_t k = 0; k < t.threads.size(); ++k) {
+    const World::PassTimes& p = t.threads[k];
+    std::printf("    thread %zu [us]: pairs %.1f, waits %.1f, sums %.1f, grains %.1f, waits at the end %.1f\n", k,
+                p.pairs * us, p.wait_pairs * us, p.sums * us, p.grains * us, p.wait_end * us);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -141,6 +156,8 @@ int main(int argc, char** argv) {
         omp_set_num_threads(threads);
         time_steps(run, steps / 10);  // warm-up: caches, rebuilds
         const long builds0 = run.world().neighbors().builds();
+        const BuildTimes rebuilt0 = run.world().neighbors().build_times();
+        run.world().reset_step_times();
         const double wall = time_steps(run, steps);
         const long builds = run.world().neighbors().builds() - builds0;
         grains = run.world().particles().size();
@@ -155,6 +172,7 @@ int main(int argc, char** argv) {
         std::printf("%-48s threads %d: %7.1f ns per particle-step per core (%.1f neighbour entries per grain, "
                     "%ld list rebuilds, %.0f bytes per grain)\n", effect_list(mask).c_str(), threads, ns, contacts, builds,
                     static_cast<double>(run.world().memory_bytes()) / static_cast<double>(grains));
+        print_step_times(run.world(), wall, steps, run.world().neighbors().build_times().total() - rebuilt0.total());
         std::fflush(stdout);
       }
     }

@@ -41,10 +41,15 @@ bool World::forces_and_kick(StepError& error) {
     recv_t_.assign(n, Vec3::Zero());
   }
   int pass_threads = 1;
+  const double pass_started = omp_get_wtime();
 #pragma omp parallel if (n >= s_.parallel_min_grains)
   {
 #pragma omp single
-    pass_threads = plan_threads();
+    {
+      const double planning = omp_get_wtime();
+      pass_threads = plan_threads();
+      times_.plan += omp_get_wtime() - planning;
+    }
     // (implicit barrier: every thread sees the plan)
     const int thread = omp_get_thread_num();
     // Private copies of the law and the grains' parameters: the loops store
@@ -59,13 +64,25 @@ bool World::forces_and_kick(StepError& error) {
     mine.intruder_forces.clear();
     const double started = omp_get_wtime();
     pairs_in_blocks<E>(first, last, law, grains, plan_.slot_begin(thread), mine);
-    mine.busy += omp_get_wtime() - started;
+    const double paired = omp_get_wtime();
+    mine.busy += paired - started;
 #pragma omp barrier
+    const double met = omp_get_wtime();
     sum_shared_slots();
     const double resumed = omp_get_wtime();
     grain_pass<Mask>(first, last, law, grains, with_intruder, mine, failed, error);
-    mine.busy += omp_get_wtime() - resumed;
+    mine.grains_done = omp_get_wtime();
+    mine.busy += mine.grains_done - resumed;
+    // times_.threads is sized by plan_threads (the single above).
+    PassTimes& t = times_.threads[thread];
+    t.pairs += paired - started;
+    t.wait_pairs += met - paired;
+    t.sums += resumed - met;
+    t.grains += mine.grains_done - resumed;
   }  // omp parallel
+  const double pass_done = omp_get_wtime();
+  times_.forces += pass_done - pass_started;
+  for (int t = 0; t < pass_threads; ++t) times_.threads[t].wait_end += pass_done - scratch_[t].grains_done;
   if (with_intruder) intruder_.force = intruder_force_sum(pass_threads);
   return !failed;
 }

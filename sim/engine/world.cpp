@@ -243,6 +243,7 @@ bool World::step(StepError& error) {
   // a max is exact, so the reduction order does not matter.
   const bool checked = hist_.x_at_build.size() == n;
   double moved2 = checked ? 0.0 : 1e300;
+  const double drift_started = omp_get_wtime();
   // Each thread drifts the grains whose forces it computes (the force
   // loop's chunks), so that a grain's data stays in one core's cache; a
   // grain handled by one core here and the other there costs a transfer
@@ -264,6 +265,7 @@ bool World::step(StepError& error) {
       }
     }
   }
+  times_.drift += omp_get_wtime() - drift_started;
   if (intruder_.present) intruder_.apex += dt * intruder_.velocity;
   if (walls_.cylinder.present) walls_.cylinder.bottom += dt * walls_.cylinder.lift_speed;
   if (list_.moved_too_far(moved2)) {
@@ -280,10 +282,13 @@ bool World::step(StepError& error) {
   return ok;
 }
 
+void World::reset_step_times() { times_ = StepTimes{}; }
+
 int World::plan_threads() {
   const int threads = omp_get_num_threads();
   const std::size_t n = p_.size();
   if (scratch_.size() < static_cast<std::size_t>(threads)) scratch_.resize(threads);
+  if (times_.threads.size() < static_cast<std::size_t>(threads)) times_.threads.resize(threads);
   if (plan_.prepare(list_, n, threads) || threads == 1) {
     steps_since_balance_ = 0;
     for (ThreadScratch& ts : scratch_) ts.busy = 0;

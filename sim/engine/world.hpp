@@ -134,6 +134,26 @@ class World {
   /// settings().parallel_min_grains).
   int threads() const { return build_threads(); }
 
+  /// Where the steps' time went since reset_step_times() (omp_get_wtime
+  /// around the parts: a measurement, not state). Per thread of the force
+  /// pass, and for the whole step on the calling thread. How long a thread
+  /// waits is where the second core is lost (docs/sim-performance.md).
+  struct PassTimes {
+    double pairs{0};       ///< its pair loop over its chunk [s]
+    double wait_pairs{0};  ///< at the barrier after the pair loops [s]
+    double sums{0};        ///< the shared partners' slot sums, and the barrier after them [s]
+    double grains{0};      ///< its per-grain pass (walls, kick) [s]
+    double wait_end{0};    ///< from its grain pass's end to the pass's end, the join included [s]
+  };
+  struct StepTimes {
+    double drift{0};   ///< the drift and the skin check, fork and join included [s]
+    double plan{0};    ///< the pass's chunks, slots and balancing (one thread) [s]
+    double forces{0};  ///< the whole force pass, fork and join included [s]
+    std::vector<PassTimes> threads;  ///< of the force pass, by thread
+  };
+  const StepTimes& step_times() const { return times_; }
+  void reset_step_times();
+
   // For checkpoints.
   ParticleHistories& histories() { return hist_; }
   const ParticleHistories& histories() const { return hist_; }
@@ -196,6 +216,7 @@ class World {
     /// grain order: joined in chunk order they are in particle order.
     std::vector<Vec3> intruder_forces;
     double busy{0};  ///< seconds in the pair and grain passes since the last balancing
+    double grains_done{0};  ///< omp_get_wtime() at the end of its grain pass (StepTimes)
   };
   std::vector<ThreadScratch> scratch_;
   /// The step's forces and its second half kick (force_loop.hpp), and its
@@ -234,6 +255,7 @@ class World {
   std::uint32_t steps_since_balance_{0};
   ForceFn forces_{nullptr};
   double time_{0};
+  StepTimes times_;
   long steps_{0};
 };
 
