@@ -41,9 +41,14 @@ case "${1:-}" in
     for p in "${parts[@]}"; do
       IFS='|' read -r name study select <<< "$p"
       [ -d "$out/$study" ] || { echo "$study: not run yet, skipped"; continue; }
-      # Every selected condition is complete: this runs nothing, it merges their logs.
-      # shellcheck disable=SC2086
-      "$sim" study "sim/studies/$study.toml" --out "$out/$study" $select --quiet > /dev/null
+      # A part without a selection takes the study's own log (its complete
+      # runs; a condition that failed is left out, and not run again). With
+      # one, every selected condition is complete: this runs nothing, it
+      # merges their logs.
+      if [ -n "$select" ] || [ ! -s "$out/$study/study.lcm" ]; then
+        # shellcheck disable=SC2086
+        "$sim" study "sim/studies/$study.toml" --out "$out/$study" $select --quiet > /dev/null
+      fi
       cp "$out/$study/study.lcm" "$logs/$name.lcm.tmp" && mv "$logs/$name.lcm.tmp" "$logs/$name.lcm"
       echo "$logs/$name.lcm"
     done
