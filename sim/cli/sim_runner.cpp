@@ -28,10 +28,11 @@
 namespace malt::sim {
 namespace {
 
-// Peak memory of a run per grain: at most ~750 bytes measured, plus ~630
-// while a neighbour-list rebuild holds the old and the new lists
-// (docs/sim-performance.md, "Memory").
-constexpr double kPeakBytesPerGrain = 1400.0;
+// Peak memory of a whole run per grain (the process's peak RSS): 1,804-1,868
+// bytes measured on 50,000 grains, of which the engine ~750, the last good
+// state ~550 and a rebuild's transients the rest (docs/sim-performance.md,
+// "Where a whole run's memory went").
+constexpr double kPeakBytesPerGrain = 1900.0;
 // The share of this machine's memory a scene may need; the rest is for the
 // system, other jobs and the error of the estimate above (a margin chosen,
 // not measured).

@@ -61,7 +61,7 @@ grep -q "tiny-seed3" validation.out || fail "validator did not report the run"
 echo "ok: validated"
 
 # 5. A bed too big for this machine is handed to LIGGGHTS before anything is
-# allocated (50 million grains need about 70 GB at a rebuild's peak).
+# allocated (50 million grains need about 95 GB at a whole run's peak).
 ram_kb=$(awk '/^MemTotal:/ { print $2 }' /proc/meminfo)
 if [ "$ram_kb" -lt 90000000 ]; then
   sed 's/^particles = .*/particles = 50000000/' "$SCENE" > huge.toml
