@@ -17,6 +17,19 @@ target_compile_options(malt_sim_engine PRIVATE -O3 -fno-math-errno -fno-trapping
 # same way, so results do not depend on the thread count, the build or the
 # machine. PUBLIC: the tests compare the kernels bit for bit.
 target_compile_options(malt_sim_engine PUBLIC -ffp-contract=off)
+# The number type of the pair kernel's lanes and law (MALT_SIM_BLOCK_REAL)
+# and of the neighbour lists' stored histories (MALT_SIM_LIST_REAL): double,
+# or float to measure what single precision buys (docs/sim-performance.md,
+# "Single precision": no speed here, and k moves). PUBLIC: every user of the
+# engine's headers must see the same types. The tests assume double.
+foreach(real MALT_SIM_BLOCK_REAL MALT_SIM_LIST_REAL)
+  set(${real} double CACHE STRING "double, or float (an experiment)")
+  set_property(CACHE ${real} PROPERTY STRINGS double float)
+  if(NOT ${real} MATCHES "^(double|float)$")
+    message(FATAL_ERROR "${real} is '${${real}}': double or float")
+  endif()
+  target_compile_definitions(malt_sim_engine PUBLIC ${real}=${${real}})
+endforeach()
 malt_warnings(malt_sim_engine)
 
 # Analyses of a bed's state: the shear strain-rate field (Eq. 12-13) and

@@ -68,7 +68,7 @@ struct Stiffness {
 template <class T>
 MALT_SIM_INLINE Stiffness<T> hertz_stiffness(const LawConstants& law, T r_eff, T overlap) {
   const T root = std::sqrt(r_eff * overlap);
-  return {root, 4.0 / 3.0 * law.e_star * root, 8.0 * law.g_star * root};
+  return {root, T(4.0 / 3.0 * law.e_star) * root, T(8.0 * law.g_star) * root};
 }
 
 /// Damping: γ_n and γ_t, with the one root √(m* √(R* δ)) they share.
@@ -79,7 +79,7 @@ struct Dashpots {
 template <class T>
 MALT_SIM_INLINE Dashpots<T> dashpots(const LawConstants& law, T m_eff, T root) {
   const T sqrt_m_root = std::sqrt(m_eff * root);
-  return {law.damp_n * sqrt_m_root, law.damp_t * sqrt_m_root};
+  return {T(law.damp_n) * sqrt_m_root, T(law.damp_t) * sqrt_m_root};
 }
 
 /// Normal: F_n = k_n δ - γ_n v_n (v_n = v·n), along n.
@@ -115,9 +115,9 @@ MALT_SIM_INLINE V3<T> rolling_torque(const V3<T>& n, const V3<T>& dw, T chi_r, T
   V3<T> wr = dw - dot(dw, n) * n;
   V3<T> h = rotation + wr * dt;
   h = h - dot(h, n) * n;
-  const T c = 0.25 * chi_r * chi_r;
+  const T c = T(0.25) * chi_r * chi_r;
   V3<T> m = c * (kn * h + gn * wr);
-  const T m_max = 0.525 * fn_abs * chi_r;
+  const T m_max = T(0.525) * fn_abs * chi_r;
   const T m_abs2 = dot(m, m);
   const bool limited = m_abs2 > m_max * m_max;
   V3<T> m_kept = choose<How>(
@@ -127,7 +127,7 @@ MALT_SIM_INLINE V3<T> rolling_torque(const V3<T>& n, const V3<T>& dw, T chi_r, T
       limited,
       [&] {
         return choose<How>(
-            (c > 0.0) & (kn > 0.0), [&] { return (m_kept / c - gn * wr) / kn; }, [] { return V3<T>{}; });
+            (c > T(0.0)) & (kn > T(0.0)), [&] { return (m_kept / c - gn * wr) / kn; }, [] { return V3<T>{}; });
       },
       [&] { return h; });
   return m_kept;
@@ -138,16 +138,16 @@ MALT_SIM_INLINE V3<T> rolling_torque(const V3<T>& n, const V3<T>& dw, T chi_r, T
 template <Eval How, class T>
 MALT_SIM_INLINE T twisting_torque(T ws, T chi_r, T kt, T gt, T friction, T fn_abs, T dt, T& rotation) {
   const T h = rotation + ws * dt;
-  const T c = 0.5 * chi_r * chi_r;
+  const T c = T(0.5) * chi_r * chi_r;
   const T m = c * (kt * h + gt * ws);
-  const T m_max = 0.65 * friction * fn_abs * chi_r;
+  const T m_max = T(0.65) * friction * fn_abs * chi_r;
   const bool limited = std::fabs(m) > m_max;
   const T m_kept = select(limited, std::copysign(m_max, m), m);
   rotation = choose<How>(
       limited,
       [&] {
         return choose<How>(
-            (c > 0.0) & (kt > 0.0), [&] { return (m_kept / c - gt * ws) / kt; }, [] { return T(0.0); });
+            (c > T(0.0)) & (kt > T(0.0)), [&] { return (m_kept / c - gt * ws) / kt; }, [] { return T(0.0); });
       },
       [&] { return h; });
   return m_kept;
@@ -157,7 +157,7 @@ MALT_SIM_INLINE T twisting_torque(T ws, T chi_r, T kt, T gt, T friction, T fn_ab
 /// the partner. (The block kernel's pairs all touch: this is all it needs.)
 template <class T>
 MALT_SIM_INLINE V3<T> cohesion_in_contact(const GrainInteraction& g, const V3<T>& n, T rsum) {
-  const T f0 = g.cohesion / g.friction * rsum * rsum;
+  const T f0 = T(g.cohesion / g.friction) * rsum * rsum;
   return V3<T>{} - f0 * n;
 }
 

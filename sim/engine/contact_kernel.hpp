@@ -33,7 +33,7 @@ template <class T>
 MALT_SIM_INLINE ContactMotion<T> grain_motion(const ContactGeometry<T>& c, const V3<T>& dv, const V3<T>& wi,
                                               const V3<T>& wj, T ri, T rj, T mi, T mj, RollingRadius rolling) {
   // Contact point at the middle of the overlap (LIGGGHTS: r - δ/2).
-  const T li = ri - 0.5 * c.overlap, lj = rj - 0.5 * c.overlap;
+  const T li = ri - T(0.5) * c.overlap, lj = rj - T(0.5) * c.overlap;
   const T r_eff = ri * rj / c.rsum;
   return {r_eff, pair_rolling_radius(rolling, r_eff), mi * mj / (mi + mj), li, lj,
           dv - cross(li * wi + lj * wj, c.n), wi - wj};
@@ -66,10 +66,10 @@ struct ContactForces {
 /// μ_og on the intruder), for the Coulomb limit and Eq. 2's twisting limit;
 /// `h` holds the parts of the history E uses. In contact (δ > 0) unless E
 /// has cohesion and How is kBranches (one contact at a time: the tail too).
-template <class E, Eval How, class T, class Motion>
+template <class E, Eval How, class T, class Motion, class History>
 MALT_SIM_INLINE ContactForces<T> contact_law(const LawConstants& law, const GrainInteraction& g,
                                              const ContactGeometry<T>& c, Motion motion, T friction, T dt,
-                                             PairHistory& h) {
+                                             History& h) {
   ContactForces<T> out;
   if constexpr (E::cohesion && How == Eval::kLanes) {
     // The block kernel's pairs all touch (its tail pairs come one by one):
@@ -109,7 +109,7 @@ MALT_SIM_INLINE ContactForces<T> contact_law(const LawConstants& law, const Grai
     out.torque = out.torque - m.lever_i * nxf;
     out.torque_partner = out.torque_partner - m.lever_j * nxf;
   }
-  const T chi_r = g.rolling_shape * m.r_roll;  // χ r* of Eq. 2
+  const T chi_r = T(g.rolling_shape) * m.r_roll;  // χ r* of Eq. 2
   if constexpr (E::rolling) {
     V3<T> mr = rolling_torque<How>(c.n, m.dw, chi_r, k.kn, d.gn, fn_abs, dt, h.roll);
     out.torque = out.torque - mr;

@@ -126,8 +126,9 @@ MALT_SIM_INLINE void World::flush_block(const LawConstants& law, const GrainInte
     p_.f[i] += f;
     p_.t[i] += vec3(block.torque.get(q));
     give(j, block.slot[q], f, vec3(block.torque_partner.get(q)));
-    const double r_min = block.ri.v[q] < block.rj.v[q] ? block.ri.v[q] : block.rj.v[q];  // not std::fmin: a libm call
-    if (block.overlap.v[q] > blowup * r_min) note_pair_blowup(mine, i, j);
+    // not std::fmin: a libm call
+    const double r_min = block.ri.v[q] < block.rj.v[q] ? double{block.ri.v[q]} : double{block.rj.v[q]};
+    if (double{block.overlap.v[q]} > blowup * r_min) note_pair_blowup(mine, i, j);
   }
   block.count = 0;
 }
@@ -170,7 +171,7 @@ void World::pairs_in_blocks(std::uint32_t first, std::uint32_t last, const LawCo
                                                             v_half_[j], wi, w_half_[j], dt, h);
           list_.store<E>(e, h);
           block.set_tail(q, c.force);
-          block.set_history<E>(q, PairHistory{});  // defined lanes for the law that runs on them unused
+          block.clear_history<E>(q);  // defined lanes for the law that runs on them unused
           if (block.full()) flush_block<E>(law, grains, dt, blowup, mine);
           continue;
         }

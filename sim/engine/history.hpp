@@ -5,8 +5,9 @@
 // (neighbor_list.*), clearing the parts of an effect switched off, forgetting
 // an ended contact (forget<E>), the block kernel's lanes (pair_block.hpp), the
 // contacts with the walls (floor, intruder: one PairHistory per grain and
-// wall, engine/world.hpp) and the checkpoint layout (io/checkpoint.cpp). A new effect with a history adds
-// a member to PairHistory and its part to HistoryParts, nothing else.
+// wall, engine/world.hpp) and the checkpoint layout (io/checkpoint.cpp). A new
+// effect with a history adds a member to PairHistoryOf and its part to
+// HistoryParts, nothing else.
 #pragma once
 #include <cstdint>
 #include <type_traits>
@@ -17,30 +18,74 @@
 namespace malt::sim {
 
 /// One contact's history (a pair's, or a grain's against the floor or the
-/// intruder). Value-initialised: a contact that never touched.
-struct PairHistory {
-  V3<double> shear{};  ///< tangential spring ξ [m]
-  V3<double> roll{};   ///< rolling rotation δθ_r [rad]
-  double twist{0};     ///< twisting rotation δθ_s [rad]
+/// intruder), in numbers of type T (double but in the block kernel of a
+/// single-precision build, pair_block.hpp). Value-initialised: a contact
+/// that never touched.
+template <class T>
+struct PairHistoryOf {
+  V3<T> shear{};  ///< tangential spring ξ [m]
+  V3<T> roll{};   ///< rolling rotation δθ_r [rad]
+  T twist{0};     ///< twisting rotation δθ_s [rad]
   // Flags are 16-bit on purpose: a store through a byte type may alias any
   // object, which would make the compiler reload every array pointer of the
   // force loop after each one.
   std::uint16_t bonded{0};   ///< Eq. 3: was in contact, the tail applies (0/1)
   std::uint16_t touched{0};  ///< holds state (cheap test before clearing it) (0/1)
 };
+using PairHistory = PairHistoryOf<double>;
+
+/// The number type the neighbour lists store the histories' numbers in (the
+/// build's MALT_SIM_LIST_REAL, sim/CMakeLists.txt): double, or float to
+/// measure what single precision buys (docs/sim-performance.md). Wall
+/// contacts, checkpoints and PairHistory itself stay double.
+#ifndef MALT_SIM_LIST_REAL
+#define MALT_SIM_LIST_REAL double
+#endif
+using ListReal = MALT_SIM_LIST_REAL;
+
+/// A history value with its numbers in type R: a number or a 3-vector in R,
+/// a flag as it is.
+template <class V, class R>
+struct ValueIn {
+  using type = V;
+};
+template <class R>
+struct ValueIn<double, R> {
+  using type = R;
+};
+template <class R>
+struct ValueIn<V3<double>, R> {
+  using type = V3<R>;
+};
+
+/// A history value in another number type (the same value when both are double).
+template <class To>
+MALT_SIM_INLINE To convert_value(std::uint16_t a) {
+  return a;
+}
+template <class To, class S>
+MALT_SIM_INLINE To convert_value(S a) {
+  return static_cast<To>(a);
+}
+template <class To, class S>
+MALT_SIM_INLINE To convert_value(const V3<S>& a) {
+  using T = decltype(To{}.x);
+  return {static_cast<T>(a.x), static_cast<T>(a.y), static_cast<T>(a.z)};
+}
 
 /// The owner of a part that belongs to the contact itself, not to an effect.
 constexpr std::uint32_t kTheContact = 0;
 
 /// One part of PairHistory: its member and the effect that owns it. Its
-/// Value is a 3-vector, a number or a 0/1 flag (std::uint16_t).
+/// Value is a 3-vector, a number or a 0/1 flag (std::uint16_t). Each part
+/// also names its member for a history of any number type (in(h)): how
+/// everything reaches it.
 template <auto Member, std::uint32_t Owner>
 struct HistoryPart {
   using Value = std::remove_reference_t<decltype(PairHistory{}.*Member)>;
   static_assert(std::is_same_v<Value, V3<double>> || std::is_same_v<Value, double> ||
                     std::is_same_v<Value, std::uint16_t>,
                 "a history part is a 3-vector, a number or a flag");
-  static constexpr auto member = Member;
   static constexpr std::uint32_t owner = Owner;
   static constexpr bool is_flag = std::is_same_v<Value, std::uint16_t>;
   /// Whether the effects E read and write this part (never the contact's own).
@@ -50,20 +95,49 @@ struct HistoryPart {
 
 struct ShearPart : HistoryPart<&PairHistory::shear, kTangential> {
   static constexpr const char* name = "shear";
+  /// This part's member of a history in any number type.
+  template <class H>
+  MALT_SIM_INLINE static auto& in(H& h) {
+    return h.shear;
+  }
 };
 struct RollPart : HistoryPart<&PairHistory::roll, kRolling> {
   static constexpr const char* name = "roll";
+  /// This part's member of a history in any number type.
+  template <class H>
+  MALT_SIM_INLINE static auto& in(H& h) {
+    return h.roll;
+  }
 };
 struct TwistPart : HistoryPart<&PairHistory::twist, kTwisting> {
   static constexpr const char* name = "twist";
+  /// This part's member of a history in any number type.
+  template <class H>
+  MALT_SIM_INLINE static auto& in(H& h) {
+    return h.twist;
+  }
 };
 struct BondedPart : HistoryPart<&PairHistory::bonded, kCohesion> {
   static constexpr const char* name = "bonded";
+  /// This part's member of a history in any number type.
+  template <class H>
+  MALT_SIM_INLINE static auto& in(H& h) {
+    return h.bonded;
+  }
 };
 /// Kept by the neighbour list (and the wall contacts) for every contact.
 struct TouchedPart : HistoryPart<&PairHistory::touched, kTheContact> {
   static constexpr const char* name = "touched";
+  /// This part's member of a history in any number type.
+  template <class H>
+  MALT_SIM_INLINE static auto& in(H& h) {
+    return h.touched;
+  }
 };
+
+/// Part P's value as a neighbour list stores it.
+template <class P>
+using Stored = typename ValueIn<typename P::Value, ListReal>::type;
 
 template <class... P>
 struct PartList {
@@ -125,7 +199,7 @@ struct PerPart<Holder, PartList<P...>> : Holder<P>... {
 template <class E>
 MALT_SIM_INLINE void forget(PairHistory& h) {
   if (h.touched) {
-    each_part_of<E>([&](auto part) { h.*decltype(part)::member = {}; });
+    each_part_of<E>([&](auto part) { decltype(part)::in(h) = {}; });
     h.touched = 0;
   }
 }
@@ -138,7 +212,7 @@ MALT_SIM_INLINE void forget(PairHistory& h) { forget<Effects<kAllEffects>>(h); }
 inline void clear_unused_parts(PairHistory& h, std::uint32_t mask) {
   HistoryParts::each([&](auto part) {
     using P = decltype(part);
-    if (P::owner != kTheContact && !(mask & P::owner)) h.*P::member = {};
+    if (P::owner != kTheContact && !(mask & P::owner)) P::in(h) = {};
   });
 }
 

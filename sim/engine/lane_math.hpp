@@ -64,6 +64,7 @@ MALT_SIM_INLINE V3<T> cross(const V3<T>& a, const V3<T>& b) {
 
 MALT_SIM_INLINE V3<double> v3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 MALT_SIM_INLINE Vec3 vec3(const V3<double>& v) { return Vec3(v.x, v.y, v.z); }
+MALT_SIM_INLINE Vec3 vec3(const V3<float>& v) { return Vec3(double{v.x}, double{v.y}, double{v.z}); }
 
 /// `c ? a : b` per component, written so that a vectorised loop blends
 /// instead of branching.

@@ -12,7 +12,7 @@ std::size_t NeighborList::bytes() const {
   std::size_t history_bytes = 0;
   HistoryParts::each([&](auto part) {
     using P = decltype(part);
-    history_bytes += parts_.of<P>().v.capacity() * sizeof(typename P::Value);
+    history_bytes += parts_.of<P>().v.capacity() * sizeof(Stored<P>);
   });
   return (offset_.capacity() + in_offset_.capacity() + in_entry_.capacity() + partner_.capacity()) *
              sizeof(std::uint32_t) +
@@ -23,7 +23,7 @@ PairHistory NeighborList::history(std::uint32_t k) const {
   PairHistory h;
   HistoryParts::each([&](auto part) {
     using P = decltype(part);
-    h.*P::member = parts_.of<P>().v[k];
+    P::in(h) = convert_value<typename P::Value>(parts_.of<P>().v[k]);
   });
   return h;
 }
@@ -31,7 +31,7 @@ PairHistory NeighborList::history(std::uint32_t k) const {
 void NeighborList::set_history(std::uint32_t k, const PairHistory& h) {
   HistoryParts::each([&](auto part) {
     using P = decltype(part);
-    parts_.of<P>().v[k] = h.*P::member;
+    parts_.of<P>().v[k] = convert_value<Stored<P>>(P::in(h));
   });
 }
 
@@ -49,7 +49,7 @@ void NeighborList::clear_unused_parts(std::uint32_t mask) {
     using P = decltype(part);
     if (P::owner != kTheContact && !(mask & P::owner)) {
       auto& v = parts_.of<P>().v;
-      std::fill(v.begin(), v.end(), typename P::Value{});
+      std::fill(v.begin(), v.end(), Stored<P>{});
     }
   });
 }
@@ -62,9 +62,9 @@ void NeighborList::replace_entries(const std::vector<NeighborEntry>& entries) {
   PerPart<PartArray> parts;
   HistoryParts::each([&](auto part) {
     using P = decltype(part);
-    std::vector<typename P::Value>& v = parts.of<P>().v;
+    auto& v = parts.of<P>().v;
     v.resize(m);
-    for (std::size_t k = 0; k < m; ++k) v[k] = entries[k].h.*P::member;
+    for (std::size_t k = 0; k < m; ++k) v[k] = convert_value<Stored<P>>(P::in(entries[k].h));
   });
   partner_.swap(partner);
   std::swap(parts_, parts);
@@ -74,8 +74,8 @@ void NeighborList::carry_entries(const std::vector<Carried>& entries) {
   const std::size_t m = entries.size();
   HistoryParts::each([&](auto part) {
     using P = decltype(part);
-    std::vector<typename P::Value>& old = parts_.of<P>().v;
-    std::vector<typename P::Value> v(m);
+    auto& old = parts_.of<P>().v;
+    std::remove_reference_t<decltype(old)> v(m);
     for (std::size_t k = 0; k < m; ++k)
       if (entries[k].from != Carried::kNew) v[k] = old[entries[k].from];
     old.swap(v);  // the old array goes here, before the next part's is made

@@ -80,24 +80,30 @@ class NeighborList {
   /// Part P of entry k's history, in place (the block kernel copies parts
   /// straight between these arrays and its lanes).
   template <class P>
-  MALT_SIM_INLINE typename P::Value& part(std::uint32_t k) {
+  MALT_SIM_INLINE Stored<P>& part(std::uint32_t k) {
     return parts_.of<P>().v[k];
   }
   template <class P>
-  MALT_SIM_INLINE const typename P::Value& part(std::uint32_t k) const {
+  MALT_SIM_INLINE const Stored<P>& part(std::uint32_t k) const {
     return parts_.of<P>().v[k];
   }
   /// The parts of entry k's history that the effects E use (the others zero).
   template <class E>
   MALT_SIM_INLINE PairHistory load(std::uint32_t k) const {
     PairHistory h;
-    each_part_of<E>([&](auto p) { h.*decltype(p)::member = part<decltype(p)>(k); });
+    each_part_of<E>([&](auto p) {
+      using P = decltype(p);
+      P::in(h) = convert_value<typename P::Value>(part<P>(k));
+    });
     return h;
   }
   /// Puts back the parts of entry k's history that the effects E use.
   template <class E>
   MALT_SIM_INLINE void store(std::uint32_t k, const PairHistory& h) {
-    each_part_of<E>([&](auto p) { part<decltype(p)>(k) = h.*decltype(p)::member; });
+    each_part_of<E>([&](auto p) {
+      using P = decltype(p);
+      part<P>(k) = convert_value<Stored<P>>(P::in(h));
+    });
   }
   /// Forgets entry k's contact (its flag is set): clears the parts E uses
   /// and the flag (see forget<E>(PairHistory&)).
@@ -145,7 +151,7 @@ class NeighborList {
   std::vector<std::uint32_t> partner_;
   template <class Part>
   struct PartArray {
-    std::vector<typename Part::Value> v;
+    std::vector<Stored<Part>> v;
   };
   PerPart<PartArray> parts_;  ///< entry k's history is element k of each
   std::vector<std::uint32_t> in_offset_{0}, in_entry_;

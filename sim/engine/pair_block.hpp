@@ -36,36 +36,44 @@ constexpr std::uint32_t kNoSlot = 0xffffffffU;
 template <class E>
 constexpr bool kBlockHasTails = E::cohesion;
 
-/// One lane per pair of a block, for a value of type V.
+/// The number type of a block's lanes and of the law it runs (the build's
+/// MALT_SIM_BLOCK_REAL, sim/CMakeLists.txt): double, or float to measure
+/// what single precision buys (docs/sim-performance.md). Positions stay
+/// double either way: the force loop forms d = x_i - x_j and v_i - v_j in
+/// double and the block rounds them.
+#ifndef MALT_SIM_BLOCK_REAL
+#define MALT_SIM_BLOCK_REAL double
+#endif
+using BlockReal = MALT_SIM_BLOCK_REAL;
+
+/// One lane per pair of a block, for a value of type V (a number or a flag).
 template <class V, std::uint32_t N>
-struct Lanes;
-template <std::uint32_t N>
-struct Lanes<double, N> {
-  double v[N];
-  MALT_SIM_INLINE double get(std::uint32_t q) const { return v[q]; }
-  MALT_SIM_INLINE void set(std::uint32_t q, double a) { v[q] = a; }
+struct Lanes {
+  V v[N];
+  MALT_SIM_INLINE V get(std::uint32_t q) const { return v[q]; }
+  MALT_SIM_INLINE void set(std::uint32_t q, V a) { v[q] = a; }
 };
-template <std::uint32_t N>
-struct Lanes<std::uint16_t, N> {
-  std::uint16_t v[N];
-  MALT_SIM_INLINE std::uint16_t get(std::uint32_t q) const { return v[q]; }
-  MALT_SIM_INLINE void set(std::uint32_t q, std::uint16_t a) { v[q] = a; }
-};
-template <std::uint32_t N>
-struct Lanes<V3<double>, N> {
-  double x[N], y[N], z[N];
-  MALT_SIM_INLINE V3<double> get(std::uint32_t q) const { return {x[q], y[q], z[q]}; }
-  MALT_SIM_INLINE void set(std::uint32_t q, const V3<double>& a) {
+template <class S, std::uint32_t N>
+struct Lanes<V3<S>, N> {
+  S x[N], y[N], z[N];
+  MALT_SIM_INLINE V3<S> get(std::uint32_t q) const { return {x[q], y[q], z[q]}; }
+  MALT_SIM_INLINE void set(std::uint32_t q, const V3<S>& a) {
     x[q] = a.x;
     y[q] = a.y;
     z[q] = a.z;
   }
   MALT_SIM_INLINE void set(std::uint32_t q, const Vec3& a) {
-    x[q] = a.x();
-    y[q] = a.y();
-    z[q] = a.z();
+    x[q] = static_cast<S>(a.x());
+    y[q] = static_cast<S>(a.y());
+    z[q] = static_cast<S>(a.z());
   }
 };
+
+/// Part P's value as a block holds it.
+template <class P>
+using InBlockValue = typename ValueIn<typename P::Value, BlockReal>::type;
+/// A contact's history as the block's law reads and writes it.
+using BlockHistory = PairHistoryOf<BlockReal>;
 
 /// The history parts a block holds: those of every effect but cohesion's
 /// bond flag (every touching pair bonds: the force loop sets it) and the
@@ -87,7 +95,7 @@ struct PairBlock {
   template <class V>
   using Lane = Lanes<V, kCapacity>;
   template <class Part>
-  struct PartLanes : Lane<typename Part::Value> {};
+  struct PartLanes : Lane<InBlockValue<Part>> {};
 
   std::uint32_t count{0};
   // Inputs, copied in when a pair is added so that the evaluation reads
@@ -99,19 +107,19 @@ struct PairBlock {
   // so every array does (vector loads never straddle two lines).
   alignas(64) std::uint32_t k[kCapacity];
   std::uint32_t i[kCapacity], j[kCapacity], slot[kCapacity];
-  Lane<V3<double>> d;
-  Lane<double> dist2;
-  Lane<V3<double>> dv, wi, wj;
-  Lane<double> ri, rj, mi, mj;
+  Lane<V3<BlockReal>> d;
+  Lane<BlockReal> dist2;
+  Lane<V3<BlockReal>> dv, wi, wj;
+  Lane<BlockReal> ri, rj, mi, mj;
   PerPart<PartLanes, BlockParts> history;
   // Results: force on i (the partner gets -force), torques on i and on the partner, overlap δ.
-  Lane<V3<double>> force, torque, torque_partner;
-  Lane<double> overlap;
+  Lane<V3<BlockReal>> force, torque, torque_partner;
+  Lane<BlockReal> overlap;
   // Tail pairs of Eq. 3 (kBlockHasTails): 1 where pair q is one, and its
   // force (a tail pair has no torques: contact_law returns before them).
   // The law still runs on its lanes, and its result is not used.
   Lane<std::uint16_t> tail;
-  Lane<V3<double>> tail_force;
+  Lane<V3<BlockReal>> tail_force;
   static_assert(kCapacity * sizeof(std::uint16_t) % 64 == 0, "arrays of whole cache lines");
 
   bool full() const { return count == kCapacity; }
@@ -129,14 +137,14 @@ struct PairBlock {
     j[q] = partner;
     slot[q] = partner_slot;
     d.set(q, dx);
-    dist2.set(q, d2);
+    dist2.set(q, static_cast<BlockReal>(d2));
     dv.set(q, Vec3(vi - vj));
     wi.set(q, w_i);
     wj.set(q, w_j);
-    ri.set(q, r_i);
-    rj.set(q, r_j);
-    mi.set(q, m_i);
-    mj.set(q, m_j);
+    ri.set(q, static_cast<BlockReal>(r_i));
+    rj.set(q, static_cast<BlockReal>(r_j));
+    mi.set(q, static_cast<BlockReal>(m_i));
+    mj.set(q, static_cast<BlockReal>(m_j));
     tail.set(q, 0);
     return q;
   }
@@ -149,28 +157,34 @@ struct PairBlock {
   /// the parts E uses, copied straight from its arrays; and back.
   template <class E, class List>
   MALT_SIM_INLINE void load_history(std::uint32_t q, const List& list, std::uint32_t k) {
-    each_block_part_of<E>([&](auto p) { history.of<decltype(p)>().set(q, list.template part<decltype(p)>(k)); });
+    each_block_part_of<E>([&](auto p) {
+      using P = decltype(p);
+      history.of<P>().set(q, convert_value<InBlockValue<P>>(list.template part<P>(k)));
+    });
   }
   template <class E, class List>
   MALT_SIM_INLINE void store_history(std::uint32_t q, List& list, std::uint32_t k) const {
-    each_block_part_of<E>([&](auto p) { list.template part<decltype(p)>(k) = history.of<decltype(p)>().get(q); });
+    each_block_part_of<E>([&](auto p) {
+      using P = decltype(p);
+      list.template part<P>(k) = convert_value<Stored<P>>(history.of<P>().get(q));
+    });
   }
   /// Pair q's history: the parts E uses that the block holds (the others zero).
   template <class E>
-  MALT_SIM_INLINE PairHistory history_of(std::uint32_t q) const {
-    PairHistory h;
-    each_block_part_of<E>([&](auto part) {
-      using P = decltype(part);
-      h.*P::member = history.of<P>().get(q);
-    });
+  MALT_SIM_INLINE BlockHistory history_of(std::uint32_t q) const {
+    BlockHistory h;
+    each_block_part_of<E>([&](auto part) { decltype(part)::in(h) = history.of<decltype(part)>().get(q); });
     return h;
   }
   template <class E>
-  MALT_SIM_INLINE void set_history(std::uint32_t q, const PairHistory& h) {
-    each_block_part_of<E>([&](auto part) {
-      using P = decltype(part);
-      history.of<P>().set(q, h.*P::member);
-    });
+  MALT_SIM_INLINE void set_history(std::uint32_t q, BlockHistory& h) {
+    each_block_part_of<E>([&](auto part) { history.of<decltype(part)>().set(q, decltype(part)::in(h)); });
+  }
+  /// Lanes with a defined history of nothing (a tail pair's, whose result is not used).
+  template <class E>
+  MALT_SIM_INLINE void clear_history(std::uint32_t q) {
+    BlockHistory h;
+    set_history<E>(q, h);
   }
 };
 
@@ -188,14 +202,16 @@ struct PairBlock {
 template <class E>
 MALT_SIM_INLINE void evaluate_pair(PairBlock& b, std::uint32_t q, const LawConstants& law, const GrainInteraction& g,
                                    double dt) {
-  const double ri = b.ri.get(q), rj = b.rj.get(q);
-  ContactGeometry<double> c = grain_geometry(b.d.get(q), b.dist2.get(q), ri, rj);
+  using S = BlockReal;
+  const S ri = b.ri.get(q), rj = b.rj.get(q);
+  ContactGeometry<S> c = grain_geometry(b.d.get(q), b.dist2.get(q), ri, rj);
   auto motion = [&] {
     return grain_motion(c, b.dv.get(q), b.wi.get(q), b.wj.get(q), ri, rj, b.mi.get(q), b.mj.get(q),
                         g.rolling_radius);
   };
-  PairHistory h = b.history_of<E>(q);
-  ContactForces<double> f = contact_law<E, Eval::kLanes>(law, g, c, motion, g.friction, dt, h);
+  BlockHistory h = b.history_of<E>(q);
+  ContactForces<S> f =
+      contact_law<E, Eval::kLanes>(law, g, c, motion, static_cast<S>(g.friction), static_cast<S>(dt), h);
   b.set_history<E>(q, h);
   b.force.set(q, f.force);
   b.torque.set(q, f.torque);

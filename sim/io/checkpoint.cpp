@@ -75,9 +75,9 @@ struct Out {
     HistoryParts::each([&](auto part) {
       using P = decltype(part);
       if constexpr (P::is_flag) {
-        flags = static_cast<std::uint8_t>(flags | ((h.*P::member != 0 ? 1U : 0U) << bit++));
+        flags = static_cast<std::uint8_t>(flags | ((P::in(h) != 0 ? 1U : 0U) << bit++));
       } else {
-        value(h.*P::member);
+        value(P::in(h));
       }
     });
     pod(flags);
@@ -129,13 +129,13 @@ struct In {
     PairHistory h;
     HistoryParts::each([&](auto part) {
       using P = decltype(part);
-      if constexpr (!P::is_flag) value(h.*P::member);
+      if constexpr (!P::is_flag) value(P::in(h));
     });
     const auto flags = pod<std::uint8_t>();
     unsigned bit = 0;
     HistoryParts::each([&](auto part) {
       using P = decltype(part);
-      if constexpr (P::is_flag) h.*P::member = static_cast<std::uint16_t>((flags >> bit++) & 1U);
+      if constexpr (P::is_flag) P::in(h) = static_cast<std::uint16_t>((flags >> bit++) & 1U);
     });
     return h;
   }
