@@ -7,12 +7,12 @@
 # dry are kept: the locked groups blow up there, and the cohesive ones read
 # k far too high), paper_subset_seeds.toml (seeds 2 and 3; C cohesive blows
 # up there too), paper_subset_stiff_C and paper_subset_stiff (C cohesive, D
-# dry) at E = 1e8 Pa, paper_subset_ABC_cohesive_1e9 (A and B cohesive; C's
-# conditions in it are not run yet) and paper_subset_D_cohesive_1e9 at the
-# paper's 1e9 Pa. A log holds only the complete runs of its part's
-# selection, so no group mixes two moduli; a part not run yet is skipped.
-# The superseded parts (A and B cohesive at 1e7 Pa, B's seeds too) are kept as logs for
-# comparison (scripts/compare_study_groups.py), not in the report.
+# dry) at E = 1e8 Pa, paper_subset_ABC_cohesive_1e9 (A, B and C cohesive)
+# and paper_subset_D_cohesive_1e9 at the paper's 1e9 Pa. A log holds only
+# the complete runs of its part's selection, so no group mixes two moduli; a
+# part not run yet is skipped. The superseded parts (A and B cohesive at 1e7
+# Pa, B's seeds too; C cohesive at 1e8) are kept as logs for comparison
+# (scripts/compare_study_groups.py), not in the report.
 # Environment: SIM, MALT (the binaries), OUT (default out/study).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,24 +26,24 @@ parts=(
   "ab_dry|paper_subset|--select type=A,B --select cohesion=dry"
   "c_dry|paper_subset|--select type=C --select cohesion=dry"
   "seeds_dry|paper_subset_seeds|--select cohesion=dry"
-  "c_cohesive_1e8|paper_subset_stiff_C|"
   "d_dry_1e8|paper_subset_stiff|--select cohesion=dry"
   "ab_cohesive_1e9|paper_subset_ABC_cohesive_1e9|--select type=A,B"
+  "c_cohesive_1e9|paper_subset_ABC_cohesive_1e9|--select type=C"
   "d_cohesive_1e9|paper_subset_D_cohesive_1e9|"
 )
 superseded=(
   "ab_cohesive_1e7|paper_subset|--select type=A,B --select cohesion=cohesive"
   "seeds_b_cohesive_1e7|paper_subset_seeds|--select type=B --select cohesion=cohesive"
+  "c_cohesive_1e8|paper_subset_stiff_C|"
 )
 
 case "${1:-}" in
   run)
     # A failed condition (a blow-up) does not stop the others: exit 1 is expected for the first two.
-    for s in paper_subset paper_subset_seeds paper_subset_stiff_C paper_subset_stiff paper_subset_D_cohesive_1e9; do
+    for s in paper_subset paper_subset_seeds paper_subset_stiff_C paper_subset_stiff paper_subset_ABC_cohesive_1e9 \
+      paper_subset_D_cohesive_1e9; do
       "$sim" study "sim/studies/$s.toml" --out "$out/$s" || echo "== $s: some conditions failed (listed above)"
     done
-    "$sim" study sim/studies/paper_subset_ABC_cohesive_1e9.toml --out "$out/paper_subset_ABC_cohesive_1e9" \
-      --select type=A,B || echo "== paper_subset_ABC_cohesive_1e9: some conditions failed (listed above)"
     ;;
   logs)
     mkdir -p "$logs"
