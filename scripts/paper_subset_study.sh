@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
 # The paper's study as far as this machine runs it (issue 15, docs/study.md).
-#   scripts/paper_subset_study.sh run      run the five studies (resumable: run it again after a stop)
+#   scripts/paper_subset_study.sh run      run the studies (resumable: run it again after a stop)
 #   scripts/paper_subset_study.sh logs     copy their runs into docs/study/logs/, one log per part
 #   scripts/paper_subset_study.sh report   docs/study/report/ from docs/study/logs/ (the committed logs)
-# The parts: sim/studies/paper_subset.toml at E = 1e7 Pa (types A, B and C
-# dry are kept: the locked groups blow up there, and the cohesive ones read
-# k far too high), paper_subset_seeds.toml (seeds 2 and 3; C cohesive blows
-# up there too), paper_subset_stiff_C and paper_subset_stiff (C cohesive, D
-# dry) at E = 1e8 Pa, paper_subset_ABC_cohesive_1e9 (A, B and C cohesive)
-# and paper_subset_D_cohesive_1e9 at the paper's 1e9 Pa. A log holds only
-# the complete runs of its part's selection, so no group mixes two moduli; a
-# part not run yet is skipped. The superseded parts (A and B cohesive at 1e7
-# Pa, B's seeds too; C cohesive at 1e8) are kept as logs for comparison
+# The parts: every type at the paper's E = 1e9 Pa but D dry:
+# paper_subset_ABC_dry_1e9 (A, B and C dry), paper_subset_seeds_dry_1e9
+# (their seeds 2 and 3, B and C dry cones), paper_subset_ABC_cohesive_1e9 (A,
+# B and C cohesive), paper_subset_D_cohesive_1e9; D dry at 1e8 Pa
+# (paper_subset_stiff; paper_subset_D_dry_1e9 is its 1e9 Pa run, not made
+# yet). A log holds only the complete runs of its part's selection, so no
+# group mixes two moduli; a part not run yet is skipped. The superseded parts
+# (the first runs at 1e7 Pa, where the locked groups blew up and the others
+# read k too high; C cohesive at 1e8) are kept as logs for comparison
 # (scripts/compare_study_groups.py), not in the report.
 # Environment: SIM, MALT (the binaries), OUT (default out/study).
 set -euo pipefail
@@ -23,15 +23,17 @@ logs=docs/study/logs
 
 # part name, study file, then the --select options that keep its groups
 parts=(
-  "ab_dry|paper_subset|--select type=A,B --select cohesion=dry"
-  "c_dry|paper_subset|--select type=C --select cohesion=dry"
-  "seeds_dry|paper_subset_seeds|--select cohesion=dry"
+  "abc_dry_1e9|paper_subset_ABC_dry_1e9|"
+  "seeds_dry_1e9|paper_subset_seeds_dry_1e9|"
   "d_dry_1e8|paper_subset_stiff|--select cohesion=dry"
   "ab_cohesive_1e9|paper_subset_ABC_cohesive_1e9|--select type=A,B"
   "c_cohesive_1e9|paper_subset_ABC_cohesive_1e9|--select type=C"
   "d_cohesive_1e9|paper_subset_D_cohesive_1e9|"
 )
 superseded=(
+  "ab_dry_1e7|paper_subset|--select type=A,B --select cohesion=dry"
+  "c_dry_1e7|paper_subset|--select type=C --select cohesion=dry"
+  "seeds_dry_1e7|paper_subset_seeds|--select cohesion=dry"
   "ab_cohesive_1e7|paper_subset|--select type=A,B --select cohesion=cohesive"
   "seeds_b_cohesive_1e7|paper_subset_seeds|--select type=B --select cohesion=cohesive"
   "c_cohesive_1e8|paper_subset_stiff_C|"
@@ -39,9 +41,10 @@ superseded=(
 
 case "${1:-}" in
   run)
-    # A failed condition (a blow-up) does not stop the others: exit 1 is expected for the first two.
-    for s in paper_subset paper_subset_seeds paper_subset_stiff_C paper_subset_stiff paper_subset_ABC_cohesive_1e9 \
-      paper_subset_D_cohesive_1e9; do
+    # A failed condition (a blow-up) does not stop the others: exit 1 is
+    # expected for D cohesive at 1e9 Pa and for the 1e7 Pa studies.
+    for s in paper_subset_ABC_dry_1e9 paper_subset_seeds_dry_1e9 paper_subset_stiff paper_subset_ABC_cohesive_1e9 \
+      paper_subset_D_cohesive_1e9 paper_subset paper_subset_seeds paper_subset_stiff_C; do
       "$sim" study "sim/studies/$s.toml" --out "$out/$s" || echo "== $s: some conditions failed (listed above)"
     done
     ;;
