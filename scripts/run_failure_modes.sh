@@ -9,7 +9,8 @@
 # Environment: SCALE (grain diameter scale, default 0.5: 0.85-1.15 mm grains),
 # L (the prism's half width l [m], default 0.004, 8 mean grains across its
 # width), MODULUS (Young's modulus [Pa], default 1e7; the time step scales
-# as its -1/2 power), THREADS (per run, default 1), OUT (default
+# as its -1/2 power), SLAB (the strain-rate slab's half thickness [m];
+# default the engine's, one cell), THREADS (per run, default 1), OUT (default
 # out/failure_modes), SIM (the malt-sim binary, default build/ci/sim/malt-sim).
 # The paper's bed is 300 x 300 x 180 mm of 2 mm grains and its TP 45 deg
 # has l = 37.5 mm (37 grains across); this one keeps the paper's shape
@@ -23,6 +24,7 @@ seeds=${3:-"1 2 3"}
 scale=${SCALE:-0.5}
 l=${L:-0.004}
 modulus=${MODULUS:-1e7}
+slab=${SLAB:-}
 threads=${THREADS:-1}
 out=${OUT:-out/failure_modes}
 sim=${SIM:-build/ci/sim/malt-sim}
@@ -33,9 +35,9 @@ source scripts/paper_table1.sh   # mu, chi, phi per type; C = 1000 Pa x mu_gg wh
 
 scene() {  # type cohesion seed -> scene text
   local t=$1 c=$2 seed=$3
-  python3 - "$t" "$c" "$seed" "$scale" "$l" "$threads" "$out" "${mu[$t]}" "${chi[$t]}" "${phi[$t]}" "$modulus" <<'EOF'
+  python3 - "$t" "$c" "$seed" "$scale" "$l" "$threads" "$out" "${mu[$t]}" "${chi[$t]}" "${phi[$t]}" "$modulus" "$slab" <<'EOF'
 import sys
-t, c, seed, scale, l, threads, out, mu, chi, phi, modulus = sys.argv[1:]
+t, c, seed, scale, l, threads, out, mu, chi, phi, modulus, slab = sys.argv[1:]
 scale, l, mu, modulus = float(scale), float(l), float(mu), float(modulus)
 width = 2 * l
 size_x, size_y = 5 * width, 6 * l              # 5 widths across; l_c = 2 l and 2 l of bed beyond each end
@@ -88,6 +90,7 @@ sample_dz = {depth / 20:.4g}
 [strain_rate]
 enabled = true
 window_depth = {l / 2:.6g}
+{"half_thickness = %g" % float(slab) if slab else ""}
 [output]
 directory = "{out}/tp45-{t}-{c}-seed{seed}"
 checkpoint_every_s = 30""")
