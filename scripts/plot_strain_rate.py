@@ -1,13 +1,17 @@
 #!/usr/bin/python3
-"""The shear strain rate of a DEM run's last window, like the paper's Fig. 5.
+"""The shear strain rate of a DEM run's window, like the paper's Fig. 5.
 
-usage: plot_strain_rate.py OUT.png RUN_DIR/strain_rate.json [TITLE]
+usage: plot_strain_rate.py [--window N] OUT.png RUN_DIR/strain_rate.json [TITLE]
 A colour map of gamma_dot (Eq. 12) in the central xz plane, the intruder's
 outline, the threshold's contour and the verdict. Cells without a fit are
-left blank. Uses Debian's python3-matplotlib (hence /usr/bin/python3).
+left blank. The last window by default (strain_rate.json holds its field);
+--window N draws window N from RUN_DIR/strain_rate_NNN.vtk, with the
+intruder where it was at that window's end. Uses Debian's
+python3-matplotlib (hence /usr/bin/python3).
 """
 import json
 import math
+import os
 import sys
 
 import matplotlib
@@ -28,7 +32,32 @@ def outline(tool):
     return xs, zs
 
 
+def vtk_window(path, nx, nz):
+    """gamma_dot of one window's legacy VTK file, NaN where no fit (fitted = 0)."""
+    arrays, name, values = {}, None, []
+    with open(path) as fh:
+        for line in fh:
+            word = line.split()
+            if not word:
+                continue
+            if word[0] == "SCALARS":
+                name, values = word[1], []
+                arrays[name] = values
+            elif name is not None and word[0] != "LOOKUP_TABLE":
+                values.append(float(word[0]))
+    if "gamma_dot" not in arrays or "fitted" not in arrays:
+        raise ValueError(f"{path}: no gamma_dot or fitted cell data")
+    gamma, fitted = np.array(arrays["gamma_dot"]), np.array(arrays["fitted"])
+    if gamma.size != nx * nz or fitted.size != nx * nz:
+        raise ValueError(f"{path}: {gamma.size} cells, the run's grid has {nx} x {nz}")
+    gamma[fitted == 0] = np.nan
+    return gamma.reshape(nz, nx)
+
+
 def main(argv):
+    window = None
+    if len(argv) > 2 and argv[1] == "--window":
+        window, argv = int(argv[2]), argv[:1] + argv[3:]
     if len(argv) < 3:
         print(__doc__, file=sys.stderr)
         return 2
@@ -37,7 +66,19 @@ def main(argv):
         run = json.load(fh)
     f = run["field"]
     nx, nz, cell = f["nx"], f["nz"], f["cell"] * 1e3
-    gamma = np.array([np.nan if g is None else g for g in f["gamma_dot"]], dtype=float).reshape(nz, nx)
+    last = run["windows"][-1]
+    if window is None:
+        gamma = np.array([np.nan if g is None else g for g in f["gamma_dot"]], dtype=float).reshape(nz, nx)
+    else:
+        if not 0 <= window < len(run["windows"]):
+            print(f"{path}: no window {window} (the run has {len(run['windows'])})", file=sys.stderr)
+            return 2
+        gamma = vtk_window(os.path.join(os.path.dirname(path), f"strain_rate_{window:03d}.vtk"), nx, nz)
+        # the tip at this window's end: the last window's tip raised by the depth between them
+        tool = dict(run["intruder"])
+        tool["tip_z"] += last["depth_to"] - run["windows"][window]["depth_to"]
+        run = dict(run, intruder=tool)
+        last = run["windows"][window]
     x_edges = f["x_min"] * 1e3 + cell * np.arange(nx + 1)
     z_edges = f["z_min"] * 1e3 + cell * np.arange(nz + 1)
     fig, ax = plt.subplots(figsize=(6.4, 5.2))
@@ -51,12 +92,11 @@ def main(argv):
     xs, zs = outline(run["intruder"])
     ax.fill(xs, zs, color="lightgrey", edgecolor="black", linewidth=1.2, zorder=3)
     ax.axhline(run["surface_height"] * 1e3, color="black", linestyle=":", linewidth=0.8)
-    last = run["windows"][-1]
     mode = {0: "general failure", 1: "punching", -1: "no verdict"}[last["failure_mode"]]
     reach = last["surface_reach"]
     reach_text = "never meets the surface" if reach <= -1 else f"meets the surface {reach:.2f} widths beyond the edge"
     title = argv[3] if len(argv) > 3 else run["run_id"]
-    ax.set_title(f"{title}\ndepth {last['depth_from'] * 1e3:.1f}-{last['depth_to'] * 1e3:.1f} mm: {mode} "
+    ax.set_title(f"{title}\ndepth {last['depth_from'] * 1e3:.1f}-{last['depth_to'] * 1e3:.1f} mm: {mode}\n"
                  f"(high region {reach_text})", fontsize=9)
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("z [mm]")
