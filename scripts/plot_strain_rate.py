@@ -54,34 +54,35 @@ def vtk_window(path, nx, nz):
     return gamma.reshape(nz, nx)
 
 
-def main(argv):
-    window = None
-    if len(argv) > 2 and argv[1] == "--window":
-        window, argv = int(argv[2]), argv[:1] + argv[3:]
-    if len(argv) < 3:
-        print(__doc__, file=sys.stderr)
-        return 2
-    out, path = argv[1], argv[2]
+def load(path, window=None):
+    """A run's strain_rate.json, with window's field as gamma (nz x nx, NaN: no
+    fit), that window as "shown" and the intruder where it was at its end.
+    window None: the last one."""
     with open(path) as fh:
         run = json.load(fh)
     f = run["field"]
-    nx, nz, cell = f["nx"], f["nz"], f["cell"] * 1e3
+    nx, nz = f["nx"], f["nz"]
     last = run["windows"][-1]
     if window is None:
-        gamma = np.array([np.nan if g is None else g for g in f["gamma_dot"]], dtype=float).reshape(nz, nx)
-    else:
-        if not 0 <= window < len(run["windows"]):
-            print(f"{path}: no window {window} (the run has {len(run['windows'])})", file=sys.stderr)
-            return 2
-        gamma = vtk_window(os.path.join(os.path.dirname(path), f"strain_rate_{window:03d}.vtk"), nx, nz)
-        # the tip at this window's end: the last window's tip raised by the depth between them
-        tool = dict(run["intruder"])
-        tool["tip_z"] += last["depth_to"] - run["windows"][window]["depth_to"]
-        run = dict(run, intruder=tool)
-        last = run["windows"][window]
+        run["gamma"] = np.array([np.nan if g is None else g for g in f["gamma_dot"]], dtype=float).reshape(nz, nx)
+        run["shown"] = last
+        return run
+    if not 0 <= window < len(run["windows"]):
+        raise ValueError(f"{path}: no window {window} (the run has {len(run['windows'])})")
+    run["gamma"] = vtk_window(os.path.join(os.path.dirname(path), f"strain_rate_{window:03d}.vtk"), nx, nz)
+    # the tip at this window's end: the last window's tip raised by the depth between them
+    run["intruder"] = dict(run["intruder"])
+    run["intruder"]["tip_z"] += last["depth_to"] - run["windows"][window]["depth_to"]
+    run["shown"] = run["windows"][window]
+    return run
+
+
+def draw(fig, ax, run, title):
+    """The colour map, the threshold's contour, the intruder and the verdict of run["shown"]."""
+    f, gamma, shown = run["field"], run["gamma"], run["shown"]
+    nx, nz, cell = f["nx"], f["nz"], f["cell"] * 1e3
     x_edges = f["x_min"] * 1e3 + cell * np.arange(nx + 1)
     z_edges = f["z_min"] * 1e3 + cell * np.arange(nz + 1)
-    fig, ax = plt.subplots(figsize=(6.4, 5.2))
     mesh = ax.pcolormesh(x_edges, z_edges, np.ma.masked_invalid(gamma), cmap="jet", shading="flat",
                          vmin=0, vmax=max(2.0 * f["threshold"], np.nanmax(gamma) if np.isfinite(gamma).any() else 1))
     fig.colorbar(mesh, ax=ax, label=r"$\dot\gamma$ [1/s] (Eq. 12)")
@@ -92,15 +93,31 @@ def main(argv):
     xs, zs = outline(run["intruder"])
     ax.fill(xs, zs, color="lightgrey", edgecolor="black", linewidth=1.2, zorder=3)
     ax.axhline(run["surface_height"] * 1e3, color="black", linestyle=":", linewidth=0.8)
-    mode = {0: "general failure", 1: "punching", -1: "no verdict"}[last["failure_mode"]]
-    reach = last["surface_reach"]
+    mode = {0: "general failure", 1: "punching", -1: "no verdict"}[shown["failure_mode"]]
+    reach = shown["surface_reach"]
     reach_text = "never meets the surface" if reach <= -1 else f"meets the surface {reach:.2f} widths beyond the edge"
-    title = argv[3] if len(argv) > 3 else run["run_id"]
-    ax.set_title(f"{title}\ndepth {last['depth_from'] * 1e3:.1f}-{last['depth_to'] * 1e3:.1f} mm: {mode}\n"
+    ax.set_title(f"{title}\ndepth {shown['depth_from'] * 1e3:.1f}-{shown['depth_to'] * 1e3:.1f} mm: {mode}\n"
                  f"(high region {reach_text})", fontsize=9)
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("z [mm]")
     ax.set_aspect("equal")
+
+
+def main(argv):
+    window = None
+    if len(argv) > 2 and argv[1] == "--window":
+        window, argv = int(argv[2]), argv[:1] + argv[3:]
+    if len(argv) < 3:
+        print(__doc__, file=sys.stderr)
+        return 2
+    out, path = argv[1], argv[2]
+    try:
+        run = load(path, window)
+    except (OSError, ValueError, KeyError) as e:
+        print(f"plot_strain_rate: {e}", file=sys.stderr)
+        return 2
+    fig, ax = plt.subplots(figsize=(6.4, 5.2))
+    draw(fig, ax, run, argv[3] if len(argv) > 3 else run["run_id"])
     fig.tight_layout()
     fig.savefig(out, dpi=120)
     return 0
