@@ -11,6 +11,7 @@
 #pragma once
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 
 #include "engine/effects.hpp"
 #include "engine/lane_math.hpp"
@@ -76,13 +77,13 @@ MALT_SIM_INLINE To convert_value(const V3<S>& a) {
 /// The owner of a part that belongs to the contact itself, not to an effect.
 constexpr std::uint32_t kTheContact = 0;
 
-/// One part of PairHistory: its member and the effect that owns it. Its
-/// Value is a 3-vector, a number or a 0/1 flag (std::uint16_t). Each part
-/// also names its member for a history of any number type (in(h)): how
-/// everything reaches it.
-template <auto Member, std::uint32_t Owner>
-struct HistoryPart {
-  using Value = std::remove_reference_t<decltype(PairHistory{}.*Member)>;
+/// One part of PairHistory: its member and the effect that owns it. Member
+/// gives the part's name and names its member once, for a history of any
+/// number type (Member::in(h)): how everything reaches it, and where its
+/// Value (a 3-vector, a number or a 0/1 flag, std::uint16_t) comes from.
+template <class Member, std::uint32_t Owner>
+struct HistoryPart : Member {
+  using Value = std::remove_reference_t<decltype(Member::in(std::declval<PairHistory&>()))>;
   static_assert(std::is_same_v<Value, V3<double>> || std::is_same_v<Value, double> ||
                     std::is_same_v<Value, std::uint16_t>,
                 "a history part is a 3-vector, a number or a flag");
@@ -93,47 +94,49 @@ struct HistoryPart {
   static constexpr bool used_by = (Owner & E::mask) != 0;
 };
 
-struct ShearPart : HistoryPart<&PairHistory::shear, kTangential> {
+// Each part's name and member, in a history of any number type H.
+struct ShearMember {
   static constexpr const char* name = "shear";
-  /// This part's member of a history in any number type.
   template <class H>
   MALT_SIM_INLINE static auto& in(H& h) {
     return h.shear;
   }
 };
-struct RollPart : HistoryPart<&PairHistory::roll, kRolling> {
+struct RollMember {
   static constexpr const char* name = "roll";
-  /// This part's member of a history in any number type.
   template <class H>
   MALT_SIM_INLINE static auto& in(H& h) {
     return h.roll;
   }
 };
-struct TwistPart : HistoryPart<&PairHistory::twist, kTwisting> {
+struct TwistMember {
   static constexpr const char* name = "twist";
-  /// This part's member of a history in any number type.
   template <class H>
   MALT_SIM_INLINE static auto& in(H& h) {
     return h.twist;
   }
 };
-struct BondedPart : HistoryPart<&PairHistory::bonded, kCohesion> {
+struct BondedMember {
   static constexpr const char* name = "bonded";
-  /// This part's member of a history in any number type.
   template <class H>
   MALT_SIM_INLINE static auto& in(H& h) {
     return h.bonded;
   }
 };
-/// Kept by the neighbour list (and the wall contacts) for every contact.
-struct TouchedPart : HistoryPart<&PairHistory::touched, kTheContact> {
+struct TouchedMember {
   static constexpr const char* name = "touched";
-  /// This part's member of a history in any number type.
   template <class H>
   MALT_SIM_INLINE static auto& in(H& h) {
     return h.touched;
   }
 };
+
+using ShearPart = HistoryPart<ShearMember, kTangential>;
+using RollPart = HistoryPart<RollMember, kRolling>;
+using TwistPart = HistoryPart<TwistMember, kTwisting>;
+using BondedPart = HistoryPart<BondedMember, kCohesion>;
+/// Kept by the neighbour list (and the wall contacts) for every contact.
+using TouchedPart = HistoryPart<TouchedMember, kTheContact>;
 
 /// Part P's value as a neighbour list stores it.
 template <class P>
