@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The failure modes measured by scripts/run_failure_modes.sh, one row per
-(type, cohesion): the verdict of each seed, the surface reach (mean and
+(type, cohesion): the verdict and surface reach of each seed, the surface reach (mean and
 spread over seeds), its range with the threshold halved and doubled, and the
 paper's mode (Sec. 3.2: types A and B punching, C and D general); then the
 same at complete burial of the tip (z = h = l / tan Θ), the window that ends
@@ -26,6 +26,7 @@ def main(argv):
         print(__doc__, file=sys.stderr)
         return 2
     rows = {}
+    slabs = set()
     for path in sorted(glob.glob(os.path.join(argv[1], "tp45-*", "strain_rate.json"))):
         m = re.match(r"tp45-([A-D])-(dry|cohesive)-seed(\d+)$", os.path.basename(os.path.dirname(path)))
         if not m:
@@ -41,6 +42,11 @@ def main(argv):
         burial = [w for w in run["windows"] if abs(w["depth_to"] - h) < 0.25 * run["rule"]["window_depth"]]
         rows.setdefault((m.group(1), m.group(2)), []).append(
             (int(m.group(3)), run["measured_failure_mode"], last, blew_up, burial[0] if burial else None))
+        slabs.add(run["rule"]["half_thickness"])
+    # The slab's half thickness decides how many grains a cell averages, and
+    # so how noisy a verdict is (docs/simulator.md, "The slab's thickness").
+    print("Slab half thickness: " + ", ".join(f"{s * 1e3:g} mm" for s in sorted(slabs)))
+    print()
     print("| type | bed | paper | measured (per seed) | surface reach [widths], mean ± std | "
           "with threshold ×0.5 / ×2 |")
     print("|---|---|---|---|---|---|")
@@ -55,7 +61,7 @@ def main(argv):
         half = ", ".join(f"{r[2]['surface_reach_half_threshold']:.2f}" for r in runs)
         double = ", ".join(f"{r[2]['surface_reach_double_threshold']:.2f}" for r in runs)
         modes = ", ".join(
-            f"{MODE[r[1]]} (seed {r[0]}" + (f", blew up: windows to {r[2]['depth_to'] * 1e3:.1f} mm)" if r[3] else ")")
+            f"{MODE[r[1]]} {r[2]['surface_reach']:.2f} (seed {r[0]}" + (f", blew up: windows to {r[2]['depth_to'] * 1e3:.1f} mm)" if r[3] else ")")
             for r in runs)
         print(f"| {t} | {c} | {PAPER[t]} | {modes} | {spread} | {half} / {double} |")
     print()
@@ -71,7 +77,7 @@ def main(argv):
             continue
         reach = [r[4]["surface_reach"] for r in at]
         spread = f"{statistics.mean(reach):.2f} ± {statistics.stdev(reach):.2f}" if len(reach) > 1 else f"{reach[0]:.2f}"
-        modes = ", ".join(f"{MODE[r[4]['failure_mode']]} (seed {r[0]})" for r in at)
+        modes = ", ".join(f"{MODE[r[4]['failure_mode']]} {r[4]['surface_reach']:.2f} (seed {r[0]})" for r in at)
         half = ", ".join(f"{r[4]['surface_reach_half_threshold']:.2f}" for r in at)
         double = ", ".join(f"{r[4]['surface_reach_double_threshold']:.2f}" for r in at)
         print(f"| {t} | {c} | {PAPER[t]} | {modes} | {spread} | {half} / {double} |")
