@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The failure modes measured by scripts/run_failure_modes.sh, one row per
-(type, cohesion): the verdict and surface reach of each seed, the surface reach (mean and
-spread over seeds), its range with the threshold halved and doubled, and the
+(type, cohesion): each seed's verdict and surface reach, the reach's mean
+and spread over seeds, its range with the threshold halved and doubled, the
 paper's mode (Sec. 3.2: types A and B punching, C and D general); then the
 same at complete burial of the tip (z = h = l / tan Θ), the window that ends
 there: the paper runs every intruder "until the intruder is completely
